@@ -1,0 +1,3 @@
+add_subdirectory(vrml)
+add_subdirectory(facegen)
+add_subdirectory(cli)

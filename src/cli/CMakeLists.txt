@@ -1,0 +1,8 @@
+# fdptool: the command line. Each command is a function in its own file; main.cpp only dispatches.
+add_executable(fdptool
+  main.cpp
+  info_command.cpp
+  make_face_command.cpp
+  json_writer.cpp
+)
+target_link_libraries(fdptool PRIVATE fdp_vrml fdp_facegen)

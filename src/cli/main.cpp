@@ -1,0 +1,36 @@
+#include "commands.h"
+
+#include <iostream>
+#include <string_view>
+#include <vector>
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: fdptool COMMAND [ARGS]
+
+commands:
+  info MODEL [--json] [--vertices]   surfaces, counts, materials, textures, bounds and warnings of a VRML97 model
+  make-face -o OUT.wrl [--vertices N] [--variant K] [--scale S]
+                                     write a generated face model (for tests, benchmarks and demos)
+
+Run 'fdptool COMMAND --help' for the options of one command.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    std::vector<std::string_view> args(argv + 1, argv + argc);
+    if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+        (args.empty() ? std::cerr : std::cout) << kUsage;
+        return args.empty() ? 2 : 0;
+    }
+    const std::string_view command = args[0];
+    const std::span<const std::string_view> rest(args.data() + 1, args.size() - 1);
+    if (command == "info")
+        return fdp::cli::runInfo(rest, std::cout, std::cerr);
+    if (command == "make-face")
+        return fdp::cli::runMakeFace(rest, std::cout, std::cerr);
+    std::cerr << "fdptool: unknown command '" << command << "'\n" << kUsage;
+    return 2;
+}

@@ -1,0 +1,19 @@
+# VRML97 reading: lexer, parser, node model, flattening into surfaces. Plain C++20, no Qt.
+add_library(fdp_vrml STATIC
+  diagnostic.cpp
+  input.cpp
+  lexer.cpp
+  node_spec.cpp
+  node.cpp
+  parser.cpp
+  flatten.cpp
+  surface_builder.cpp
+  loader.cpp
+  scene.cpp
+  triangulate.cpp
+  normals.cpp
+  primitives.cpp
+  url.cpp
+)
+target_include_directories(fdp_vrml PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(fdp_vrml PUBLIC glm::glm PRIVATE ZLIB::ZLIB Threads::Threads)

@@ -1,0 +1,140 @@
+#include "input.h"
+
+#include <zlib.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <unistd.h>
+
+namespace fdp::vrml {
+
+namespace {
+
+class MemoryInput final : public Input {
+public:
+    explicit MemoryInput(std::string_view text)
+    {
+        m_begin = text.data();
+        m_end = text.data() + text.size();
+        m_eof = true;
+    }
+
+protected:
+    long readSome(char*, std::size_t) override { return 0; }
+};
+
+class PlainFileInput final : public Input {
+public:
+    explicit PlainFileInput(int fd) : m_fd(fd) {}
+    ~PlainFileInput() override { ::close(m_fd); }
+
+protected:
+    long readSome(char* dst, std::size_t size) override
+    {
+        for (;;) {
+            const ssize_t n = ::read(m_fd, dst, size);
+            if (n >= 0)
+                return long(n);
+            if (errno == EINTR)
+                continue;
+            m_error = std::strerror(errno);
+            return -1;
+        }
+    }
+
+private:
+    int m_fd;
+};
+
+class GzipFileInput final : public Input {
+public:
+    explicit GzipFileInput(gzFile file) : m_file(file) { gzbuffer(m_file, 1 << 18); }
+    ~GzipFileInput() override { gzclose(m_file); }
+
+protected:
+    long readSome(char* dst, std::size_t size) override
+    {
+        const int n = gzread(m_file, dst, unsigned(size));
+        if (n >= 0)
+            return n;
+        int code = 0;
+        const char* message = gzerror(m_file, &code);
+        m_error = std::string("gzip data is damaged: ") + (message ? message : "unknown zlib error");
+        return -1;
+    }
+
+private:
+    gzFile m_file;
+};
+
+}  // namespace
+
+Input::~Input() = default;
+
+std::unique_ptr<Input> Input::fromText(std::string_view text)
+{
+    return std::make_unique<MemoryInput>(text);
+}
+
+std::unique_ptr<Input> Input::openFile(const std::string& path, std::string& error)
+{
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+        error = std::strerror(errno);
+        return nullptr;
+    }
+    unsigned char magic[2] = {0, 0};
+    const ssize_t got = ::pread(fd, magic, 2, 0);
+    if (got == 2 && magic[0] == 0x1f && magic[1] == 0x8b) {
+        gzFile gz = gzdopen(fd, "rb");
+        if (!gz) {
+            ::close(fd);
+            error = "cannot start the gzip decoder";
+            return nullptr;
+        }
+        return std::make_unique<GzipFileInput>(gz);
+    }
+#ifdef POSIX_FADV_SEQUENTIAL
+    ::posix_fadvise(fd, 0, 0, POSIX_FADV_SEQUENTIAL);
+#endif
+    return std::make_unique<PlainFileInput>(fd);
+}
+
+bool Input::refill(const char* keepFrom, std::size_t want)
+{
+    if (m_eof)
+        return false;
+    const std::size_t kept = std::size_t(m_end - keepFrom);
+    const std::size_t capacity = std::max(kChunk, want) + kChunk;
+    if (m_buffer.size() < capacity) {
+        std::vector<char> bigger(capacity);
+        std::memcpy(bigger.data(), keepFrom, kept);
+        m_buffer.swap(bigger);
+    } else if (kept > 0) {
+        std::memmove(m_buffer.data(), keepFrom, kept);
+    }
+    m_base += std::uint64_t(keepFrom - m_begin);
+    char* data = m_buffer.data();
+    std::size_t filled = kept;
+    // Fill the window, not just `want`, so that refills stay rare.
+    while (filled < m_buffer.size()) {
+        const long n = readSome(data + filled, m_buffer.size() - filled);
+        if (n < 0) {
+            m_eof = true;
+            break;
+        }
+        if (n == 0) {
+            m_eof = true;
+            break;
+        }
+        filled += std::size_t(n);
+        if (filled >= kept + want && filled >= kChunk)
+            break;
+    }
+    m_begin = data;
+    m_end = data + filled;
+    return filled > kept;
+}
+
+}  // namespace fdp::vrml

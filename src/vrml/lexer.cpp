@@ -1,0 +1,456 @@
+#include "lexer.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace fdp::vrml {
+
+namespace {
+
+constexpr std::size_t kMaxToken = 4096;
+
+// Character classes of annex A: IdFirstChar and IdRestChar.
+struct CharTable {
+    bool idFirst[256];
+    bool idRest[256];
+    bool number[256];
+    constexpr CharTable() : idFirst(), idRest(), number()
+    {
+        for (int c = 0; c < 256; ++c) {
+            const bool excluded = c <= 0x20 || c == '"' || c == '#' || c == '\'' || c == ',' || c == '.' ||
+                                  c == '[' || c == '\\' || c == ']' || c == '{' || c == '}' || c == 0x7f;
+            idRest[c] = !excluded;
+            idFirst[c] = !excluded && !(c >= '0' && c <= '9') && c != '+' && c != '-';
+            number[c] = (c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.' || c == 'e' || c == 'E' ||
+                        c == 'x' || c == 'X' || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
+        }
+    }
+};
+constexpr CharTable kChars;
+
+inline bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// The decimals exporters write ("-0.123456", "6.13594e-005") have at most 19 significant digits and a small
+// exponent: then mantissa and power of ten are exact doubles and one multiplication or division rounds
+// correctly. Anything else goes to from_chars. Returns false for a malformed token.
+template <typename T>
+bool parseNumber(const char* s, const char* end, T& out)
+{
+    const char* const start = s;
+    bool negative = false;
+    if (s < end && (*s == '+' || *s == '-')) {
+        negative = *s == '-';
+        ++s;
+    }
+    std::uint64_t mantissa = 0;
+    int significant = 0;
+    int exponent = 0;
+    bool anyDigit = false;
+    bool lost = false;
+    for (; s < end && isDigit(*s); ++s) {
+        anyDigit = true;
+        if (significant < 19) {
+            mantissa = mantissa * 10 + unsigned(*s - '0');
+            if (mantissa)
+                ++significant;
+        } else {
+            ++exponent;
+            lost |= *s != '0';
+        }
+    }
+    if (s < end && *s == '.') {
+        ++s;
+        for (; s < end && isDigit(*s); ++s) {
+            anyDigit = true;
+            if (significant < 19) {
+                mantissa = mantissa * 10 + unsigned(*s - '0');
+                if (mantissa)
+                    ++significant;
+                --exponent;
+            } else {
+                lost |= *s != '0';
+            }
+        }
+    }
+    if (!anyDigit)
+        return false;
+    if (s < end && (*s == 'e' || *s == 'E')) {
+        ++s;
+        bool negativeExp = false;
+        if (s < end && (*s == '+' || *s == '-')) {
+            negativeExp = *s == '-';
+            ++s;
+        }
+        if (s == end || !isDigit(*s))
+            return false;
+        int e = 0;
+        for (; s < end && isDigit(*s); ++s)
+            if (e < 100000)
+                e = e * 10 + (*s - '0');
+        exponent += negativeExp ? -e : e;
+    }
+    if (s != end)
+        return false;
+    if (mantissa == 0) {
+        out = negative ? T(-0.0) : T(0.0);
+        return true;
+    }
+    if (!lost && mantissa < (std::uint64_t(1) << 53) && exponent >= -22 && exponent <= 22) {
+        double value = double(mantissa);
+        value = exponent < 0 ? value / kPow10[-exponent] : value * kPow10[exponent];
+        out = T(negative ? -value : value);
+        return true;
+    }
+    const char* digits = start + ((*start == '+' || *start == '-') ? 1 : 0);
+    T value{};
+    const auto result = std::from_chars(digits, end, value);
+    if (result.ptr != end && result.ec != std::errc::result_out_of_range)
+        return false;
+    if (result.ec == std::errc::result_out_of_range)
+        value = exponent > 0 ? std::numeric_limits<T>::infinity() : T(0);
+    out = negative ? -value : value;
+    return true;
+}
+
+}  // namespace
+
+bool parseFloatToken(std::string_view text, float& out)
+{
+    return parseNumber(text.data(), text.data() + text.size(), out);
+}
+
+bool parseDoubleToken(std::string_view text, double& out)
+{
+    return parseNumber(text.data(), text.data() + text.size(), out);
+}
+
+Lexer::Lexer(Input& input, std::size_t skip) : m_input(input), m_p(input.begin() + skip) {}
+
+bool Lexer::ensure(std::size_t n)
+{
+    if (std::size_t(m_input.end() - m_p) >= n)
+        return true;
+    const std::uint64_t offset = m_input.baseOffset() + std::uint64_t(m_p - m_input.begin());
+    m_input.refill(m_p, n);
+    m_p = m_input.begin() + (offset - m_input.baseOffset());
+    return std::size_t(m_input.end() - m_p) >= n;
+}
+
+void Lexer::skipSpace()
+{
+    for (;;) {
+        if (m_p == m_input.end() && !ensure(1))
+            return;
+        const char c = *m_p;
+        if (c == ' ' || c == '\t' || c == ',') {
+            ++m_p;
+        } else if (c == '\n' || c == '\r') {
+            ++m_p;
+            if (c == '\r') {
+                if (ensure(1) && *m_p == '\n')
+                    ++m_p;
+            }
+            ++m_line;
+            m_lineStart = m_input.baseOffset() + std::uint64_t(m_p - m_input.begin());
+        } else if (c == '#') {
+            for (;;) {
+                const char* stop = static_cast<const char*>(std::memchr(m_p, '\n', std::size_t(m_input.end() - m_p)));
+                const char* cr = static_cast<const char*>(std::memchr(m_p, '\r', std::size_t((stop ? stop : m_input.end()) - m_p)));
+                if (cr)
+                    stop = cr;
+                if (stop) {
+                    m_p = stop;
+                    break;
+                }
+                m_p = m_input.end();
+                if (!ensure(1))
+                    return;
+            }
+        } else if (static_cast<unsigned char>(c) < 0x20 && c != 0) {
+            ++m_p;  // other control characters (form feed, vertical tab) count as white space
+        } else {
+            return;
+        }
+    }
+}
+
+SourcePos Lexer::pos()
+{
+    skipSpace();
+    const std::uint64_t offset = m_input.baseOffset() + std::uint64_t(m_p - m_input.begin());
+    return {int(std::min<std::uint64_t>(m_line, std::numeric_limits<int>::max())),
+            int(std::min<std::uint64_t>(offset - m_lineStart + 1, std::numeric_limits<int>::max()))};
+}
+
+Lexer::Token Lexer::peek()
+{
+    skipSpace();
+    if (m_p == m_input.end())
+        return Token::End;
+    const unsigned char c = static_cast<unsigned char>(*m_p);
+    switch (c) {
+    case '{': return Token::OpenBrace;
+    case '}': return Token::CloseBrace;
+    case '[': return Token::OpenBracket;
+    case ']': return Token::CloseBracket;
+    case '"': return Token::String;
+    case '.':
+        if (ensure(2) && isDigit(m_p[1]))
+            return Token::Number;
+        return Token::Period;
+    default: break;
+    }
+    if (isDigit(char(c)) || c == '+' || c == '-')
+        return Token::Number;
+    if (kChars.idFirst[c])
+        return Token::Identifier;
+    return Token::Other;
+}
+
+std::string Lexer::describeNext()
+{
+    switch (peek()) {
+    case Token::End: return m_input.error().empty() ? "the end of the file" : "unreadable input (" + m_input.error() + ")";
+    case Token::String: return "a string";
+    case Token::Number: {
+        const std::size_t n = numberSpan();
+        return "the number " + std::string(m_p, std::min<std::size_t>(n, 40));
+    }
+    case Token::Identifier: {
+        ensure(64);
+        std::size_t n = 0;
+        while (m_p + n < m_input.end() && n < 60 && kChars.idRest[static_cast<unsigned char>(m_p[n])])
+            ++n;
+        return "'" + std::string(m_p, n) + "'";
+    }
+    case Token::Other: {
+        const unsigned char c = static_cast<unsigned char>(*m_p);
+        if (c == 0)
+            return "a NUL byte (is this a binary file?)";
+        if (c < 0x20 || c >= 0x7f) {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "0x%02X", c);
+            return std::string("the byte ") + hex;
+        }
+        return std::string("'") + char(c) + "'";
+    }
+    default: return std::string("'") + *m_p + "'";
+    }
+}
+
+bool Lexer::accept(char c)
+{
+    skipSpace();
+    if (m_p == m_input.end() || *m_p != c)
+        return false;
+    if (c == '.' && peek() == Token::Number)
+        return false;
+    ++m_p;
+    return true;
+}
+
+bool Lexer::readIdentifier(std::string& out)
+{
+    m_problem.clear();
+    if (peek() != Token::Identifier)
+        return false;
+    ensure(kMaxToken);
+    const char* start = m_p;
+    const char* end = m_input.end();
+    const char* q = m_p;
+    while (q < end && kChars.idRest[static_cast<unsigned char>(*q)])
+        ++q;
+    if (q == end && !m_input.atEof()) {
+        m_problem = "identifier longer than 4096 characters";
+        return false;
+    }
+    out.assign(start, q);
+    m_p = q;
+    return true;
+}
+
+bool Lexer::acceptKeyword(std::string_view word)
+{
+    if (peek() != Token::Identifier)
+        return false;
+    ensure(word.size() + 1);
+    const std::size_t avail = std::size_t(m_input.end() - m_p);
+    if (avail < word.size() || std::memcmp(m_p, word.data(), word.size()) != 0)
+        return false;
+    if (avail > word.size() && kChars.idRest[static_cast<unsigned char>(m_p[word.size()])])
+        return false;
+    m_p += word.size();
+    return true;
+}
+
+bool Lexer::readString(std::string& out)
+{
+    m_problem.clear();
+    if (peek() != Token::String)
+        return false;
+    const SourcePos start = pos();
+    ++m_p;
+    out.clear();
+    for (;;) {
+        if (m_p == m_input.end() && !ensure(1)) {
+            m_problem = "unterminated string (opened at line " + std::to_string(start.line) + ", column " +
+                        std::to_string(start.column) + ")";
+            return false;
+        }
+        const char c = *m_p++;
+        if (c == '"')
+            return true;
+        if (c == '\\') {
+            if (m_p == m_input.end() && !ensure(1))
+                continue;
+            out += *m_p++;  // VRML97 defines only \" and \\; any other escaped character stands for itself
+            continue;
+        }
+        if (c == '\n') {
+            ++m_line;
+            m_lineStart = m_input.baseOffset() + std::uint64_t(m_p - m_input.begin());
+        }
+        out += c;
+    }
+}
+
+std::size_t Lexer::numberSpan()
+{
+    ensure(kMaxToken);
+    const char* q = m_p;
+    const char* end = m_input.end();
+    while (q < end && kChars.number[static_cast<unsigned char>(*q)])
+        ++q;
+    return std::size_t(q - m_p);
+}
+
+// A number must end at a delimiter: "1.5foo" is one bad token, not a number and a name.
+bool Lexer::finishNumber(std::size_t length)
+{
+    const char* after = m_p + length;
+    if (after < m_input.end()) {
+        const unsigned char c = static_cast<unsigned char>(*after);
+        if (kChars.idRest[c] && c != '{' && c != '[') {
+            m_problem = "invalid number '" + std::string(m_p, std::min<std::size_t>(length + 8, 40)) + "'";
+            return false;
+        }
+    }
+    m_p = after;
+    return true;
+}
+
+bool Lexer::readFloat(float& out)
+{
+    m_problem.clear();
+    if (peek() != Token::Number)
+        return false;
+    const std::size_t n = numberSpan();
+    if (!parseNumber(m_p, m_p + n, out)) {
+        m_problem = "invalid number '" + std::string(m_p, std::min<std::size_t>(n, 40)) + "'";
+        return false;
+    }
+    return finishNumber(n);
+}
+
+bool Lexer::readDouble(double& out)
+{
+    m_problem.clear();
+    if (peek() != Token::Number)
+        return false;
+    const std::size_t n = numberSpan();
+    if (!parseNumber(m_p, m_p + n, out)) {
+        m_problem = "invalid number '" + std::string(m_p, std::min<std::size_t>(n, 40)) + "'";
+        return false;
+    }
+    return finishNumber(n);
+}
+
+bool Lexer::readInt(std::int32_t& out)
+{
+    m_problem.clear();
+    if (peek() != Token::Number)
+        return false;
+    const std::size_t n = numberSpan();
+    const char* s = m_p;
+    const char* end = m_p + n;
+    bool negative = false;
+    if (s < end && (*s == '+' || *s == '-')) {
+        negative = *s == '-';
+        ++s;
+    }
+    std::uint64_t value = 0;
+    bool ok = s < end;
+    std::uint64_t limit = negative ? 0x80000000ull : 0x7fffffffull;
+    if (end - s > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) {
+        limit = 0xffffffffull;
+        for (s += 2; s < end && ok; ++s) {
+            const char c = *s;
+            unsigned d = isDigit(c) ? unsigned(c - '0') : (c >= 'a' && c <= 'f') ? unsigned(c - 'a' + 10)
+                         : (c >= 'A' && c <= 'F')       ? unsigned(c - 'A' + 10) : 99u;
+            ok = d < 16;
+            value = value * 16 + d;
+            if (value > limit)
+                break;
+        }
+    } else {
+        for (; s < end && ok; ++s) {
+            ok = isDigit(*s);
+            value = value * 10 + unsigned(*s - '0');
+            if (value > limit)
+                break;
+        }
+    }
+    if (!ok || s != end) {
+        if (ok && value > limit)
+            m_problem = "integer out of range '" + std::string(m_p, std::min<std::size_t>(n, 40)) + "'";
+        else
+            m_problem = "expected an integer but found '" + std::string(m_p, std::min<std::size_t>(n, 40)) + "'";
+        return false;
+    }
+    const auto magnitude = std::int64_t(value);
+    out = negative ? std::int32_t(-magnitude) : std::int32_t(std::uint32_t(value));
+    return finishNumber(n);
+}
+
+bool Lexer::readBool(bool& out)
+{
+    if (acceptKeyword("TRUE")) {
+        out = true;
+        return true;
+    }
+    if (acceptKeyword("FALSE")) {
+        out = false;
+        return true;
+    }
+    return false;
+}
+
+bool Lexer::skipToken()
+{
+    std::string scratch;
+    switch (peek()) {
+    case Token::End: return false;
+    case Token::Identifier:
+        if (!readIdentifier(scratch))
+            ++m_p;
+        return true;
+    case Token::String:
+        readString(scratch);
+        return true;
+    case Token::Number: {
+        const std::size_t n = numberSpan();
+        m_p += std::max<std::size_t>(n, 1);
+        return true;
+    }
+    default:
+        ++m_p;
+        return true;
+    }
+}
+
+}  // namespace fdp::vrml

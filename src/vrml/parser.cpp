@@ -1,0 +1,707 @@
+#include "parser.h"
+
+#include "lexer.h"
+
+#include <cstring>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace fdp::vrml {
+
+namespace {
+
+// Names visible while parsing: DEF names are per file or per PROTO body; PROTO names are looked up outwards.
+struct Scope {
+    Scope* parent = nullptr;
+    const ProtoDecl* proto = nullptr;  // set while parsing that PROTO's body (IS is allowed there)
+    std::unordered_map<std::string, NodePtr> defs;
+    std::unordered_map<std::string, std::shared_ptr<ProtoDecl>> protos;
+
+    std::shared_ptr<ProtoDecl> findProto(const std::string& name) const
+    {
+        for (const Scope* s = this; s; s = s->parent)
+            if (auto it = s->protos.find(name); it != s->protos.end())
+                return it->second;
+        return nullptr;
+    }
+};
+
+std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
+
+std::string describeType(FieldType type)
+{
+    const int n = floatsPerElement(type);
+    std::string name(fieldTypeName(type));
+    if (n > 1)
+        return name + " (" + std::to_string(n) + " numbers)";
+    return name;
+}
+
+class Parser {
+public:
+    Parser(Input& input, const std::string& path, const ParseOptions& options, Diagnostics& diagnostics)
+        : m_bomLength(prime(input)), m_lex(input, m_bomLength), m_input(input), m_path(path), m_options(options),
+          m_diagnostics(diagnostics)
+    {
+    }
+
+    bool run(ParsedFile& out)
+    {
+        out.path = m_path;
+        if (!checkHeader())
+            return false;
+        Scope scope;
+        if (!parseStatements(scope, out.roots, out.routes, /*insideBraces=*/false, 0))
+            return false;
+        for (auto& [name, proto] : scope.protos)
+            out.protos.push_back(proto);
+        return true;
+    }
+
+private:
+    // ---- diagnostics -------------------------------------------------------------------------------------
+    bool error(SourcePos pos, std::string message)
+    {
+        if (!m_failed)
+            m_diagnostics.push_back({Severity::Error, m_path, pos, std::move(message)});
+        m_failed = true;
+        return false;
+    }
+    // "expected X but found Y" at the next token; a lexer problem ("invalid number") takes precedence.
+    bool expected(const std::string& what)
+    {
+        if (!m_lex.lastProblem().empty())
+            return error(m_lex.pos(), m_lex.lastProblem());
+        return error(m_lex.pos(), "expected " + what + " but found " + m_lex.describeNext());
+    }
+    void warning(SourcePos pos, std::string message)
+    {
+        m_diagnostics.push_back({Severity::Warning, m_path, pos, std::move(message)});
+    }
+
+    // ---- header --------------------------------------------------------------------------------------------
+    // Brings the first bytes into the window before the lexer starts; returns the length of a UTF-8 BOM.
+    static std::size_t prime(Input& input)
+    {
+        if (input.end() - input.begin() < 256)
+            input.refill(input.begin(), 256);
+        const std::string_view head(input.begin(), std::size_t(input.end() - input.begin()));
+        return head.starts_with("\xEF\xBB\xBF") ? 3 : 0;
+    }
+
+    bool checkHeader()
+    {
+        std::string_view head(m_input.begin(), std::size_t(m_input.end() - m_input.begin()));
+        if (head.empty())
+            return error({1, 1}, m_input.error().empty() ? "the file is empty: expected the header '#VRML V2.0 utf8'"
+                                                         : "cannot read the file: " + m_input.error());
+        const std::string_view firstLine = head.substr(0, std::min(head.find_first_of("\r\n"), std::size_t(120)));
+        std::string_view line = firstLine;
+        if (line.starts_with("\xEF\xBB\xBF"))
+            line.remove_prefix(3);
+        if (line.starts_with("#VRML V2.0")) {
+            const std::string_view rest = line.substr(10);
+            if (!rest.starts_with(" utf8"))
+                warning({1, 12}, "the header should read '#VRML V2.0 utf8'; reading it as VRML97 anyway");
+            return true;
+        }
+        if (line.starts_with("#VRML V1.0"))
+            return error({1, 1}, "this is a VRML 1.0 file; fdpedit reads VRML97 ('#VRML V2.0 utf8'): export the "
+                                 "model again as VRML97 / VRML 2.0");
+        if (line.starts_with("#X3D") || line.starts_with("<?xml") || line.starts_with("<X3D"))
+            return error({1, 1}, "this is an X3D file; fdpedit reads VRML97 ('#VRML V2.0 utf8'): export the model "
+                                 "as VRML97 (.wrl)");
+        std::string shown;
+        for (char c : line.substr(0, 40))
+            shown += (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) ? '?' : c;
+        return error({1, 1}, "not a VRML97 file: the first line must be '#VRML V2.0 utf8' but it is '" + shown + "'");
+    }
+
+    // ---- statements ----------------------------------------------------------------------------------------
+    // Statements up to the end of the input, or up to the closing brace of a PROTO body when insideBraces.
+    bool parseStatements(Scope& scope, std::vector<NodePtr>& nodes, std::vector<Route>& routes, bool insideBraces,
+                         int depth)
+    {
+        for (;;) {
+            const Lexer::Token t = m_lex.peek();
+            if (t == Lexer::Token::End) {
+                if (!m_lex.inputError().empty())
+                    return error(m_lex.pos(), "the file cannot be read to its end: " + m_lex.inputError());
+                if (insideBraces)
+                    return expected("'}' to close the PROTO body");
+                return true;
+            }
+            if (insideBraces && t == Lexer::Token::CloseBrace)
+                return true;
+            if (t != Lexer::Token::Identifier)
+                return expected(insideBraces ? "a node, PROTO, ROUTE or '}'" : "a node, PROTO or ROUTE");
+            if (!parseStatement(scope, nodes, routes, depth))
+                return false;
+        }
+    }
+
+    bool parseStatement(Scope& scope, std::vector<NodePtr>& nodes, std::vector<Route>& routes, int depth)
+    {
+        if (m_lex.acceptKeyword("PROTO"))
+            return parseProto(scope, depth);
+        if (m_lex.acceptKeyword("EXTERNPROTO"))
+            return parseExternProto(scope);
+        if (m_lex.acceptKeyword("ROUTE"))
+            return parseRoute(routes);
+        NodePtr node;
+        if (!parseNodeStatement(scope, node, depth))
+            return false;
+        if (node)
+            nodes.push_back(std::move(node));
+        return true;
+    }
+
+    bool parseRoute(std::vector<Route>& routes)
+    {
+        Route r;
+        r.pos = m_lex.pos();
+        if (!m_lex.readIdentifier(r.fromNode) || !m_lex.accept('.') || !m_lex.readIdentifier(r.fromField))
+            return expected("'node.eventOut' after ROUTE");
+        if (!m_lex.acceptKeyword("TO"))
+            return expected("TO in the ROUTE");
+        if (!m_lex.readIdentifier(r.toNode) || !m_lex.accept('.') || !m_lex.readIdentifier(r.toField))
+            return expected("'node.eventIn' after TO");
+        routes.push_back(std::move(r));
+        return true;
+    }
+
+    // DEF name node | USE name | node; `out` stays null for a skipped node.
+    bool parseNodeStatement(Scope& scope, NodePtr& out, int depth)
+    {
+        if (m_lex.acceptKeyword("USE")) {
+            const SourcePos pos = m_lex.pos();
+            std::string name;
+            if (!m_lex.readIdentifier(name))
+                return expected("a name after USE");
+            auto it = scope.defs.find(name);
+            if (it == scope.defs.end())
+                return error(pos, "USE " + quoted(name) + " names no node defined before it with DEF");
+            out = it->second;
+            return true;
+        }
+        std::string defName;
+        if (m_lex.acceptKeyword("DEF")) {
+            if (!m_lex.readIdentifier(defName))
+                return expected("a name after DEF");
+        }
+        const SourcePos pos = m_lex.pos();
+        std::string type;
+        if (!m_lex.readIdentifier(type))
+            return expected(defName.empty() ? "a node type" : "a node type after DEF " + defName);
+        if (type == "NULL" || type == "TRUE" || type == "FALSE" || type == "IS" || type == "TO")
+            return error(pos, "expected a node type but found " + quoted(type));
+        if (!parseNode(scope, type, pos, out, depth))
+            return false;
+        if (!defName.empty()) {
+            if (out) {
+                out->defName = defName;
+                // Bound after the node is complete, so a USE inside the node cannot make a cycle.
+                scope.defs[defName] = out;
+            } else {
+                scope.defs.erase(defName);
+            }
+        }
+        return true;
+    }
+
+    bool parseNode(Scope& scope, const std::string& type, SourcePos pos, NodePtr& out, int depth)
+    {
+        if (depth >= m_options.maxNodeDepth)
+            return error(pos, "nodes are nested more than " + std::to_string(m_options.maxNodeDepth) +
+                                  " levels deep; the file is refused");
+        if (!m_lex.accept('{'))
+            return expected("'{' after the node type " + quoted(type));
+        if (auto proto = scope.findProto(type))
+            return parseProtoInstance(scope, *proto, pos, out, depth);
+        const NodeSpec* spec = findNodeSpec(type);
+        if (!spec) {
+            warning(pos, "unknown node type " + quoted(type) + "; skipped");
+            out = nullptr;
+            return skipBalanced('{');
+        }
+        auto node = std::make_shared<Node>();
+        node->type = type;
+        node->spec = spec;
+        node->pos = pos;
+        node->file = m_path;
+        const bool script = type == "Script";
+        std::vector<Route> innerRoutes;
+        for (;;) {
+            if (m_lex.accept('}'))
+                break;
+            if (m_lex.peek() != Lexer::Token::Identifier)
+                return expected("a field name or '}' in " + type);
+            if (m_lex.acceptKeyword("PROTO")) {
+                if (!parseProto(scope, depth + 1))
+                    return false;
+                continue;
+            }
+            if (m_lex.acceptKeyword("ROUTE")) {
+                if (!parseRoute(innerRoutes))
+                    return false;
+                continue;
+            }
+            if (script && isInterfaceKeyword()) {
+                if (!parseScriptDeclaration(scope, *node, depth))
+                    return false;
+                continue;
+            }
+            const SourcePos fieldPos = m_lex.pos();
+            std::string name;
+            m_lex.readIdentifier(name);
+            const FieldSpec* field = spec->find(name);
+            if (!field) {
+                warning(fieldPos, quoted(name) + " is not a field of " + type + "; its value is skipped");
+                if (!skipUnknownValue())
+                    return false;
+                continue;
+            }
+            if (!parseFieldBody(scope, *node, field->name, field->type, field->kind, fieldPos, depth))
+                return false;
+        }
+        out = std::move(node);
+        return true;
+    }
+
+    // After a field name: `IS interfaceField` inside a PROTO body, or the value.
+    bool parseFieldBody(Scope& scope, Node& node, std::string_view name, FieldType type, FieldKind kind,
+                        SourcePos pos, int depth)
+    {
+        Field f;
+        f.name = std::string(name);
+        f.pos = pos;
+        f.value.type = type;
+        if (m_lex.acceptKeyword("IS")) {
+            if (!scope.proto)
+                return error(pos, "IS is only allowed inside a PROTO body");
+            const SourcePos refPos = m_lex.pos();
+            if (!m_lex.readIdentifier(f.isRef))
+                return expected("an interface field name after IS");
+            const InterfaceField* iface = scope.proto->find(f.isRef);
+            if (!iface)
+                return error(refPos, "PROTO " + scope.proto->name + " has no interface field " + quoted(f.isRef));
+            if (iface->type != type)
+                return error(refPos, quoted(f.name) + " of " + node.type + " is " + std::string(fieldTypeName(type)) +
+                                         " but " + quoted(f.isRef) + " is " + std::string(fieldTypeName(iface->type)));
+            if (kind == FieldKind::EventIn || kind == FieldKind::EventOut)
+                return true;  // events carry no value to expand
+        } else {
+            if (kind == FieldKind::EventIn || kind == FieldKind::EventOut)
+                return error(pos, quoted(f.name) + " of " + node.type + " is an " +
+                                      (kind == FieldKind::EventIn ? "eventIn" : "eventOut") + " and takes no value");
+            if (!parseValue(scope, type, f.value, f.name, depth))
+                return false;
+        }
+        if (Field* existing = node.find(f.name))
+            *existing = std::move(f);  // the last value given wins
+        else
+            node.fields.push_back(std::move(f));
+        return true;
+    }
+
+    bool isInterfaceKeyword()
+    {
+        return m_lex.acceptKeyword("field") ? (m_pendingKind = FieldKind::Field, true)
+               : m_lex.acceptKeyword("eventIn") ? (m_pendingKind = FieldKind::EventIn, true)
+               : m_lex.acceptKeyword("eventOut") ? (m_pendingKind = FieldKind::EventOut, true)
+               : m_lex.acceptKeyword("exposedField") ? (m_pendingKind = FieldKind::ExposedField, true)
+                                                     : false;
+    }
+
+    bool readFieldType(FieldType& type)
+    {
+        const SourcePos pos = m_lex.pos();
+        std::string typeName;
+        if (!m_lex.readIdentifier(typeName))
+            return expected("a field type (SFFloat, MFVec3f, ...)");
+        if (!fieldTypeFromName(typeName, type))
+            return error(pos, quoted(typeName) + " is not a VRML97 field type");
+        return true;
+    }
+
+    // Script { field SFFloat x 1  eventIn SFTime t  eventOut SFBool b }
+    bool parseScriptDeclaration(Scope& scope, Node& node, int depth)
+    {
+        const FieldKind kind = m_pendingKind;
+        FieldType type;
+        if (!readFieldType(type))
+            return false;
+        const SourcePos pos = m_lex.pos();
+        std::string name;
+        if (!m_lex.readIdentifier(name))
+            return expected("a field name");
+        if (kind == FieldKind::EventIn || kind == FieldKind::EventOut) {
+            if (m_lex.acceptKeyword("IS") && !m_lex.readIdentifier(name))
+                return expected("an interface field name after IS");
+            return true;
+        }
+        return parseFieldBody(scope, node, name, type, FieldKind::Field, pos, depth);
+    }
+
+    // ---- PROTO -----------------------------------------------------------------------------------------------
+    bool parseInterface(ProtoDecl& proto, Scope& scope, bool external, int depth)
+    {
+        if (!m_lex.accept('['))
+            return expected("'[' to open the interface of " + proto.name);
+        for (;;) {
+            if (m_lex.accept(']'))
+                return true;
+            if (!isInterfaceKeyword())
+                return expected("field, exposedField, eventIn, eventOut or ']' in the interface of " + proto.name);
+            InterfaceField f;
+            f.kind = m_pendingKind;
+            if (!readFieldType(f.type))
+                return false;
+            if (!m_lex.readIdentifier(f.name))
+                return expected("a field name");
+            f.defaultValue.type = f.type;
+            if (!external && (f.kind == FieldKind::Field || f.kind == FieldKind::ExposedField)) {
+                if (!parseValue(scope, f.type, f.defaultValue, f.name, depth))
+                    return false;
+            }
+            proto.interface.push_back(std::move(f));
+        }
+    }
+
+    bool parseProto(Scope& scope, int depth)
+    {
+        auto proto = std::make_shared<ProtoDecl>();
+        proto->pos = m_lex.pos();
+        if (!m_lex.readIdentifier(proto->name))
+            return expected("a name after PROTO");
+        if (!parseInterface(*proto, scope, false, depth))
+            return false;
+        if (!m_lex.accept('{'))
+            return expected("'{' to open the body of PROTO " + proto->name);
+        Scope body;
+        body.parent = &scope;
+        body.proto = proto.get();
+        std::vector<Route> routes;
+        if (!parseStatements(body, proto->body, routes, true, depth + 1))
+            return false;
+        m_lex.accept('}');
+        scope.protos[proto->name] = proto;
+        return true;
+    }
+
+    bool parseExternProto(Scope& scope)
+    {
+        auto proto = std::make_shared<ProtoDecl>();
+        proto->external = true;
+        proto->pos = m_lex.pos();
+        if (!m_lex.readIdentifier(proto->name))
+            return expected("a name after EXTERNPROTO");
+        if (!parseInterface(*proto, scope, true, 0))
+            return false;
+        FieldValue urls;
+        urls.type = FieldType::MFString;
+        if (!parseValue(scope, FieldType::MFString, urls, "url", 0))
+            return false;
+        proto->urls = std::move(urls.strings);
+        scope.protos[proto->name] = proto;
+        return true;
+    }
+
+    bool parseProtoInstance(Scope& scope, const ProtoDecl& proto, SourcePos pos, NodePtr& out, int depth)
+    {
+        std::vector<Field> given;
+        for (;;) {
+            if (m_lex.accept('}'))
+                break;
+            const SourcePos fieldPos = m_lex.pos();
+            std::string name;
+            if (!m_lex.readIdentifier(name))
+                return expected("a field name or '}' in " + proto.name);
+            const InterfaceField* iface = proto.find(name);
+            if (!iface) {
+                warning(fieldPos, quoted(name) + " is not a field of PROTO " + proto.name + "; its value is skipped");
+                if (!skipUnknownValue())
+                    return false;
+                continue;
+            }
+            Node holder;
+            holder.type = proto.name;
+            if (!parseFieldBody(scope, holder, iface->name, iface->type, iface->kind, fieldPos, depth))
+                return false;
+            for (Field& f : holder.fields)
+                given.push_back(std::move(f));
+        }
+        out = nullptr;
+        if (proto.external) {
+            if (m_warnedProtos.insert(proto.name).second)
+                warning(pos, "instances of EXTERNPROTO " + proto.name + " are skipped: external prototypes are not "
+                                                                         "loaded");
+            return true;
+        }
+        if (proto.body.empty() || !proto.body.front() || !proto.body.front()->spec) {
+            if (m_warnedProtos.insert(proto.name).second)
+                warning(pos, "instances of PROTO " + proto.name + " are skipped: its body is not a known node");
+            return true;
+        }
+        std::unordered_map<const Node*, NodePtr> copies;
+        out = instantiate(proto.body.front(), proto, given, copies);
+        out->pos = pos;
+        return true;
+    }
+
+    NodePtr instantiate(const NodePtr& source, const ProtoDecl& proto, const std::vector<Field>& given,
+                        std::unordered_map<const Node*, NodePtr>& copies)
+    {
+        if (auto it = copies.find(source.get()); it != copies.end())
+            return it->second;
+        auto copy = std::make_shared<Node>(*source);
+        copies.emplace(source.get(), copy);
+        for (Field& f : copy->fields) {
+            if (!f.isRef.empty()) {
+                const std::string ref = f.isRef;
+                f.isRef.clear();
+                const Field* value = nullptr;
+                for (const Field& g : given)
+                    if (g.name == ref)
+                        value = &g;
+                const InterfaceField* iface = proto.find(ref);
+                f.value = value ? value->value : iface->defaultValue;
+                f.value.type = iface->type;
+                continue;
+            }
+            for (NodePtr& child : f.value.nodes)
+                if (child)
+                    child = instantiate(child, proto, given, copies);
+        }
+        return copy;
+    }
+
+    // ---- values ----------------------------------------------------------------------------------------------
+    bool parseValue(Scope& scope, FieldType type, FieldValue& v, const std::string& name, int depth)
+    {
+        v.type = type;
+        const bool multiple = isMultiple(type);
+        if (multiple && m_lex.accept('[')) {
+            if (!parseElements(scope, type, v, name, depth, true))
+                return false;
+            return true;
+        }
+        return parseElements(scope, type, v, name, depth, false);
+    }
+
+    bool failValue(FieldType type, const std::string& name)
+    {
+        return expected(describeType(type) + " for " + quoted(name));
+    }
+
+    // One element when !bracketed, else elements up to ']'.
+    bool parseElements(Scope& scope, FieldType type, FieldValue& v, const std::string& name, int depth,
+                       bool bracketed)
+    {
+        const int perElement = floatsPerElement(type);
+        if (perElement > 0) {
+            std::vector<float>& out = m_floatScratch;
+            out.clear();
+            for (;;) {
+                if (bracketed && m_lex.accept(']'))
+                    break;
+                float x;
+                for (int i = 0; i < perElement; ++i) {
+                    if (!m_lex.readFloat(x)) {
+                        if (bracketed && i == 0)
+                            return expected(describeType(type) + " or ']' for " + quoted(name));
+                        return failValue(type, name);
+                    }
+                    out.push_back(x);
+                }
+                if (!bracketed)
+                    break;
+            }
+            v.floats.assign(out.begin(), out.end());
+            return true;
+        }
+        switch (type) {
+        case FieldType::SFInt32:
+        case FieldType::MFInt32: {
+            std::vector<std::int32_t>& out = m_intScratch;
+            out.clear();
+            for (;;) {
+                if (bracketed && m_lex.accept(']'))
+                    break;
+                std::int32_t x;
+                if (!m_lex.readInt(x))
+                    return expected(std::string(bracketed ? "an integer or ']'" : "an integer") + " for " +
+                                    quoted(name));
+                out.push_back(x);
+                if (!bracketed)
+                    break;
+            }
+            v.ints.assign(out.begin(), out.end());
+            return true;
+        }
+        case FieldType::SFTime:
+        case FieldType::MFTime:
+            for (;;) {
+                if (bracketed && m_lex.accept(']'))
+                    return true;
+                double t;
+                if (!m_lex.readDouble(t))
+                    return expected(std::string(bracketed ? "a time or ']'" : "a time") + " for " + quoted(name));
+                v.times.push_back(t);
+                if (!bracketed)
+                    return true;
+            }
+        case FieldType::SFBool:
+            if (!m_lex.readBool(v.boolean))
+                return expected("TRUE or FALSE for " + quoted(name));
+            return true;
+        case FieldType::SFString:
+        case FieldType::MFString:
+            for (;;) {
+                if (bracketed && m_lex.accept(']'))
+                    return true;
+                std::string s;
+                if (!m_lex.readString(s))
+                    return expected(std::string(bracketed ? "a string or ']'" : "a string") + " for " + quoted(name));
+                v.strings.push_back(std::move(s));
+                if (!bracketed)
+                    return true;
+            }
+        case FieldType::SFImage: return parseImage(v, name);
+        case FieldType::SFNode:
+            if (m_lex.acceptKeyword("NULL"))
+                return true;
+            [[fallthrough]];
+        case FieldType::MFNode:
+            for (;;) {
+                if (bracketed && m_lex.accept(']'))
+                    return true;
+                if (m_lex.peek() != Lexer::Token::Identifier)
+                    return expected(std::string(bracketed ? "a node or ']'" : "a node") + " for " + quoted(name));
+                if (bracketed && m_lex.acceptKeyword("NULL"))
+                    continue;
+                NodePtr child;
+                if (!parseNodeStatement(scope, child, depth + 1))
+                    return false;
+                if (child)
+                    v.nodes.push_back(std::move(child));
+                if (!bracketed)
+                    return true;
+            }
+        default: return failValue(type, name);
+        }
+    }
+
+    bool parseImage(FieldValue& v, const std::string& name)
+    {
+        std::int32_t width, height, components;
+        if (!m_lex.readInt(width) || !m_lex.readInt(height) || !m_lex.readInt(components))
+            return expected("the width, height and components of the SFImage " + quoted(name));
+        const SourcePos pos = m_lex.pos();
+        if (width < 0 || height < 0 || components < 0 || components > 4)
+            return error(pos, "SFImage " + quoted(name) + " has an invalid size " + std::to_string(width) + " x " +
+                                  std::to_string(height) + " x " + std::to_string(components));
+        const std::int64_t pixels = std::int64_t(width) * height;
+        if (pixels > (std::int64_t(1) << 24))
+            return error(pos, "SFImage " + quoted(name) + " is larger than 16 megapixels; the file is refused");
+        v.ints = {width, height, components};
+        v.ints.reserve(std::size_t(pixels) + 3);
+        for (std::int64_t i = 0; i < pixels; ++i) {
+            std::int32_t p;
+            if (!m_lex.readInt(p))
+                return expected("pixel " + std::to_string(i + 1) + " of " + std::to_string(pixels) + " of " +
+                                quoted(name));
+            v.ints.push_back(p);
+        }
+        return true;
+    }
+
+    // ---- skipping ------------------------------------------------------------------------------------------
+    // After an opening '{' or '[' has been consumed: skips to its partner, counting nesting without recursion.
+    bool skipBalanced(char open)
+    {
+        std::vector<char> stack{open == '{' ? '}' : ']'};
+        const SourcePos start = m_lex.pos();
+        while (!stack.empty()) {
+            switch (m_lex.peek()) {
+            case Lexer::Token::End:
+                return error(m_lex.pos(), std::string("expected '") + stack.back() + "' to close the block opened near line " +
+                                              std::to_string(start.line) + " but found the end of the file");
+            case Lexer::Token::OpenBrace: m_lex.accept('{'); stack.push_back('}'); break;
+            case Lexer::Token::OpenBracket: m_lex.accept('['); stack.push_back(']'); break;
+            case Lexer::Token::CloseBrace:
+            case Lexer::Token::CloseBracket: {
+                const char c = m_lex.peek() == Lexer::Token::CloseBrace ? '}' : ']';
+                if (c != stack.back())
+                    return expected(std::string("'") + stack.back() + "'");
+                m_lex.accept(c);
+                stack.pop_back();
+                break;
+            }
+            case Lexer::Token::String: {
+                std::string s;
+                if (!m_lex.readString(s))
+                    return expected("a closing '\"'");
+                break;
+            }
+            default:
+                m_lex.skipToken();
+                break;
+            }
+        }
+        return true;
+    }
+
+    // The value of a field whose type is unknown: a bracketed list, a node, or a run of plain values.
+    bool skipUnknownValue()
+    {
+        if (m_lex.accept('['))
+            return skipBalanced('[');
+        switch (m_lex.peek()) {
+        case Lexer::Token::String: {
+            std::string s;
+            return m_lex.readString(s) || expected("a closing '\"'");
+        }
+        case Lexer::Token::Number:
+            while (m_lex.peek() == Lexer::Token::Number)
+                m_lex.skipToken();
+            return true;
+        case Lexer::Token::Identifier: {
+            if (m_lex.acceptKeyword("TRUE") || m_lex.acceptKeyword("FALSE") || m_lex.acceptKeyword("NULL"))
+                return true;
+            std::string word;
+            if (m_lex.acceptKeyword("USE"))
+                return m_lex.readIdentifier(word) || expected("a name after USE");
+            if (m_lex.acceptKeyword("DEF") && !m_lex.readIdentifier(word))
+                return expected("a name after DEF");
+            if (!m_lex.readIdentifier(word) || !m_lex.accept('{'))
+                return expected("a value");
+            return skipBalanced('{');
+        }
+        default: return expected("a value");
+        }
+    }
+
+    std::size_t m_bomLength;  // initialised before m_lex, which starts after it
+    Lexer m_lex;
+    Input& m_input;
+    const std::string& m_path;
+    const ParseOptions& m_options;
+    Diagnostics& m_diagnostics;
+    bool m_failed = false;
+    FieldKind m_pendingKind = FieldKind::Field;
+    std::vector<float> m_floatScratch;
+    std::vector<std::int32_t> m_intScratch;
+    std::unordered_set<std::string> m_warnedProtos;
+};
+
+}  // namespace
+
+bool parseVrml(Input& input, const std::string& path, const ParseOptions& options, ParsedFile& out,
+               Diagnostics& diagnostics)
+{
+    Parser parser(input, path, options, diagnostics);
+    return parser.run(out);
+}
+
+}  // namespace fdp::vrml

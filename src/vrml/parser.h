@@ -1,0 +1,21 @@
+#pragma once
+
+#include "diagnostic.h"
+#include "input.h"
+#include "node.h"
+
+#include <string>
+
+namespace fdp::vrml {
+
+struct ParseOptions {
+    int maxNodeDepth = 256;
+};
+
+// Parses a VRML97 classic-encoding file from `input` into `out`. `path` names the file in diagnostics.
+// Warnings (unknown node types and fields, skipped PROTO instances) are appended to `diagnostics` and parsing
+// goes on; the first error stops it. Returns false exactly when an error was appended.
+bool parseVrml(Input& input, const std::string& path, const ParseOptions& options, ParsedFile& out,
+               Diagnostics& diagnostics);
+
+}  // namespace fdp::vrml

@@ -1,0 +1,8 @@
+# libFuzzer targets; configured only with -DFDP_BUILD_FUZZ=ON and clang (scripts/fuzz does both).
+function(fdp_add_fuzzer name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+fdp_add_fuzzer(vrml_parser_fuzz fdp_vrml)

@@ -1,0 +1,1 @@
+fdp_add_test_suite(vrml_tests fdp_vrml)
