@@ -1,0 +1,217 @@
+#include "vrml/input.h"
+#include "vrml/lexer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <unistd.h>
+#include <charconv>
+#include <random>
+#include <string>
+
+namespace fdp::vrml {
+namespace {
+
+struct FloatCase {
+    const char* text;
+    float expected;
+};
+
+class FloatTokenTest : public ::testing::TestWithParam<FloatCase> {};
+
+TEST_P(FloatTokenTest, ConvertsLikeTheStandardLibrary)
+{
+    const FloatCase& c = GetParam();
+    float value = 12345.0f;
+    ASSERT_TRUE(parseFloatToken(c.text, value)) << c.text;
+    EXPECT_EQ(value, c.expected) << c.text;
+    EXPECT_EQ(std::signbit(value), std::signbit(c.expected)) << c.text;
+}
+
+INSTANTIATE_TEST_SUITE_P(Lexer, FloatTokenTest,
+                         ::testing::Values(FloatCase{"0", 0.0f}, FloatCase{"-0", -0.0f}, FloatCase{"1", 1.0f},
+                                           FloatCase{"+2.5", 2.5f}, FloatCase{"-0.465706", -0.465706f},
+                                           FloatCase{".5", 0.5f}, FloatCase{"5.", 5.0f}, FloatCase{"-.25", -0.25f},
+                                           FloatCase{"6.13594e-005", 6.13594e-005f}, FloatCase{"1E3", 1000.0f},
+                                           FloatCase{"1e+2", 100.0f}, FloatCase{"3.4028234e38", 3.4028234e38f},
+                                           FloatCase{"1.17549435e-38", 1.17549435e-38f},
+                                           FloatCase{"0.000000000000000000000000001", 1e-27f},
+                                           FloatCase{"123456789012345678901234567890", 1.2345679e29f},
+                                           FloatCase{"0.1234567890123456789012345", 0.12345679f}));
+
+TEST(Lexer, RejectsMalformedNumbers)
+{
+    float f;
+    for (const char* bad : {"", "-", "+", ".", "1e", "1e+", "1.2.3", "1..2", "e5", "--1", "1x"})
+        EXPECT_FALSE(parseFloatToken(bad, f)) << bad;
+}
+
+// Every float printed with 6 to 9 significant digits, as exporters write them, converts to exactly the float
+// std::from_chars gives (the fast path must round correctly).
+TEST(Lexer, FastPathAgreesWithFromChars)
+{
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> mantissa(-1.0f, 1.0f);
+    std::uniform_int_distribution<int> exponent(-12, 12);
+    char buf[64];
+    for (int i = 0; i < 200000; ++i) {
+        const float x = mantissa(rng) * std::pow(10.0f, float(exponent(rng)));
+        const int digits = 6 + i % 4;
+        const int n = std::snprintf(buf, sizeof buf, (i % 3) ? "%.*g" : "%.*e", digits, double(x));
+        float expected = 0, actual = 0;
+        std::from_chars(buf + (buf[0] == '-' ? 1 : 0), buf + n, expected);
+        if (buf[0] == '-')
+            expected = -expected;
+        ASSERT_TRUE(parseFloatToken(std::string_view(buf, std::size_t(n)), actual)) << buf;
+        ASSERT_EQ(actual, expected) << buf;
+    }
+}
+
+struct Lexed {
+    std::string text;
+    std::unique_ptr<Input> input;
+    Lexer lexer;
+    explicit Lexed(std::string t) : text(std::move(t)), input(Input::fromText(text)), lexer(*input) {}
+};
+
+TEST(Lexer, SkipsCommentsCommasAndWhiteSpaceAndTracksPositions)
+{
+    const std::string text = "# comment\n  , ,Transform # another\n\t{ 1,2 }";
+    Lexed l(text);
+    EXPECT_EQ(l.lexer.pos().line, 2);
+    EXPECT_EQ(l.lexer.pos().column, 6);
+    std::string id;
+    ASSERT_TRUE(l.lexer.readIdentifier(id));
+    EXPECT_EQ(id, "Transform");
+    EXPECT_EQ(l.lexer.pos().line, 3);
+    EXPECT_EQ(l.lexer.pos().column, 2);
+    EXPECT_TRUE(l.lexer.accept('{'));
+    std::int32_t a = 0, b = 0;
+    EXPECT_TRUE(l.lexer.readInt(a));
+    EXPECT_TRUE(l.lexer.readInt(b));
+    EXPECT_EQ(a, 1);
+    EXPECT_EQ(b, 2);
+    EXPECT_TRUE(l.lexer.accept('}'));
+    EXPECT_EQ(l.lexer.peek(), Lexer::Token::End);
+}
+
+TEST(Lexer, CountsWindowsAndOldMacLineEnds)
+{
+    Lexed l("a\r\nb\rc\n\nd");
+    std::string id;
+    for (int expectedLine : {1, 2, 3, 5}) {
+        EXPECT_EQ(l.lexer.pos().line, expectedLine);
+        ASSERT_TRUE(l.lexer.readIdentifier(id));
+    }
+}
+
+TEST(Lexer, IdentifiersFollowTheGrammar)
+{
+    Lexed l("ME_Cube.001 a+b-c 3D _x \xC3\xA9t\xC3\xA9");
+    std::string id;
+    ASSERT_TRUE(l.lexer.readIdentifier(id));
+    EXPECT_EQ(id, "ME_Cube");  // '.' ends an identifier (ROUTE a.b)
+    EXPECT_EQ(l.lexer.peek(), Lexer::Token::Number);  // and ".001" is a number
+    float f;
+    ASSERT_TRUE(l.lexer.readFloat(f));
+    std::int32_t n;
+    ASSERT_TRUE(l.lexer.readIdentifier(id));
+    EXPECT_EQ(id, "a+b-c");
+    EXPECT_FALSE(l.lexer.readIdentifier(id));  // a digit cannot start one
+    EXPECT_FALSE(l.lexer.readInt(n));          // and "3D" is not a number either
+    EXPECT_FALSE(l.lexer.lastProblem().empty());
+    l.lexer.skipToken();
+    ASSERT_TRUE(l.lexer.readIdentifier(id));
+    EXPECT_EQ(id, "_x");
+    ASSERT_TRUE(l.lexer.readIdentifier(id));
+    EXPECT_EQ(id, "\xC3\xA9t\xC3\xA9");  // UTF-8 names are identifiers
+}
+
+TEST(Lexer, StringsWithEscapesAndNewlines)
+{
+    Lexed l("\"a \\\"quoted\\\" \\\\ path\" \"two\nlines\" x");
+    std::string s;
+    ASSERT_TRUE(l.lexer.readString(s));
+    EXPECT_EQ(s, "a \"quoted\" \\ path");
+    ASSERT_TRUE(l.lexer.readString(s));
+    EXPECT_EQ(s, "two\nlines");
+    EXPECT_EQ(l.lexer.pos().line, 2);
+}
+
+TEST(Lexer, UnterminatedStringSaysWhereItOpened)
+{
+    Lexed l("\n  \"never closed");
+    std::string s;
+    EXPECT_FALSE(l.lexer.readString(s));
+    EXPECT_NE(l.lexer.lastProblem().find("line 2, column 3"), std::string::npos) << l.lexer.lastProblem();
+}
+
+TEST(Lexer, IntegersDecimalHexAndRange)
+{
+    Lexed l("-1 2147483647 -2147483648 0xFF 0xFFFFFFFF 2147483648");
+    std::int32_t v;
+    ASSERT_TRUE(l.lexer.readInt(v));
+    EXPECT_EQ(v, -1);
+    ASSERT_TRUE(l.lexer.readInt(v));
+    EXPECT_EQ(v, 2147483647);
+    ASSERT_TRUE(l.lexer.readInt(v));
+    EXPECT_EQ(v, -2147483647 - 1);
+    ASSERT_TRUE(l.lexer.readInt(v));
+    EXPECT_EQ(v, 255);
+    ASSERT_TRUE(l.lexer.readInt(v));
+    EXPECT_EQ(v, -1);  // SFImage pixels wrap
+    EXPECT_FALSE(l.lexer.readInt(v));
+    EXPECT_NE(l.lexer.lastProblem().find("out of range"), std::string::npos);
+}
+
+TEST(Lexer, FloatGluedToAWordIsOneBadToken)
+{
+    Lexed l("1.5foo");
+    float f;
+    EXPECT_FALSE(l.lexer.readFloat(f));
+    EXPECT_NE(l.lexer.lastProblem().find("invalid number"), std::string::npos);
+}
+
+TEST(Lexer, BoolKeywordsNeedWholeWords)
+{
+    Lexed l("TRUE FALSEHOOD");
+    bool b = false;
+    EXPECT_TRUE(l.lexer.readBool(b));
+    EXPECT_TRUE(b);
+    EXPECT_FALSE(l.lexer.readBool(b));
+}
+
+// Tokens that straddle the reader's 1 MiB window must read as if the text were contiguous.
+TEST(Lexer, TokensAcrossWindowBoundaries)
+{
+    std::string text;
+    std::vector<float> expected;
+    for (int i = 0; text.size() < 3 * Input::kChunk; ++i) {
+        const float v = float(i) * 0.001953125f - 17.5f;
+        char buf[32];
+        const auto r = std::to_chars(buf, buf + sizeof buf, v);
+        text.append(buf, r.ptr);
+        text += (i % 7 == 0) ? "\n" : " ";
+        expected.push_back(v);
+    }
+    char path[] = "/tmp/fdp-lexer-XXXXXX";
+    const int fd = mkstemp(path);
+    ASSERT_GE(fd, 0);
+    ASSERT_EQ(write(fd, text.data(), text.size()), ssize_t(text.size()));
+    close(fd);
+    std::string error;
+    auto input = Input::openFile(path, error);
+    ASSERT_TRUE(input) << error;
+    Lexer lexer(*input);
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        float f;
+        ASSERT_TRUE(lexer.readFloat(f)) << "number " << i;
+        ASSERT_EQ(f, expected[i]) << "number " << i;
+    }
+    EXPECT_EQ(lexer.peek(), Lexer::Token::End);
+    unlink(path);
+}
+
+}  // namespace
+}  // namespace fdp::vrml
