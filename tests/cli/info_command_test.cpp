@@ -1,0 +1,95 @@
+// Runs the real fdptool binary, as scripts and FMC tools do.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct Run {
+    int exitCode = -1;
+    std::string out;
+};
+
+// Runs a shell command line; standard error is folded into the output when `withStderr`.
+Run run(const std::string& arguments, bool withStderr = false)
+{
+    const std::string command = std::string("'") + FDPTOOL_PATH + "' " + arguments + (withStderr ? " 2>&1" : " 2>/dev/null");
+    Run r;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe)
+        return r;
+    std::array<char, 4096> buf;
+    std::size_t n;
+    while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
+        r.out.append(buf.data(), n);
+    const int status = pclose(pipe);
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+const std::string kData = FDP_TEST_DATA_DIR "/cli/";
+
+TEST(FdptoolInfo, PrintsSurfacesBoundsAndWarnings)
+{
+    const Run r = run("info '" + kData + "two-shapes.wrl'");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_NE(r.out.find("surfaces: 2 (7 vertices, 3 triangles)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("Skin"), std::string::npos);
+    EXPECT_NE(r.out.find("diffuse 0.8 0.6 0.5, transparency 0.25"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("eye.png"), std::string::npos) << r.out;  // C:\maps\eye.png found beside the model
+    EXPECT_EQ(r.out.find("(not found)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("bounds: min -1 0 0  max 1 2 0.25"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("warnings: 1"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("two-shapes.wrl:10:9: warning: face 1 uses vertex 7"), std::string::npos) << r.out;
+}
+
+TEST(FdptoolInfo, JsonFollowsTheDocumentedSchema)
+{
+    const Run r = run("info --json '" + kData + "two-shapes.wrl' | python3 -c '"
+                      "import json, sys\n"
+                      "d = json.load(sys.stdin)\n"
+                      "s = d[\"surfaces\"]\n"
+                      "assert [x[\"index\"] for x in s] == [0, 1]\n"
+                      "assert s[0][\"name\"] == \"Skin\" and s[1][\"name\"] == \"Head\"\n"
+                      "assert s[0][\"vertices\"] == 4 and s[0][\"triangles\"] == 2\n"
+                      "assert s[0][\"material\"][\"transparency\"] == 0.25 and s[0][\"texture\"] is None\n"
+                      "assert s[1][\"material\"] is None and s[1][\"texture\"][\"path\"].endswith(\"eye.png\")\n"
+                      "assert d[\"bounds\"] == {\"min\": [-1, 0, 0], \"max\": [1, 2, 0.25]}\n"
+                      "w = d[\"warnings\"]\n"
+                      "assert len(w) == 1 and w[0][\"line\"] == 10 and w[0][\"column\"] == 9, w\n"
+                      "print(\"schema ok\")'",
+                      true);
+    EXPECT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_NE(r.out.find("schema ok"), std::string::npos) << r.out;
+}
+
+TEST(FdptoolInfo, VerticesAreListedInWorldSpaceSurfaceByDot)
+{
+    const Run r = run("info --vertices '" + kData + "two-shapes.wrl'");
+    ASSERT_EQ(r.exitCode, 0);
+    EXPECT_EQ(r.out, "0.0 -1 0 0\n0.1 1 0 0\n0.2 1 2 0\n0.3 -1 2 0\n1.0 0.5 1 0.25\n1.1 0.6 1 0.25\n1.2 0.5 1.1 0.25\n");
+}
+
+TEST(FdptoolInfo, BrokenModelGivesPositionAndNonZeroExit)
+{
+    const Run r = run("info '" + kData + "broken.wrl'", true);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.out.find("broken.wrl:4:1: error: expected SFVec3f (3 numbers) for 'translation' but found '}'"),
+              std::string::npos)
+        << r.out;
+}
+
+TEST(FdptoolInfo, WrongArgumentsExitWithTwo)
+{
+    EXPECT_EQ(run("info").exitCode, 2);
+    EXPECT_EQ(run("info --frobnicate x.wrl").exitCode, 2);
+    EXPECT_EQ(run("no-such-command").exitCode, 2);
+    EXPECT_EQ(run("info /nonexistent.wrl").exitCode, 1);
+    EXPECT_EQ(run("--help").exitCode, 0);
+}
+
+}  // namespace
