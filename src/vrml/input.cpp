@@ -3,8 +3,10 @@
 #include <zlib.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <cstring>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace fdp::vrml {
@@ -52,6 +54,8 @@ public:
     explicit GzipFileInput(gzFile file) : m_file(file) { gzbuffer(m_file, 1 << 18); }
     ~GzipFileInput() override { gzclose(m_file); }
 
+    std::uint64_t sourcePosition() const override { return std::uint64_t(gzoffset(m_file)); }
+
 protected:
     long readSome(char* dst, std::size_t size) override
     {
@@ -84,6 +88,8 @@ std::unique_ptr<Input> Input::openFile(const std::string& path, std::string& err
         error = std::strerror(errno);
         return nullptr;
     }
+    struct stat info {};
+    const std::uint64_t size = ::fstat(fd, &info) == 0 ? std::uint64_t(info.st_size) : 0;
     unsigned char magic[2] = {0, 0};
     const ssize_t got = ::pread(fd, magic, 2, 0);
     if (got == 2 && magic[0] == 0x1f && magic[1] == 0x8b) {
@@ -93,12 +99,16 @@ std::unique_ptr<Input> Input::openFile(const std::string& path, std::string& err
             error = "cannot start the gzip decoder";
             return nullptr;
         }
-        return std::make_unique<GzipFileInput>(gz);
+        auto input = std::make_unique<GzipFileInput>(gz);
+        input->m_sourceSize = size;
+        return input;
     }
 #ifdef POSIX_FADV_SEQUENTIAL
     ::posix_fadvise(fd, 0, 0, POSIX_FADV_SEQUENTIAL);
 #endif
-    return std::make_unique<PlainFileInput>(fd);
+    auto input = std::make_unique<PlainFileInput>(fd);
+    input->m_sourceSize = size;
+    return input;
 }
 
 bool Input::refill(const char* keepFrom, std::size_t want)
@@ -134,6 +144,15 @@ bool Input::refill(const char* keepFrom, std::size_t want)
     }
     m_begin = data;
     m_end = data + filled;
+    if (m_progress && m_sourceSize > 0) {
+        const double fraction = std::min(1.0, double(sourcePosition()) / double(m_sourceSize));
+        if (!m_progress(fraction)) {
+            m_cancelled = true;
+            m_eof = true;
+            m_error = "cancelled";  // what is in the window is still parsed; then the input ends
+            return false;
+        }
+    }
     return filled > kept;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -36,6 +37,16 @@ public:
 
     const std::string& error() const { return m_error; }
 
+    // Size of the file on disk (compressed size for gzip), 0 for text in memory.
+    std::uint64_t sourceSize() const { return m_sourceSize; }
+    // How far into the file on disk reading has come (compressed bytes for gzip).
+    virtual std::uint64_t sourcePosition() const { return m_base + std::uint64_t(m_end - m_begin); }
+
+    // Called after each refill with the fraction of the file read so far; returning false cancels: the input
+    // then ends, error() says "cancelled" and cancelled() is true.
+    void setProgress(std::function<bool(double)> progress) { m_progress = std::move(progress); }
+    bool cancelled() const { return m_cancelled; }
+
 protected:
     Input() = default;
     // Reads up to `size` bytes into `dst`; returns the count, 0 at the end, -1 on error (sets m_error).
@@ -45,7 +56,10 @@ protected:
     const char* m_end = nullptr;
     bool m_eof = false;
     std::uint64_t m_base = 0;
+    std::uint64_t m_sourceSize = 0;
     std::string m_error;
+    bool m_cancelled = false;
+    std::function<bool(double)> m_progress;
 
 private:
     std::vector<char> m_buffer;

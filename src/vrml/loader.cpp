@@ -16,7 +16,8 @@ bool hasError(const Diagnostics& diagnostics)
     return false;
 }
 
-std::shared_ptr<ParsedFile> parseFile(const std::string& path, const LoadOptions& options, Diagnostics& diagnostics)
+std::shared_ptr<ParsedFile> parseFile(const std::string& path, const LoadOptions& options, Diagnostics& diagnostics,
+                                      bool* cancelled = nullptr)
 {
     std::string openError;
     std::unique_ptr<Input> input = Input::openFile(path, openError);
@@ -24,12 +25,18 @@ std::shared_ptr<ParsedFile> parseFile(const std::string& path, const LoadOptions
         diagnostics.push_back({Severity::Error, path, {}, "cannot open the file: " + openError});
         return nullptr;
     }
+    if (cancelled && options.progress)
+        input->setProgress(options.progress);
     auto parsed = std::make_shared<ParsedFile>();
     ParseOptions parseOptions;
     parseOptions.maxNodeDepth = options.limits.maxNodeDepth;
-    if (!parseVrml(*input, path, parseOptions, *parsed, diagnostics))
-        return nullptr;
-    return parsed;
+    const bool ok = parseVrml(*input, path, parseOptions, *parsed, diagnostics);
+    if (input->cancelled() && cancelled) {
+        *cancelled = true;
+        diagnostics.clear();
+        diagnostics.push_back({Severity::Error, path, {}, "loading was cancelled"});
+    }
+    return ok ? parsed : nullptr;
 }
 
 LoadResult finish(const std::shared_ptr<ParsedFile>& parsed, const std::string& path, const LoadOptions& options,
@@ -62,8 +69,11 @@ std::string LoadResult::errorMessage() const
 LoadResult loadFile(const std::string& path, const LoadOptions& options)
 {
     Diagnostics diagnostics;
-    auto parsed = parseFile(path, options, diagnostics);
-    return finish(parsed, path, options, std::move(diagnostics));
+    bool cancelled = false;
+    auto parsed = parseFile(path, options, diagnostics, &cancelled);
+    LoadResult result = finish(parsed, path, options, std::move(diagnostics));
+    result.cancelled = cancelled;
+    return result;
 }
 
 LoadResult loadText(std::string_view text, const std::string& path, const LoadOptions& options)

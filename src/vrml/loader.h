@@ -4,6 +4,7 @@
 #include "scene.h"
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -23,6 +24,9 @@ struct LoadOptions {
     bool resolveInlines = true;
     // Worker threads for flattening; 0 means one per core.
     unsigned threads = 0;
+    // Called from the loading thread with the fraction of the main file read (0..1); returning false cancels
+    // the load, which then fails with LoadResult::cancelled set.
+    std::function<bool(double)> progress;
 };
 
 // The outcome of loading a model: a scene when the file could be read, and every warning and error met on the
@@ -30,6 +34,8 @@ struct LoadOptions {
 struct LoadResult {
     std::optional<Scene> scene;
     Diagnostics diagnostics;
+
+    bool cancelled = false;
 
     bool ok() const { return scene.has_value(); }
     // The first error, formatted; empty when there is none.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -394,6 +395,45 @@ TEST(Loader, RealHeadFromSharedDataWhenPresent)
     EXPECT_EQ(names, (std::vector<std::string>{"skin", "eye_L", "eye_R", "teeth_upper", "teeth_lower", "tongue",
                                                "eyebrows", "eyelashes"}));
     EXPECT_TRUE(r.diagnostics.empty()) << messages(r);
+}
+
+}  // namespace
+}  // namespace fdp::vrml
+
+namespace fdp::vrml {
+namespace {
+
+std::string bigModel(int points)
+{
+    std::string text = "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { coord Coordinate { point [\n";
+    for (int i = 0; i < points; ++i)
+        text += std::to_string(i) + " 0.5 -1.25\n";
+    text += "] } coordIndex [ 0 1 2 -1 ] } }\n";
+    return text;
+}
+
+TEST(Loader, ReportsProgressAndCanBeCancelled)
+{
+    TempDir dir;
+    const std::string path = dir.write("big.wrl", bigModel(300000));  // about 5 MB: several windows
+    std::vector<double> seen;
+    LoadOptions options;
+    options.progress = [&](double f) {
+        seen.push_back(f);
+        return true;
+    };
+    const LoadResult full = loadFile(path, options);
+    ASSERT_TRUE(full.ok()) << messages(full);
+    ASSERT_GE(seen.size(), 3u);
+    EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+    EXPECT_DOUBLE_EQ(seen.back(), 1.0);
+
+    int calls = 0;
+    options.progress = [&](double) { return ++calls < 2; };
+    const LoadResult cancelled = loadFile(path, options);
+    EXPECT_FALSE(cancelled.ok());
+    EXPECT_TRUE(cancelled.cancelled);
+    EXPECT_EQ(cancelled.errorMessage(), path + ": error: loading was cancelled");
 }
 
 }  // namespace

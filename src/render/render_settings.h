@@ -1,0 +1,71 @@
+#pragma once
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace fdp::render {
+
+enum class RenderMode {
+    Textured,        // materials, lighting and textures
+    Solid,           // neutral clay shading, materials' colours ignored: shape reads best
+    SolidWireframe,  // solid with the edges drawn over it
+    Wireframe,       // edges only; hidden vertices can be picked
+    Points,          // vertices only
+};
+
+// How a feature point marker is drawn. The renderer knows no feature point ids or states: the caller maps
+// its points to these kinds.
+enum class MarkerKind : std::uint8_t {
+    Defined,     // accepted
+    Current,     // the point being placed (pulses)
+    Candidate,   // picked, not accepted yet
+    Attention,   // needs the artist (flagged by re-matching, low confidence, ...)
+    Hover,       // the vertex a click would pick
+    Ghost,       // a suggestion
+};
+
+struct Marker {
+    glm::vec3 position{0.0f};
+    MarkerKind kind = MarkerKind::Defined;
+    std::string label;  // drawn next to the marker when labels are on; digits, letters and '.'
+};
+
+struct MarkerStyle {
+    glm::vec4 defined{0.20f, 0.85f, 0.35f, 1.0f};
+    glm::vec4 current{1.00f, 0.80f, 0.10f, 1.0f};
+    glm::vec4 candidate{0.20f, 0.75f, 1.00f, 1.0f};
+    glm::vec4 attention{1.00f, 0.25f, 0.25f, 1.0f};
+    glm::vec4 hover{1.00f, 1.00f, 1.00f, 0.9f};
+    glm::vec4 ghost{0.75f, 0.55f, 1.00f, 0.6f};
+    float size = 9.0f;  // diameter in device-independent pixels
+    bool labels = false;
+};
+
+struct RenderSettings {
+    RenderMode mode = RenderMode::Textured;
+    glm::vec3 backgroundTop{0.23f, 0.24f, 0.26f};
+    glm::vec3 backgroundBottom{0.12f, 0.12f, 0.13f};
+    // -1: every surface; otherwise only that surface is drawn (and pickable).
+    int isolatedSurface = -1;
+    std::vector<bool> hiddenSurfaces;  // indexed by surface; missing entries are visible
+    bool showDecorations = true;
+    // Markers over the mesh: never hidden by it.
+    bool xray = false;
+    // 0..1, advanced by the caller: drives the current marker's pulse.
+    float pulsePhase = 0.0f;
+    MarkerStyle markers;
+    glm::vec3 wireColor{0.05f, 0.05f, 0.06f};
+
+    bool surfaceVisible(std::size_t surface) const
+    {
+        if (isolatedSurface >= 0)
+            return int(surface) == isolatedSurface;
+        return surface >= hiddenSurfaces.size() || !hiddenSurfaces[surface];
+    }
+};
+
+}  // namespace fdp::render

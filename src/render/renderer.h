@@ -1,0 +1,68 @@
+#pragma once
+
+#include "camera.h"
+#include "render_settings.h"
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace fdp::vrml {
+struct Scene;
+}
+
+namespace fdp::render {
+
+// Pixels of a decoded texture image: RGBA8, rows from the top. Decoding is the caller's business (Qt for
+// PNG/JPEG/BMP in the views, sgi_image.h for SGI files): the renderer only takes pixels.
+struct TextureImage {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgba;
+};
+
+// The function a GL context hands out for its entry points (Qt's QOpenGLContext::getProcAddress, OSMesa's
+// OSMesaGetProcAddress).
+using GetProcAddress = void (*(*)(const char* name))();
+
+// Draws a scene with OpenGL 3.3 core. One instance per view and per context: it holds its own function table
+// (glad --mx), so two views never share state. Makes no Qt call; every GL call of the project lives in
+// src/render/. All methods must be called with the renderer's context current.
+class Renderer {
+public:
+    // Loads the GL entry points through `getProcAddress`. Returns null and sets `error` when the context is
+    // not OpenGL 3.3 core or better.
+    static std::unique_ptr<Renderer> create(GetProcAddress getProcAddress, std::string* error);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Uploads the scene's surfaces and decorations. `textures[i]` is surface i's image (empty: none). The scene
+    // must outlive the renderer or the next setScene (its positions are not copied).
+    void setScene(const vrml::Scene* scene, std::span<const TextureImage> textures = {});
+
+    // Draws into framebuffer `framebuffer` (QOpenGLWidget's own, or 0) of the given size.
+    void render(const Camera& camera, const Viewport& viewport, const RenderSettings& settings,
+                std::span<const Marker> markers, unsigned framebuffer = 0);
+
+    // Window depth at a device pixel (top-left origin) of the last frame, read back from `framebuffer`; 1 where
+    // nothing was drawn.
+    float readDepth(int x, int y, unsigned framebuffer = 0);
+    // The colour buffer of the last frame as RGBA8, rows from the top.
+    std::vector<std::uint8_t> readPixels(const Viewport& viewport, unsigned framebuffer = 0);
+
+    // Frees every GL object; call before the context goes away (QOpenGLContext::aboutToBeDestroyed).
+    void releaseGL();
+
+    // "OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (...)": for About boxes and bug reports.
+    std::string glDescription() const;
+
+private:
+    Renderer();
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+}  // namespace fdp::render
