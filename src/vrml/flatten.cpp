@@ -7,6 +7,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <filesystem>
 #include <thread>
@@ -33,6 +34,17 @@ glm::mat4 rotationField(const Node& node, std::string_view name)
     if (!(length > 0.0f) || !std::isfinite((*f)[3]))
         return glm::mat4(1.0f);
     return glm::rotate(glm::mat4(1.0f), (*f)[3], axis / length);
+}
+
+// The first field of a Transform holding an infinite value (1e39 overflows a float), or null.
+const char* nonFiniteTransformField(const Node& t)
+{
+    for (const char* name : {"translation", "rotation", "scale", "scaleOrientation", "center"})
+        if (const std::vector<float>* f = t.getFloats(name))
+            for (float x : *f)
+                if (!std::isfinite(x))
+                    return name;
+    return nullptr;
 }
 
 }  // namespace
@@ -66,11 +78,12 @@ public:
         for (const NodePtr& root : file.roots)
             if (!resolveInlines(*root, 0))
                 return false;
-        std::size_t shapes = 0, vertices = 0;
+        std::size_t shapes = 0, vertices = 0, nodes = 0;
         for (const NodePtr& root : file.roots) {
             const Count c = count(*root);
             shapes = saturatingAdd(shapes, c.shapes);
             vertices = saturatingAdd(vertices, c.vertices);
+            nodes = saturatingAdd(nodes, c.nodes);
         }
         const LoadLimits& limits = m_options.limits;
         if (shapes > limits.maxShapeInstances)
@@ -79,6 +92,9 @@ public:
         if (vertices > limits.maxWorldVertices)
             return error(file, "the scene expands to more than " + std::to_string(limits.maxWorldVertices) +
                                    " vertices through DEF/USE and Inline; the file is refused");
+        if (nodes > limits.maxNodeInstances)
+            return error(file, "the scene expands to more than " + std::to_string(limits.maxNodeInstances) +
+                                   " nodes through DEF/USE and Inline; the file is refused");
         for (const NodePtr& root : file.roots)
             walk(*root, glm::mat4(1.0f), std::string(), nullptr);
         build(out);
@@ -89,6 +105,7 @@ private:
     struct Count {
         std::size_t shapes = 0;
         std::size_t vertices = 0;
+        std::size_t nodes = 0;  // visits the traversal would make, so empty-group bombs are caught too
     };
 
     static std::size_t saturatingAdd(std::size_t a, std::size_t b)
@@ -191,8 +208,12 @@ private:
             return true;
         }
         const std::string key = canonical(path);
-        if (std::find(m_inlineStack.begin(), m_inlineStack.end(), key) != m_inlineStack.end()) {
-            warning(node, "Inline '" + path + "' includes itself (an Inline cycle); skipped");
+        if (auto loop = std::find(m_inlineStack.begin(), m_inlineStack.end(), key); loop != m_inlineStack.end()) {
+            std::string chain;
+            for (auto it = loop; it != m_inlineStack.end(); ++it)
+                chain += std::filesystem::path(*it).filename().string() + " -> ";
+            chain += std::filesystem::path(key).filename().string();
+            warning(node, "Inline '" + path + "' includes itself (" + chain + "); skipped");
             return true;
         }
         std::shared_ptr<ParsedFile> parsed;
@@ -229,6 +250,7 @@ private:
         if (auto it = m_counts.find(&node); it != m_counts.end())
             return it->second;
         Count c;
+        c.nodes = 1;
         if (node.type == "Shape") {
             NodePtr g = node.getNode("geometry");
             if (g && g->type == "IndexedFaceSet") {
@@ -240,14 +262,17 @@ private:
                 c.shapes = 1;
             }
         } else if (node.type == "Switch") {
-            if (const Node* chosen = switchChoice(node))
+            if (const Node* chosen = switchChoice(node)) {
                 c = count(*chosen);
+                c.nodes = saturatingAdd(c.nodes, 1);
+            }
         } else if (const std::vector<NodePtr>* children = childrenOf(node)) {
             const std::size_t limit = node.type == "LOD" ? std::min<std::size_t>(1, children->size()) : children->size();
             for (std::size_t i = 0; i < limit; ++i) {
                 const Count child = count(*(*children)[i]);
                 c.shapes = saturatingAdd(c.shapes, child.shapes);
                 c.vertices = saturatingAdd(c.vertices, child.vertices);
+                c.nodes = saturatingAdd(c.nodes, child.nodes);
             }
         }
         m_counts[&node] = c;
@@ -285,7 +310,16 @@ private:
         const std::vector<NodePtr>* children = childrenOf(node);
         if (!children)
             return;
-        const glm::mat4 m = node.type == "Transform" ? matrix * transformMatrix(node) : matrix;
+        glm::mat4 m = matrix;
+        if (node.type == "Transform") {
+            if (const char* bad = nonFiniteTransformField(node)) {
+                const Field* field = node.find(bad);
+                m_diagnostics.push_back({Severity::Warning, node.file, field ? field->pos : node.pos,
+                                         std::string("'") + bad + "' of Transform is not a finite number; the Transform is ignored"});
+            }
+            else
+                m = matrix * transformMatrix(node);
+        }
         if (node.type == "LOD") {
             if (!children->empty())
                 walk(*children->front(), m, name, &node);

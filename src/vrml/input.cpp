@@ -60,11 +60,20 @@ protected:
     long readSome(char* dst, std::size_t size) override
     {
         const int n = gzread(m_file, dst, unsigned(size));
-        if (n >= 0)
-            return n;
-        int code = 0;
+        int code = Z_OK;
         const char* message = gzerror(m_file, &code);
-        m_error = std::string("gzip data is damaged: ") + (message ? message : "unknown zlib error");
+        if (n > 0 || (n == 0 && code == Z_OK))
+            return n;
+        // A stream cut short reads as a normal end unless the error state is asked.
+        if (code == Z_BUF_ERROR) {
+            m_error = "gzip data is damaged: unexpected end of file";
+            return -1;
+        }
+        std::string text = message ? message : "unknown zlib error";
+        if (text.starts_with("<fd:"))  // zlib names the stream "<fd:3>: ..."; the file is named elsewhere
+            if (const std::size_t colon = text.find(": "); colon != std::string::npos)
+                text.erase(0, colon + 2);
+        m_error = "gzip data is damaged: " + text;
         return -1;
     }
 
@@ -119,7 +128,8 @@ bool Input::refill(const char* keepFrom, std::size_t want)
     const std::size_t capacity = std::max(kChunk, want) + kChunk;
     if (m_buffer.size() < capacity) {
         std::vector<char> bigger(capacity);
-        std::memcpy(bigger.data(), keepFrom, kept);
+        if (kept > 0)
+            std::memcpy(bigger.data(), keepFrom, kept);
         m_buffer.swap(bigger);
     } else if (kept > 0) {
         std::memmove(m_buffer.data(), keepFrom, kept);

@@ -157,6 +157,7 @@ void Lexer::skipSpace()
             }
             ++m_line;
             m_lineStart = m_input.baseOffset() + std::uint64_t(m_p - m_input.begin());
+            m_lineContinuations = 0;
         } else if (c == '#') {
             for (;;) {
                 const char* stop = static_cast<const char*>(std::memchr(m_p, '\n', std::size_t(m_input.end() - m_p)));
@@ -183,8 +184,9 @@ SourcePos Lexer::pos()
 {
     skipSpace();
     const std::uint64_t offset = m_input.baseOffset() + std::uint64_t(m_p - m_input.begin());
+    // Columns count characters, as editors show them: UTF-8 continuation bytes do not count.
     return {int(std::min<std::uint64_t>(m_line, std::numeric_limits<int>::max())),
-            int(std::min<std::uint64_t>(offset - m_lineStart + 1, std::numeric_limits<int>::max()))};
+            int(std::min<std::uint64_t>(offset - m_lineStart - m_lineContinuations + 1, std::numeric_limits<int>::max()))};
 }
 
 Lexer::Token Lexer::peek()
@@ -257,6 +259,7 @@ bool Lexer::accept(char c)
 bool Lexer::readIdentifier(std::string& out)
 {
     m_problem.clear();
+    m_found.clear();
     if (peek() != Token::Identifier)
         return false;
     ensure(kMaxToken);
@@ -270,6 +273,8 @@ bool Lexer::readIdentifier(std::string& out)
         return false;
     }
     out.assign(start, q);
+    for (const char* s = start; s < q; ++s)
+        m_lineContinuations += (static_cast<unsigned char>(*s) & 0xC0) == 0x80;
     m_p = q;
     return true;
 }
@@ -291,6 +296,7 @@ bool Lexer::acceptKeyword(std::string_view word)
 bool Lexer::readString(std::string& out)
 {
     m_problem.clear();
+    m_found.clear();
     if (peek() != Token::String)
         return false;
     const SourcePos start = pos();
@@ -314,6 +320,9 @@ bool Lexer::readString(std::string& out)
         if (c == '\n') {
             ++m_line;
             m_lineStart = m_input.baseOffset() + std::uint64_t(m_p - m_input.begin());
+            m_lineContinuations = 0;
+        } else if ((static_cast<unsigned char>(c) & 0xC0) == 0x80) {
+            ++m_lineContinuations;
         }
         out += c;
     }
@@ -329,16 +338,22 @@ std::size_t Lexer::numberSpan()
     return std::size_t(q - m_p);
 }
 
+// The whole word at the cursor that starts with `length` number characters, for messages.
+std::string Lexer::badToken(std::size_t length) const
+{
+    std::size_t n = length;
+    while (m_p + n < m_input.end() && n < 40 && kChars.idRest[static_cast<unsigned char>(m_p[n])])
+        ++n;
+    return std::string(m_p, std::min<std::size_t>(n, 40));
+}
+
 // A number must end at a delimiter: "1.5foo" is one bad token, not a number and a name.
 bool Lexer::finishNumber(std::size_t length)
 {
     const char* after = m_p + length;
-    if (after < m_input.end()) {
-        const unsigned char c = static_cast<unsigned char>(*after);
-        if (kChars.idRest[c] && c != '{' && c != '[') {
-            m_problem = "invalid number '" + std::string(m_p, std::min<std::size_t>(length + 8, 40)) + "'";
-            return false;
-        }
+    if (after < m_input.end() && kChars.idRest[static_cast<unsigned char>(*after)]) {
+        m_found = "the invalid number '" + badToken(length) + "'";
+        return false;
     }
     m_p = after;
     return true;
@@ -347,11 +362,12 @@ bool Lexer::finishNumber(std::size_t length)
 bool Lexer::readFloat(float& out)
 {
     m_problem.clear();
+    m_found.clear();
     if (peek() != Token::Number)
         return false;
     const std::size_t n = numberSpan();
     if (!parseNumber(m_p, m_p + n, out)) {
-        m_problem = "invalid number '" + std::string(m_p, std::min<std::size_t>(n, 40)) + "'";
+        m_found = "the invalid number '" + badToken(n) + "'";
         return false;
     }
     return finishNumber(n);
@@ -360,11 +376,12 @@ bool Lexer::readFloat(float& out)
 bool Lexer::readDouble(double& out)
 {
     m_problem.clear();
+    m_found.clear();
     if (peek() != Token::Number)
         return false;
     const std::size_t n = numberSpan();
     if (!parseNumber(m_p, m_p + n, out)) {
-        m_problem = "invalid number '" + std::string(m_p, std::min<std::size_t>(n, 40)) + "'";
+        m_found = "the invalid number '" + badToken(n) + "'";
         return false;
     }
     return finishNumber(n);
@@ -373,6 +390,7 @@ bool Lexer::readDouble(double& out)
 bool Lexer::readInt(std::int32_t& out)
 {
     m_problem.clear();
+    m_found.clear();
     if (peek() != Token::Number)
         return false;
     const std::size_t n = numberSpan();
@@ -406,10 +424,11 @@ bool Lexer::readInt(std::int32_t& out)
         }
     }
     if (!ok || s != end) {
+        const std::string text = badToken(n);
         if (ok && value > limit)
-            m_problem = "integer out of range '" + std::string(m_p, std::min<std::size_t>(n, 40)) + "'";
+            m_found = "'" + text + "', which is out of range";
         else
-            m_problem = "expected an integer but found '" + std::string(m_p, std::min<std::size_t>(n, 40)) + "'";
+            m_found = "'" + text + "'";
         return false;
     }
     const auto magnitude = std::int64_t(value);

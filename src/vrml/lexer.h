@@ -44,6 +44,9 @@ public:
     // Why the last read failed when the next token had the right kind but a bad form ("number out of range",
     // "unterminated string"); empty otherwise. Cleared by each read.
     const std::string& lastProblem() const { return m_problem; }
+    // When the last read failed on a badly formed token, what was found, for "expected X but found Y"
+    // ("the invalid number '1.2.3'", "'2.5'", "'4294967296', which is out of range"); empty otherwise.
+    const std::string& lastFound() const { return m_found; }
     // Why the input stopped early (a read error or damaged gzip data); empty at a normal end.
     const std::string& inputError() const { return m_input.error(); }
 
@@ -56,12 +59,15 @@ private:
     // Length of the run of number characters at the cursor; ensures they are in the window.
     std::size_t numberSpan();
     bool finishNumber(std::size_t length);
+    std::string badToken(std::size_t length) const;
 
     Input& m_input;
     const char* m_p;
     std::uint64_t m_line = 1;
     std::uint64_t m_lineStart = 0;  // stream offset of the first character of the current line
+    std::uint64_t m_lineContinuations = 0;  // UTF-8 continuation bytes consumed on the current line
     std::string m_problem;
+    std::string m_found;
 };
 
 // Exposed for tests and benchmarks: converts a VRML number token (sign, digits, point, exponent) exactly as

@@ -2,6 +2,7 @@
 
 #include "lexer.h"
 
+#include <algorithm>
 #include <cstring>
 #include <unordered_map>
 #include <unordered_set>
@@ -72,6 +73,8 @@ private:
     {
         if (!m_lex.lastProblem().empty())
             return error(m_lex.pos(), m_lex.lastProblem());
+        if (!m_lex.lastFound().empty())
+            return error(m_lex.pos(), "expected " + what + " but found " + m_lex.lastFound());
         return error(m_lex.pos(), "expected " + what + " but found " + m_lex.describeNext());
     }
     void warning(SourcePos pos, std::string message)
@@ -156,16 +159,29 @@ private:
         return true;
     }
 
+    // node.field, as ROUTE names its ends; a bare name is reported where it stands.
+    bool readRouteEnd(std::string& node, std::string& field, const char* what)
+    {
+        const SourcePos pos = m_lex.pos();
+        if (!m_lex.readIdentifier(node))
+            return expected(what);
+        if (!m_lex.accept('.'))
+            return error(pos, std::string("expected ") + what + " but found " + quoted(node));
+        if (!m_lex.readIdentifier(field))
+            return expected(what);
+        return true;
+    }
+
     bool parseRoute(std::vector<Route>& routes)
     {
         Route r;
         r.pos = m_lex.pos();
-        if (!m_lex.readIdentifier(r.fromNode) || !m_lex.accept('.') || !m_lex.readIdentifier(r.fromField))
-            return expected("'node.eventOut' after ROUTE");
+        if (!readRouteEnd(r.fromNode, r.fromField, "'node.eventOut' after ROUTE"))
+            return false;
         if (!m_lex.acceptKeyword("TO"))
             return expected("TO in the ROUTE");
-        if (!m_lex.readIdentifier(r.toNode) || !m_lex.accept('.') || !m_lex.readIdentifier(r.toField))
-            return expected("'node.eventIn' after TO");
+        if (!readRouteEnd(r.toNode, r.toField, "'node.eventIn' after TO"))
+            return false;
         routes.push_back(std::move(r));
         return true;
     }
@@ -179,8 +195,12 @@ private:
             if (!m_lex.readIdentifier(name))
                 return expected("a name after USE");
             auto it = scope.defs.find(name);
-            if (it == scope.defs.end())
+            if (it == scope.defs.end()) {
+                if (std::find(m_defining.begin(), m_defining.end(), name) != m_defining.end())
+                    return error(pos, "USE " + quoted(name) + " is inside the node DEF " + name +
+                                          " it names; a node cannot contain itself");
                 return error(pos, "USE " + quoted(name) + " names no node defined before it with DEF");
+            }
             out = it->second;
             return true;
         }
@@ -195,7 +215,12 @@ private:
             return expected(defName.empty() ? "a node type" : "a node type after DEF " + defName);
         if (type == "NULL" || type == "TRUE" || type == "FALSE" || type == "IS" || type == "TO")
             return error(pos, "expected a node type but found " + quoted(type));
-        if (!parseNode(scope, type, pos, out, depth))
+        if (!defName.empty())
+            m_defining.push_back(defName);
+        const bool parsed = parseNode(scope, type, pos, out, depth);
+        if (!defName.empty())
+            m_defining.pop_back();
+        if (!parsed)
             return false;
         if (!defName.empty()) {
             if (out) {
@@ -443,10 +468,48 @@ private:
                 warning(pos, "instances of PROTO " + proto.name + " are skipped: its body is not a known node");
             return true;
         }
+        // Refused before copying: a nested PROTO bomb must not get to allocate what it asks for.
+        const BodySize size = bodySize(proto);
+        m_expandedNodes += size.nodes;
+        m_expandedValues += size.values;
+        if (m_expandedNodes > kMaxExpandedNodes || m_expandedValues > kMaxExpandedValues)
+            return error(pos, "PROTO instances expand to more than " + std::to_string(kMaxExpandedNodes) +
+                                  " nodes or " + std::to_string(kMaxExpandedValues) + " values; the file is refused");
         std::unordered_map<const Node*, NodePtr> copies;
         out = instantiate(proto.body.front(), proto, given, copies);
         out->pos = pos;
         return true;
+    }
+
+    struct BodySize {
+        std::size_t nodes = 0;
+        std::size_t values = 0;
+    };
+
+    // What one instance of `proto` copies: the distinct nodes of its first body node and their values.
+    BodySize bodySize(const ProtoDecl& proto)
+    {
+        if (auto it = m_bodySizes.find(&proto); it != m_bodySizes.end())
+            return it->second;
+        BodySize size;
+        std::unordered_set<const Node*> seen;
+        std::vector<const Node*> stack{proto.body.front().get()};
+        while (!stack.empty()) {
+            const Node* n = stack.back();
+            stack.pop_back();
+            if (!seen.insert(n).second)
+                continue;
+            ++size.nodes;
+            for (const Field& f : n->fields) {
+                size.values += f.value.floats.size() + f.value.ints.size() + f.value.strings.size();
+                if (f.isRef.empty())
+                    for (const NodePtr& child : f.value.nodes)
+                        if (child)
+                            stack.push_back(child.get());
+            }
+        }
+        m_bodySizes[&proto] = size;
+        return size;
     }
 
     NodePtr instantiate(const NodePtr& source, const ProtoDecl& proto, const std::vector<Field>& given,
@@ -465,6 +528,14 @@ private:
                     if (g.name == ref)
                         value = &g;
                 const InterfaceField* iface = proto.find(ref);
+                if (value && !value->isRef.empty()) {
+                    // An instance inside another PROTO's body forwards that PROTO's field: it is bound when the
+                    // outer PROTO is instantiated.
+                    f.isRef = value->isRef;
+                    f.value = FieldValue{};
+                    f.value.type = iface->type;
+                    continue;
+                }
                 f.value = value ? value->value : iface->defaultValue;
                 f.value.type = iface->type;
                 continue;
@@ -595,17 +666,18 @@ private:
     bool parseImage(FieldValue& v, const std::string& name)
     {
         std::int32_t width, height, components;
+        const SourcePos pos = m_lex.pos();
         if (!m_lex.readInt(width) || !m_lex.readInt(height) || !m_lex.readInt(components))
             return expected("the width, height and components of the SFImage " + quoted(name));
-        const SourcePos pos = m_lex.pos();
         if (width < 0 || height < 0 || components < 0 || components > 4)
             return error(pos, "SFImage " + quoted(name) + " has an invalid size " + std::to_string(width) + " x " +
                                   std::to_string(height) + " x " + std::to_string(components));
         const std::int64_t pixels = std::int64_t(width) * height;
         if (pixels > (std::int64_t(1) << 24))
-            return error(pos, "SFImage " + quoted(name) + " is larger than 16 megapixels; the file is refused");
+            return error(pos, "SFImage " + quoted(name) + " (" + std::to_string(width) + " x " + std::to_string(height) +
+                                  " pixels) is larger than 16 megapixels; the file is refused");
         v.ints = {width, height, components};
-        v.ints.reserve(std::size_t(pixels) + 3);
+        v.ints.reserve(std::size_t(std::min<std::int64_t>(pixels, 1 << 20)) + 3);  // the pixels may not be there
         for (std::int64_t i = 0; i < pixels; ++i) {
             std::int32_t p;
             if (!m_lex.readInt(p))
@@ -693,6 +765,13 @@ private:
     std::vector<float> m_floatScratch;
     std::vector<std::int32_t> m_intScratch;
     std::unordered_set<std::string> m_warnedProtos;
+    std::vector<std::string> m_defining;  // DEF names whose nodes are being parsed
+    // PROTO expansion copies bodies while parsing; these bound what a hostile file can make it copy.
+    static constexpr std::size_t kMaxExpandedNodes = 500'000;
+    static constexpr std::size_t kMaxExpandedValues = 100'000'000;
+    std::size_t m_expandedNodes = 0;
+    std::size_t m_expandedValues = 0;
+    std::unordered_map<const ProtoDecl*, BodySize> m_bodySizes;
 };
 
 }  // namespace

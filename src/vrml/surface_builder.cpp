@@ -51,6 +51,18 @@ SourcePos fieldPos(const Node& node, std::string_view name)
     return f ? f->pos : node.pos;
 }
 
+// The node of an SFNode field when it has the type the field takes; a warning and null otherwise.
+NodePtr typedNode(const Node& owner, std::string_view field, std::string_view type, Diagnostics& diagnostics)
+{
+    NodePtr n = owner.getNode(field);
+    if (!n || n->type == type)
+        return n;
+    diagnostics.push_back({Severity::Warning, owner.file, n->pos,
+                           "'" + std::string(field) + "' of " + owner.type + " takes a " + std::string(type) +
+                               " node but found " + n->type});
+    return nullptr;
+}
+
 glm::vec3 vec3At(const std::vector<float>& f, std::size_t i) { return {f[3 * i], f[3 * i + 1], f[3 * i + 2]}; }
 
 // The texture coordinates VRML97 assigns when none are given: the bounding box's longest side maps to s in
@@ -108,7 +120,7 @@ void readAppearance(const Node* appearance, const std::string& modelFile, Materi
     hasTexture = false;
     if (!appearance || appearance->type != "Appearance")
         return;
-    if (NodePtr m = appearance->getNode("material"); m && m->type == "Material") {
+    if (NodePtr m = typedNode(*appearance, "material", "Material", diagnostics)) {
         hasMaterial = true;
         auto color = [&](std::string_view name, glm::vec3 fallback) {
             const std::vector<float>* f = m->getFloats(name);
@@ -130,8 +142,10 @@ void readAppearance(const Node* appearance, const std::string& modelFile, Materi
         hasTexture = true;
         if (const std::vector<std::string>* urls = t->getStrings("url"))
             texture.urls = *urls;
+        bool anyLocal = false;
         for (const std::string& url : texture.urls) {
             const ResolvedUrl r = resolveUrl(url, modelFile);
+            anyLocal |= !r.remote;
             if (r.remote) {
                 diagnostics.push_back({Severity::Warning, t->file, fieldPos(*t, "url"),
                                        "texture url '" + url + "' is not fetched: fdpedit never reads from the network"});
@@ -142,7 +156,7 @@ void readAppearance(const Node* appearance, const std::string& modelFile, Materi
                 break;
             }
         }
-        if (texture.path.empty()) {
+        if (texture.path.empty() && (anyLocal || texture.urls.empty())) {
             std::string tried;
             for (const std::string& url : texture.urls)
                 tried += (tried.empty() ? "'" : ", '") + url + "'";
@@ -187,10 +201,12 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
 
     static const std::vector<float> kNoFloats;
     static const std::vector<std::int32_t> kNoInts;
-    const NodePtr coordNode = ifs.getNode("coord");
+    const bool wrongCoordType = ifs.getNode("coord") && ifs.getNode("coord")->type != "Coordinate";
+    const NodePtr coordNode = typedNode(ifs, "coord", "Coordinate", diagnostics);
     const std::vector<float>* pointsPtr = coordNode ? coordNode->getFloats("point") : nullptr;
     if (!pointsPtr) {
-        warn.add(ifs.pos, "IndexedFaceSet has no Coordinate points; the surface is empty");
+        if (!wrongCoordType)
+            warn.add(ifs.pos, "IndexedFaceSet has no Coordinate points; the surface is empty");
         pointsPtr = &kNoFloats;
     }
     const std::vector<float>& points = *pointsPtr;
@@ -225,7 +241,7 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
     std::vector<std::uint32_t> slots;
     std::vector<std::array<std::uint32_t, 3>> local;
     std::uint32_t face = 0;
-    std::size_t k = 0;
+    std::size_t k = n == 0 ? coordIndex.size() : 0;  // without points every face would be reported: say it once
     while (k < coordIndex.size()) {
         slots.clear();
         bool bad = false;
@@ -282,7 +298,7 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
     const std::size_t corners = cornerSlots.size() * 3;
     std::vector<glm::vec3> cornerNormal(corners);
     bool normalsGiven = false;
-    if (NodePtr normalNode = ifs.getNode("normal"); normalNode && normalNode->getFloats("vector")) {
+    if (NodePtr normalNode = typedNode(ifs, "normal", "Normal", diagnostics); normalNode && normalNode->getFloats("vector")) {
         const std::vector<float>& vectors = *normalNode->getFloats("vector");
         const std::size_t count = vectors.size() / 3;
         const std::vector<std::int32_t>& normalIndex = ifs.getInts("normalIndex") ? *ifs.getInts("normalIndex") : kNoInts;
@@ -313,7 +329,7 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
 
     std::vector<glm::vec2> uvTable;
     std::vector<std::uint32_t> cornerUv;  // index into uvTable per corner, kNone when absent
-    const NodePtr texCoordNode = ifs.getNode("texCoord");
+    const NodePtr texCoordNode = typedNode(ifs, "texCoord", "TextureCoordinate", diagnostics);
     if (texCoordNode && texCoordNode->getFloats("point")) {
         const std::vector<float>& tp = *texCoordNode->getFloats("point");
         uvTable.resize(tp.size() / 2);
@@ -349,7 +365,7 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
 
     std::vector<std::uint32_t> cornerColor;
     std::vector<glm::vec4> colorTable;
-    if (NodePtr colorNode = ifs.getNode("color"); colorNode && colorNode->getFloats("color")) {
+    if (NodePtr colorNode = typedNode(ifs, "color", "Color", diagnostics); colorNode && colorNode->getFloats("color")) {
         const std::vector<float>& cf = *colorNode->getFloats("color");
         colorTable.resize(cf.size() / 3);
         for (std::size_t i = 0; i < colorTable.size(); ++i)

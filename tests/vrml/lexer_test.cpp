@@ -120,7 +120,7 @@ TEST(Lexer, IdentifiersFollowTheGrammar)
     EXPECT_EQ(id, "a+b-c");
     EXPECT_FALSE(l.lexer.readIdentifier(id));  // a digit cannot start one
     EXPECT_FALSE(l.lexer.readInt(n));          // and "3D" is not a number either
-    EXPECT_FALSE(l.lexer.lastProblem().empty());
+    EXPECT_EQ(l.lexer.lastFound(), "'3D'");
     l.lexer.skipToken();
     ASSERT_TRUE(l.lexer.readIdentifier(id));
     EXPECT_EQ(id, "_x");
@@ -162,7 +162,7 @@ TEST(Lexer, IntegersDecimalHexAndRange)
     ASSERT_TRUE(l.lexer.readInt(v));
     EXPECT_EQ(v, -1);  // SFImage pixels wrap
     EXPECT_FALSE(l.lexer.readInt(v));
-    EXPECT_NE(l.lexer.lastProblem().find("out of range"), std::string::npos);
+    EXPECT_EQ(l.lexer.lastFound(), "'2147483648', which is out of range");
 }
 
 TEST(Lexer, FloatGluedToAWordIsOneBadToken)
@@ -170,7 +170,7 @@ TEST(Lexer, FloatGluedToAWordIsOneBadToken)
     Lexed l("1.5foo");
     float f;
     EXPECT_FALSE(l.lexer.readFloat(f));
-    EXPECT_NE(l.lexer.lastProblem().find("invalid number"), std::string::npos);
+    EXPECT_EQ(l.lexer.lastFound(), "the invalid number '1.5foo'");
 }
 
 TEST(Lexer, BoolKeywordsNeedWholeWords)
