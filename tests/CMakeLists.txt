@@ -5,10 +5,17 @@ include(GoogleTest)
 set(FDP_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 get_filename_component(FDP_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
 
+# fdp_add_test_suite(name [OWN_MAIN] libraries...): every *_test.cpp of the folder in one executable, each test
+# case a ctest test. OWN_MAIN: the suite brings its main() (GUI suites create their QApplication).
 function(fdp_add_test_suite name)
+  cmake_parse_arguments(ARG "OWN_MAIN" "" "" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
   add_executable(${name} ${sources})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
+  if(ARG_OWN_MAIN)
+    target_link_libraries(${name} PRIVATE ${ARG_UNPARSED_ARGUMENTS} GTest::gtest)
+  else()
+    target_link_libraries(${name} PRIVATE ${ARG_UNPARSED_ARGUMENTS} GTest::gtest_main)
+  endif()
   target_compile_definitions(${name} PRIVATE
     FDP_TEST_DATA_DIR="${FDP_TEST_DATA_DIR}"
     FDP_SHARED_DATA_DIR="${FDP_SHARED_DATA_DIR}"
@@ -17,4 +24,11 @@ function(fdp_add_test_suite name)
 endfunction()
 
 add_subdirectory(vrml)
+add_subdirectory(facegen)
+add_subdirectory(render)
 add_subdirectory(cli)
+add_subdirectory(views)
+find_package(Coin QUIET)
+if(Coin_FOUND AND FDP_WITH_COIN)
+  add_subdirectory(coin)
+endif()

@@ -43,7 +43,13 @@ struct PickResult {
 // `query.radius` of the cursor (in front of the camera and inside the viewport), the one nearest to the viewer;
 // ties in depth go to the one nearest the cursor, then to the lower surface and vertex number. With occlusion,
 // vertices behind the depth that `depth` reports are skipped; without a sampler no occlusion test is made.
-// A pure function of its inputs; safe to call from any thread. Returns an empty result when nothing is near.
+// A pure function of its inputs; safe to call from any thread. Returns an empty result when nothing is near (or
+// the viewport is empty, or the radius is negative or NaN).
+// Details: "inside the viewport" means the projection lies in [0, width] x [0, height]; depth is sampled at the
+// vertex's own pixel (floor of its projection, clamped to the viewport); `depth` is only ever called on the
+// calling thread (so it may read back from the GL context current there), at most once per pixel, usually once
+// per pick. Above a few hundred thousand vertices the scan is split with one helper thread. Memory use does not
+// grow with the vertex count.
 PickResult pickVertex(const Camera& camera, const Viewport& viewport, std::span<const PickSurface> surfaces,
                       const PickQuery& query, const DepthSampler* depth = nullptr);
 

@@ -43,17 +43,23 @@ public:
     // must outlive the renderer or the next setScene (its positions are not copied).
     void setScene(const vrml::Scene* scene, std::span<const TextureImage> textures = {});
 
-    // Draws into framebuffer `framebuffer` (QOpenGLWidget's own, or 0) of the given size.
+    // Draws into framebuffer `framebuffer` (QOpenGLWidget's own, or 0) of the given size. The frame is drawn
+    // multisampled (4x where the driver has it) into the renderer's own buffers, then copied with a full-screen
+    // triangle, so the target needs no depth buffer and no multisampling of its own; its depth is not written.
     void render(const Camera& camera, const Viewport& viewport, const RenderSettings& settings,
                 std::span<const Marker> markers, unsigned framebuffer = 0);
 
-    // Window depth at a device pixel (top-left origin) of the last frame, read back from `framebuffer`; 1 where
-    // nothing was drawn.
+    // Window depth at a device pixel (top-left origin) of the last frame; 1 where nothing was drawn, outside the
+    // last viewport, and in wireframe and points modes (which write no depth, so every vertex can be picked).
+    // Read from the renderer's own copy of the frame: `framebuffer` is accepted for symmetry and not used.
     float readDepth(int x, int y, unsigned framebuffer = 0);
-    // The colour buffer of the last frame as RGBA8, rows from the top.
+    // The colour buffer of the last frame as RGBA8, rows from the top; empty when `viewport` is not the size of
+    // the last frame or there is none. Also read from the renderer's own copy.
     std::vector<std::uint8_t> readPixels(const Viewport& viewport, unsigned framebuffer = 0);
 
-    // Frees every GL object; call before the context goes away (QOpenGLContext::aboutToBeDestroyed).
+    // Frees every GL object; call before the context goes away (QOpenGLContext::aboutToBeDestroyed). Afterwards
+    // every method is a no-op and the destructor makes no GL call. Without it, the destructor frees the objects
+    // and needs the context current.
     void releaseGL();
 
     // "OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (...)": for About boxes and bug reports.

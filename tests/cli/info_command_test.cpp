@@ -9,16 +9,16 @@
 
 namespace {
 
-struct Run {
+struct ToolRun {
     int exitCode = -1;
     std::string out;
 };
 
 // Runs a shell command line; standard error is folded into the output when `withStderr`.
-Run run(const std::string& arguments, bool withStderr = false)
+ToolRun run(const std::string& arguments, bool withStderr = false)
 {
     const std::string command = std::string("'") + FDPTOOL_PATH + "' " + arguments + (withStderr ? " 2>&1" : " 2>/dev/null");
-    Run r;
+    ToolRun r;
     FILE* pipe = popen(command.c_str(), "r");
     if (!pipe)
         return r;
@@ -35,7 +35,7 @@ const std::string kData = FDP_TEST_DATA_DIR "/cli/";
 
 TEST(FdptoolInfo, PrintsSurfacesBoundsAndWarnings)
 {
-    const Run r = run("info '" + kData + "two-shapes.wrl'");
+    const ToolRun r = run("info '" + kData + "two-shapes.wrl'");
     ASSERT_EQ(r.exitCode, 0) << r.out;
     EXPECT_NE(r.out.find("surfaces: 2 (7 vertices, 3 triangles)"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("Skin"), std::string::npos);
@@ -49,7 +49,7 @@ TEST(FdptoolInfo, PrintsSurfacesBoundsAndWarnings)
 
 TEST(FdptoolInfo, JsonFollowsTheDocumentedSchema)
 {
-    const Run r = run("info --json '" + kData + "two-shapes.wrl' | python3 -c '"
+    const ToolRun r = run("info --json '" + kData + "two-shapes.wrl' | python3 -c '"
                       "import json, sys\n"
                       "d = json.load(sys.stdin)\n"
                       "s = d[\"surfaces\"]\n"
@@ -69,14 +69,14 @@ TEST(FdptoolInfo, JsonFollowsTheDocumentedSchema)
 
 TEST(FdptoolInfo, VerticesAreListedInWorldSpaceSurfaceByDot)
 {
-    const Run r = run("info --vertices '" + kData + "two-shapes.wrl'");
+    const ToolRun r = run("info --vertices '" + kData + "two-shapes.wrl'");
     ASSERT_EQ(r.exitCode, 0);
     EXPECT_EQ(r.out, "0.0 -1 0 0\n0.1 1 0 0\n0.2 1 2 0\n0.3 -1 2 0\n1.0 0.5 1 0.25\n1.1 0.6 1 0.25\n1.2 0.5 1.1 0.25\n");
 }
 
 TEST(FdptoolInfo, BrokenModelGivesPositionAndNonZeroExit)
 {
-    const Run r = run("info '" + kData + "broken.wrl'", true);
+    const ToolRun r = run("info '" + kData + "broken.wrl'", true);
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.out.find("broken.wrl:4:1: error: expected SFVec3f (3 numbers) for 'translation' but found '}'"),
               std::string::npos)

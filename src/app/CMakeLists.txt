@@ -1,0 +1,13 @@
+# The editor executable: main() and the window that wires the document, views and actions together.
+find_package(Qt6 REQUIRED COMPONENTS Widgets)
+qt_add_resources(FDP_RESOURCES ${PROJECT_SOURCE_DIR}/resources/fdpedit.qrc)
+
+# The window as a library, so GUI tests drive the same code the executable runs.
+add_library(fdp_app STATIC main_window.cpp editor_actions.cpp ${FDP_RESOURCES})
+set_target_properties(fdp_app PROPERTIES AUTOMOC ON)
+target_include_directories(fdp_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(fdp_app PUBLIC fdp_views)
+
+add_executable(fdpedit main.cpp)
+target_compile_definitions(fdpedit PRIVATE FDP_VERSION="${PROJECT_VERSION}")
+target_link_libraries(fdpedit PRIVATE fdp_app)

@@ -1,0 +1,234 @@
+#include "commands.h"
+
+#include "render/osmesa_context.h"
+#include "render/png_io.h"
+#include "render/renderer.h"
+#include "render/sgi_image.h"
+#include "vrml/loader.h"
+
+#include <charconv>
+#include <string>
+#include <vector>
+
+namespace fdp::cli {
+
+namespace {
+
+constexpr const char* kRenderUsage = R"(usage: fdptool render MODEL -o OUT.png [--size WxH] [--mode MODE] [--view VIEW] [--ortho]
+                      [--surface N] [--fdp FILE]
+
+Draws a VRML97 model off-screen (OSMesa) with the editor's renderer and writes a PNG. Exit status 0 when the
+image was written, 1 when the model could not be read or the image not rendered or written, 2 for wrong
+arguments.
+
+  -o, --output FILE   the PNG to write
+  --size WxH          image size in pixels (default 800x600, at most 8192 each)
+  --mode MODE         textured (default), solid, wireframe, solid-wireframe, points
+  --view VIEW         front (default), back, left, right, top, bottom
+  --ortho             orthographic projection instead of perspective
+  --surface N         draw surface N only (numbered as 'fdptool info' lists them), framed
+  --fdp FILE          feature points to draw as markers (not yet supported)
+
+Textures: SGI (.rgb, .rgba, .bw, .sgi) and PNG files are decoded; other formats (JPEG, BMP) are drawn
+without their texture, with a warning.
+)";
+
+bool parseInt(std::string_view text, int& value)
+{
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), value);
+    return r.ec == std::errc() && r.ptr == text.data() + text.size();
+}
+
+bool parseSize(std::string_view text, int& width, int& height)
+{
+    const std::size_t x = text.find('x');
+    return x != std::string_view::npos && parseInt(text.substr(0, x), width) &&
+           parseInt(text.substr(x + 1), height) && width >= 1 && height >= 1 && width <= 8192 && height <= 8192;
+}
+
+bool parseMode(std::string_view text, render::RenderMode& mode)
+{
+    using render::RenderMode;
+    if (text == "textured")
+        mode = RenderMode::Textured;
+    else if (text == "solid")
+        mode = RenderMode::Solid;
+    else if (text == "wireframe")
+        mode = RenderMode::Wireframe;
+    else if (text == "solid-wireframe")
+        mode = RenderMode::SolidWireframe;
+    else if (text == "points")
+        mode = RenderMode::Points;
+    else
+        return false;
+    return true;
+}
+
+bool parseView(std::string_view text, render::ViewPreset& view)
+{
+    using render::ViewPreset;
+    const std::pair<std::string_view, ViewPreset> names[] = {{"front", ViewPreset::Front}, {"back", ViewPreset::Back},
+                                                             {"left", ViewPreset::Left},   {"right", ViewPreset::Right},
+                                                             {"top", ViewPreset::Top},     {"bottom", ViewPreset::Bottom}};
+    for (const auto& [name, preset] : names)
+        if (text == name) {
+            view = preset;
+            return true;
+        }
+    return false;
+}
+
+// The texture of each surface the CLI can decode without Qt; the others are left empty, with a warning.
+std::vector<render::TextureImage> loadTextures(const vrml::Scene& scene, std::ostream& err)
+{
+    std::vector<render::TextureImage> textures(scene.surfaces.size());
+    for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
+        const vrml::Surface& s = scene.surfaces[i];
+        if (!s.hasTexture || s.texture.isPixelTexture())
+            continue;
+        if (s.texture.path.empty()) {
+            err << "fdptool render: warning: surface " << i << ": texture "
+                << (s.texture.urls.empty() ? std::string("(no url)") : s.texture.urls.front())
+                << " not found; drawn without it\n";
+            continue;
+        }
+        std::vector<std::uint8_t> bytes;
+        std::string error;
+        bool ok = render::readBinaryFile(s.texture.path, bytes, &error);
+        if (ok && render::looksLikeSgi(bytes))
+            ok = render::decodeSgi(bytes, textures[i], &error);
+        else if (ok && render::looksLikePng(bytes))
+            ok = render::decodePng(bytes, textures[i], &error);
+        else if (ok) {
+            err << "fdptool render: warning: surface " << i << ": " << s.texture.path
+                << ": only SGI and PNG textures are decoded here (JPEG and BMP only in the editor); drawn without it\n";
+            continue;
+        }
+        if (!ok) {
+            textures[i] = {};
+            err << "fdptool render: warning: surface " << i << ": " << s.texture.path << ": " << error
+                << "; drawn without it\n";
+        }
+    }
+    return textures;
+}
+
+}  // namespace
+
+int runRender(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
+{
+    std::string model, output;
+    int width = 800, height = 600, surface = -1;
+    render::RenderSettings settings;
+    render::ViewPreset view = render::ViewPreset::Front;
+    bool ortho = false;
+    const auto wrong = [&](const std::string& message) {
+        err << "fdptool render: " << message << "\n" << kRenderUsage;
+        return 2;
+    };
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string_view a = args[i];
+        const bool hasValue = i + 1 < args.size();
+        if (a == "--help" || a == "-h") {
+            out << kRenderUsage;
+            return 0;
+        }
+        if (a == "--ortho") {
+            ortho = true;
+        } else if (a == "-o" || a == "--output" || a == "--size" || a == "--mode" || a == "--view" ||
+                   a == "--surface" || a == "--fdp") {
+            if (!hasValue)
+                return wrong("option '" + std::string(a) + "' needs a value");
+            const std::string_view v = args[++i];
+            if (a == "--fdp") {
+                err << "fdptool render: --fdp is not yet supported (the .fdp reader does not exist yet)\n";
+                return 2;
+            }
+            if (a == "-o" || a == "--output")
+                output = std::string(v);
+            else if (a == "--size" && !parseSize(v, width, height))
+                return wrong("bad size '" + std::string(v) + "' (WxH, 1..8192 each)");
+            else if (a == "--mode" && !parseMode(v, settings.mode))
+                return wrong("unknown mode '" + std::string(v) + "'");
+            else if (a == "--view" && !parseView(v, view))
+                return wrong("unknown view '" + std::string(v) + "'");
+            else if (a == "--surface" && (!parseInt(v, surface) || surface < 0))
+                return wrong("bad surface number '" + std::string(v) + "'");
+        } else if (a.starts_with("-")) {
+            return wrong("unknown option '" + std::string(a) + "'");
+        } else if (model.empty()) {
+            model = std::string(a);
+        } else {
+            return wrong("one model at a time ('" + std::string(a) + "' is extra)");
+        }
+    }
+    if (model.empty())
+        return wrong("no model given");
+    if (output.empty())
+        return wrong("no output file given (-o OUT.png)");
+
+    const vrml::LoadResult result = vrml::loadFile(model);
+    if (!result.ok()) {
+        for (const vrml::Diagnostic& d : result.diagnostics)
+            err << d.format() << '\n';
+        return 1;
+    }
+    const vrml::Scene& scene = *result.scene;
+    if (surface >= 0 && std::size_t(surface) >= scene.surfaces.size()) {
+        err << "fdptool render: " << model << " has " << scene.surfaces.size() << " surfaces; there is no surface "
+            << surface << "\n";
+        return 2;
+    }
+    const std::vector<render::TextureImage> textures = loadTextures(scene, err);
+
+    std::string error;
+    auto context = render::OsMesaContext::create(width, height, &error);
+    if (!context) {
+        err << "fdptool render: " << error << '\n';
+        return 1;
+    }
+    auto renderer = render::Renderer::create(render::OsMesaContext::procAddress(), &error);
+    if (!renderer) {
+        err << "fdptool render: " << error << '\n';
+        return 1;
+    }
+    renderer->setScene(&scene, textures);
+
+    vrml::Bounds bounds;
+    if (surface >= 0) {
+        settings.isolatedSurface = surface;
+        for (const glm::vec3& p : scene.surfaces[std::size_t(surface)].positions)
+            bounds.extend(p);
+    } else {
+        bounds = scene.bounds(true);
+    }
+    if (bounds.empty) {
+        bounds.extend(glm::vec3(-1.0f));
+        bounds.extend(glm::vec3(1.0f));
+    }
+    render::Camera camera;
+    camera.setProjection(ortho ? render::Projection::Orthographic : render::Projection::Perspective);
+    camera.setPreset(view);
+    camera.frame(bounds.min, bounds.max);
+
+    const render::Viewport viewport{width, height, 1.0f};
+    renderer->render(camera, viewport, settings, {});
+    render::TextureImage image;
+    image.width = width;
+    image.height = height;
+    image.rgba = renderer->readPixels(viewport);
+    renderer->releaseGL();
+    if (image.rgba.empty()) {
+        err << "fdptool render: the image could not be rendered\n";
+        return 1;
+    }
+    if (!render::writePngFile(output, image, &error)) {
+        err << "fdptool render: " << error << '\n';
+        return 1;
+    }
+    for (const vrml::Diagnostic& d : result.diagnostics)
+        err << d.format() << '\n';
+    return 0;
+}
+
+}  // namespace fdp::cli

@@ -1,0 +1,9 @@
+# The document: the model being edited and the edit state. QtCore/QtGui only.
+find_package(Qt6 REQUIRED COMPONENTS Core Gui)
+add_library(fdp_document STATIC
+  document.cpp
+  model_loader.cpp
+)
+set_target_properties(fdp_document PROPERTIES AUTOMOC ON)
+target_include_directories(fdp_document PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(fdp_document PUBLIC fdp_vrml fdp_render Qt6::Core Qt6::Gui)

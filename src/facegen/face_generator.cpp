@@ -1,0 +1,173 @@
+#include "face_generator.h"
+
+#include "parts.h"
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <numbers>
+
+namespace fdp::facegen {
+
+namespace {
+
+using detail::RawLandmark;
+
+glm::mat3 poseMatrix(const glm::vec3& degrees)
+{
+    const glm::vec3 r = degrees * (std::numbers::pi_v<float> / 180.0f);
+    const float cx = std::cos(r.x), sx = std::sin(r.x);
+    const float cy = std::cos(r.y), sy = std::sin(r.y);
+    const float cz = std::cos(r.z), sz = std::sin(r.z);
+    // glm is column-major: each glm::vec3 below is a column.
+    const glm::mat3 rx{{1, 0, 0}, {0, cx, sx}, {0, -sx, cx}};
+    const glm::mat3 ry{{cy, 0, -sy}, {0, 1, 0}, {sy, 0, cy}};
+    const glm::mat3 rz{{cz, sz, 0}, {-sz, cz, 0}, {0, 0, 1}};
+    return rz * ry * rx;
+}
+
+// Area-weighted vertex normals (a polygon's Newell vector is its area times its normal).
+std::vector<glm::vec3> vertexNormals(const FaceSurface& s)
+{
+    std::vector<glm::vec3> n(s.positions.size(), glm::vec3(0.0f));
+    for (const std::vector<std::uint32_t>& f : s.faces) {
+        glm::vec3 newell(0.0f);
+        for (std::size_t k = 0; k < f.size(); ++k) {
+            const glm::vec3& a = s.positions[f[k]];
+            const glm::vec3& b = s.positions[f[(k + 1) % f.size()]];
+            newell += glm::vec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+        }
+        for (std::uint32_t v : f)
+            n[v] += newell;
+    }
+    for (glm::vec3& v : n) {
+        const float len = glm::length(v);
+        v = len > 0.0f ? v / len : glm::vec3(0.0f, 0.0f, 1.0f);
+    }
+    return n;
+}
+
+// "2.10" sorts after "2.9": compare group, then index, as numbers.
+std::pair<int, int> idKey(const std::string& id)
+{
+    int group = 0;
+    int index = 0;
+    const char* end = id.data() + id.size();
+    const auto r = std::from_chars(id.data(), end, group);
+    if (r.ptr < end && *r.ptr == '.')
+        std::from_chars(r.ptr + 1, end, index);
+    return {group, index};
+}
+
+}  // namespace
+
+std::size_t FaceModel::vertexCount() const
+{
+    std::size_t n = 0;
+    for (const FaceSurface& s : surfaces)
+        n += s.positions.size();
+    return n;
+}
+
+int FaceModel::surfaceIndex(const std::string& name) const
+{
+    for (std::size_t i = 0; i < surfaces.size(); ++i)
+        if (surfaces[i].name == name)
+            return int(i);
+    return -1;
+}
+
+const Landmark* FaceModel::landmark(const std::string& id) const
+{
+    for (const Landmark& l : landmarks)
+        if (l.id == id)
+            return &l;
+    return nullptr;
+}
+
+FaceModel generateFace(const FaceOptions& options)
+{
+    const detail::Anatomy anatomy = detail::makeAnatomy(options.variant);
+    const std::size_t target = std::clamp<std::size_t>(options.targetVertices, 600, 50'000'000);
+
+    FaceModel model;
+    model.options = options;
+    model.surfaces.resize(detail::kSurfaceCount);
+    std::vector<RawLandmark> raw;
+
+    // The small parts first, then the skin takes what is left of the budget.
+    const auto share = [&](double fraction) { return std::size_t(double(target) * fraction); };
+    model.surfaces[detail::kLeftEye] = detail::buildEye(anatomy, true, share(0.035), options.texCoords, raw);
+    model.surfaces[detail::kRightEye] = detail::buildEye(anatomy, false, share(0.035), options.texCoords, raw);
+    model.surfaces[detail::kUpperTeeth] = detail::buildTeeth(anatomy, true, share(0.03), options.texCoords, raw);
+    model.surfaces[detail::kLowerTeeth] = detail::buildTeeth(anatomy, false, share(0.03), options.texCoords, raw);
+    model.surfaces[detail::kTongue] = detail::buildTongue(anatomy, share(0.03), options.texCoords, raw);
+    std::size_t used = 0;
+    for (const FaceSurface& s : model.surfaces)
+        used += s.positions.size();
+    detail::SkinMesh skin = detail::buildSkin(anatomy, target > used ? target - used : 200, options.texCoords, raw);
+    model.surfaces[detail::kSkin] = std::move(skin.surface);
+
+    // Skin inside the eye openings lies under the eyeballs, where nobody can see or pick it: landmarks never
+    // take those vertices, nor the other lip's copy of the mouth line.
+    enum : std::uint8_t { kHidden = 1, kUpperCut = 2, kLowerCut = 4 };
+    std::vector<std::uint8_t> skinMask(model.surfaces[detail::kSkin].positions.size(), 0);
+    {
+        const glm::vec3 eyes[2] = {anatomy.leftEye, {-anatomy.leftEye.x, anatomy.leftEye.y, anatomy.leftEye.z}};
+        const std::vector<glm::vec3>& positions = model.surfaces[detail::kSkin].positions;
+        for (std::size_t v = 0; v < positions.size(); ++v)
+            if (glm::distance(positions[v], eyes[0]) < anatomy.eyeRadius ||
+                glm::distance(positions[v], eyes[1]) < anatomy.eyeRadius)
+                skinMask[v] |= kHidden;
+        for (std::uint32_t v : skin.upperLipCut)
+            skinMask[v] |= kUpperCut;
+        for (std::uint32_t v : skin.lowerLipCut)
+            skinMask[v] |= kLowerCut;
+    }
+
+    // Head centimetres to model units, posed about the top of the spine.
+    const glm::vec3& rotation = options.rotationDegrees;
+    const bool finite = std::isfinite(rotation.x) && std::isfinite(rotation.y) && std::isfinite(rotation.z);
+    const glm::vec3 degrees = finite ? rotation : glm::vec3(0.0f);
+    const glm::mat3 pose = poseMatrix(degrees);
+    const float scale = options.scale > 0.0f && std::isfinite(options.scale) ? options.scale : 1.0f;
+    const float unit = 0.25f * scale / detail::kHeadHeightCm;
+    const glm::vec3 pivot = anatomy.spineTop;
+    const auto place = [&](const glm::vec3& p) { return unit * (pose * (p - pivot) + pivot); };
+    for (FaceSurface& s : model.surfaces) {
+        for (glm::vec3& p : s.positions)
+            p = place(p);
+        if (options.normals)
+            s.normals = vertexNormals(s);
+    }
+
+    for (const RawLandmark& r : raw) {
+        Landmark l;
+        l.id = r.id;
+        l.position = place(r.position);
+        l.surface = r.surface;
+        const FaceSurface& s = model.surfaces[std::size_t(r.surface)];
+        const bool onSkin = r.surface == detail::kSkin;
+        const auto avoid = std::uint8_t(kHidden | (r.lipSide > 0 ? kLowerCut : 0) | (r.lipSide < 0 ? kUpperCut : 0));
+        float best = INFINITY;
+        for (std::size_t v = 0; v < s.positions.size(); ++v) {
+            if (onSkin && (skinMask[v] & avoid) != 0)
+                continue;
+            const glm::vec3 d = s.positions[v] - l.position;
+            const float d2 = glm::dot(d, d);
+            if (d2 < best) {
+                best = d2;
+                l.vertex = int(v);
+            }
+        }
+        model.landmarks.push_back(std::move(l));
+    }
+    std::stable_sort(model.landmarks.begin(), model.landmarks.end(),
+                     [](const Landmark& a, const Landmark& b) { return idKey(a.id) < idKey(b.id); });
+    return model;
+}
+
+}  // namespace fdp::facegen

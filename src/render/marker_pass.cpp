@@ -1,0 +1,249 @@
+#include "marker_pass.h"
+
+#include "camera.h"
+#include "label_font.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace fdp::render {
+
+namespace {
+
+struct MarkerInstance {
+    float center[3];
+    float color[4];
+    float kind;
+};
+
+struct GlyphInstance {
+    float anchor[3];
+    float offset[2];
+    float glyph;
+};
+
+glm::vec4 colorOf(const MarkerStyle& style, MarkerKind kind)
+{
+    switch (kind) {
+    case MarkerKind::Defined: return style.defined;
+    case MarkerKind::Current: return style.current;
+    case MarkerKind::Candidate: return style.candidate;
+    case MarkerKind::Attention: return style.attention;
+    case MarkerKind::Hover: return style.hover;
+    case MarkerKind::Ghost: return style.ghost;
+    }
+    return style.defined;
+}
+
+// Drawn after the others so that they sit on top where markers overlap.
+int layer(MarkerKind kind)
+{
+    switch (kind) {
+    case MarkerKind::Ghost: return 0;
+    case MarkerKind::Defined: return 1;
+    case MarkerKind::Attention: return 2;
+    case MarkerKind::Candidate: return 3;
+    case MarkerKind::Current: return 4;
+    case MarkerKind::Hover: return 5;
+    }
+    return 1;
+}
+
+// How far right of its centre a marker's shape reaches, outline included, in device pixels: where its label
+// starts. Mirrors the shapes of the marker fragment shader.
+float reach(MarkerKind kind, float radius, float dpr)
+{
+    const float outline = 1.25f * dpr;
+    switch (kind) {
+    case MarkerKind::Current: return radius * 1.25f * 1.12f + 3.5f * dpr + 1.0f * dpr + outline;
+    case MarkerKind::Candidate: return radius * 1.25f + 1.1f * dpr + outline;
+    case MarkerKind::Attention: return radius * 1.4f * 0.866f + outline;
+    case MarkerKind::Hover: return radius * 1.5f + 0.75f * dpr + outline;
+    default: return radius + outline;
+    }
+}
+
+}  // namespace
+
+bool MarkerPass::create(const GladGLContext& gl, std::string* error)
+{
+    if (!m_markerProgram.build(gl, "marker", shaders::kMarkerVertex, shaders::kMarkerFragment, error) ||
+        !m_labelProgram.build(gl, "label", shaders::kLabelVertex, shaders::kLabelFragment, error))
+        return false;
+
+    gl.GenVertexArrays(1, &m_markerVao);
+    gl.GenBuffers(1, &m_markerVbo);
+    gl.BindVertexArray(m_markerVao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, m_markerVbo);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MarkerInstance),
+                           reinterpret_cast<void*>(offsetof(MarkerInstance, center)));
+    gl.VertexAttribDivisor(0, 1);
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(MarkerInstance),
+                           reinterpret_cast<void*>(offsetof(MarkerInstance, color)));
+    gl.VertexAttribDivisor(1, 1);
+    gl.EnableVertexAttribArray(2);
+    gl.VertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(MarkerInstance),
+                           reinterpret_cast<void*>(offsetof(MarkerInstance, kind)));
+    gl.VertexAttribDivisor(2, 1);
+
+    gl.GenVertexArrays(1, &m_labelVao);
+    gl.GenBuffers(1, &m_labelVbo);
+    gl.BindVertexArray(m_labelVao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, m_labelVbo);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(GlyphInstance),
+                           reinterpret_cast<void*>(offsetof(GlyphInstance, anchor)));
+    gl.VertexAttribDivisor(0, 1);
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(GlyphInstance),
+                           reinterpret_cast<void*>(offsetof(GlyphInstance, offset)));
+    gl.VertexAttribDivisor(1, 1);
+    gl.EnableVertexAttribArray(2);
+    gl.VertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(GlyphInstance),
+                           reinterpret_cast<void*>(offsetof(GlyphInstance, glyph)));
+    gl.VertexAttribDivisor(2, 1);
+    gl.BindVertexArray(0);
+
+    const font::Atlas atlas = font::buildAtlas();
+    gl.GenTextures(1, &m_atlas);
+    gl.BindTexture(GL_TEXTURE_2D, m_atlas);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas.width, atlas.height, 0, GL_RED, GL_UNSIGNED_BYTE,
+                  atlas.pixels.data());
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+    gl.BindTexture(GL_TEXTURE_2D, 0);
+    return true;
+}
+
+void MarkerPass::destroy(const GladGLContext& gl)
+{
+    m_markerProgram.destroy(gl);
+    m_labelProgram.destroy(gl);
+    const GLuint buffers[] = {m_markerVbo, m_labelVbo};
+    for (GLuint b : buffers)
+        if (b)
+            gl.DeleteBuffers(1, &b);
+    const GLuint arrays[] = {m_markerVao, m_labelVao};
+    for (GLuint a : arrays)
+        if (a)
+            gl.DeleteVertexArrays(1, &a);
+    if (m_atlas)
+        gl.DeleteTextures(1, &m_atlas);
+    m_markerVao = m_markerVbo = m_labelVao = m_labelVbo = m_atlas = 0;
+}
+
+void MarkerPass::draw(const GladGLContext& gl, const Frame& frame, std::span<const Marker> markers)
+{
+    if (markers.empty())
+        return;
+    const Viewport& viewport = *frame.viewport;
+    const RenderSettings& settings = *frame.settings;
+    const float dpr = std::max(viewport.devicePixelRatio, 0.25f);
+    const float radius = 0.5f * std::max(settings.markers.size, 1.0f) * dpr;
+
+    // Back to front by layer, then by depth, so that overlapping markers blend in order.
+    std::vector<std::size_t> order(markers.size());
+    std::vector<float> depth(markers.size());
+    for (std::size_t i = 0; i < markers.size(); ++i) {
+        order[i] = i;
+        depth[i] = (frame.view * glm::vec4(markers[i].position, 1.0f)).z;
+    }
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        const int la = layer(markers[a].kind), lb = layer(markers[b].kind);
+        return la != lb ? la < lb : depth[a] < depth[b];
+    });
+
+    std::vector<MarkerInstance> instances;
+    instances.reserve(markers.size());
+    for (std::size_t i : order) {
+        const Marker& m = markers[i];
+        const glm::vec4 c = colorOf(settings.markers, m.kind);
+        instances.push_back({{m.position.x, m.position.y, m.position.z}, {c.r, c.g, c.b, c.a}, float(m.kind)});
+    }
+
+    // Labels right of the marker, centred on it vertically; integer scaling keeps the pixel font crisp.
+    std::vector<GlyphInstance> glyphs;
+    const float scale = std::max(1.0f, std::round(dpr));
+    if (settings.markers.labels) {
+        for (std::size_t i : order) {
+            const Marker& m = markers[i];
+            if (m.label.empty() || m.kind == MarkerKind::Hover)
+                continue;
+            float x = std::round(reach(m.kind, radius, dpr) + 2.0f * dpr);
+            const float y = std::round(-0.5f * font::kCellHeight * scale);
+            for (char ch : m.label) {
+                const int g = font::glyphIndex(ch);
+                if (g >= 0 && ch != ' ')
+                    glyphs.push_back({{m.position.x, m.position.y, m.position.z}, {x - scale, y}, float(g)});
+                x += font::kAdvance * scale;
+            }
+        }
+    }
+
+    const auto setCommon = [&](GlProgram& program) {
+        gl.UseProgram(program.id());
+        const glm::mat4 viewProjection = frame.projection * frame.view;
+        gl.UniformMatrix4fv(program.location(gl, "uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
+        gl.UniformMatrix4fv(program.location(gl, "uView"), 1, GL_FALSE, glm::value_ptr(frame.view));
+        gl.UniformMatrix4fv(program.location(gl, "uProjection"), 1, GL_FALSE, glm::value_ptr(frame.projection));
+        gl.Uniform2f(program.location(gl, "uViewport"), float(viewport.width), float(viewport.height));
+    };
+
+    gl.Enable(GL_BLEND);
+    gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    gl.DepthMask(GL_FALSE);
+    gl.Disable(GL_DEPTH_TEST);
+    gl.ActiveTexture(GL_TEXTURE1);
+    gl.BindTexture(GL_TEXTURE_2D, frame.sceneDepth);
+    gl.ActiveTexture(GL_TEXTURE0);
+    const auto setVisibility = [&](GlProgram& program) {
+        gl.Uniform1i(program.location(gl, "uSceneDepth"), 1);
+        gl.Uniform1f(program.location(gl, "uHiddenOpacity"), settings.xray ? 0.55f : 0.0f);
+    };
+
+    setCommon(m_markerProgram);
+    setVisibility(m_markerProgram);
+    gl.Uniform1f(m_markerProgram.location(gl, "uRadius"), radius);
+    gl.Uniform1f(m_markerProgram.location(gl, "uDpr"), dpr);
+    gl.Uniform1f(m_markerProgram.location(gl, "uPulse"), settings.pulsePhase - std::floor(settings.pulsePhase));
+    gl.BindVertexArray(m_markerVao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, m_markerVbo);
+    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(instances.size() * sizeof(MarkerInstance)), instances.data(),
+                  GL_STREAM_DRAW);
+    gl.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(instances.size()));
+
+    if (!glyphs.empty()) {
+        setCommon(m_labelProgram);
+        setVisibility(m_labelProgram);
+        gl.Uniform2f(m_labelProgram.location(gl, "uCell"), float(font::kCellWidth), float(font::kCellHeight));
+        gl.Uniform1f(m_labelProgram.location(gl, "uScale"), scale);
+        gl.Uniform1f(m_labelProgram.location(gl, "uRadius"), radius);
+        gl.Uniform1f(m_labelProgram.location(gl, "uDpr"), dpr);
+        gl.Uniform3f(m_labelProgram.location(gl, "uTextColor"), 0.96f, 0.96f, 0.94f);
+        gl.Uniform1i(m_labelProgram.location(gl, "uAtlas"), 0);
+        gl.BindTexture(GL_TEXTURE_2D, m_atlas);
+        gl.BindVertexArray(m_labelVao);
+        gl.BindBuffer(GL_ARRAY_BUFFER, m_labelVbo);
+        gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(glyphs.size() * sizeof(GlyphInstance)), glyphs.data(),
+                      GL_STREAM_DRAW);
+        gl.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(glyphs.size()));
+        gl.BindTexture(GL_TEXTURE_2D, 0);
+    }
+    gl.ActiveTexture(GL_TEXTURE1);
+    gl.BindTexture(GL_TEXTURE_2D, 0);
+    gl.ActiveTexture(GL_TEXTURE0);
+
+    gl.BindVertexArray(0);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthMask(GL_TRUE);
+    gl.Disable(GL_BLEND);
+}
+
+}  // namespace fdp::render

@@ -1,0 +1,62 @@
+#include "preferences.h"
+
+#include <QSettings>
+
+namespace fdp {
+
+namespace {
+
+glm::vec4 toVec4(const QColor& c) { return {float(c.redF()), float(c.greenF()), float(c.blueF()), 1.0f}; }
+
+QColor readColor(const QSettings& s, const char* key, const QColor& fallback)
+{
+    const QColor c(s.value(key, fallback.name()).toString());
+    return c.isValid() ? c : fallback;
+}
+
+}  // namespace
+
+Preferences Preferences::load()
+{
+    const QSettings s;
+    Preferences p;
+    p.definedColor = readColor(s, "markers/defined", p.definedColor);
+    p.currentColor = readColor(s, "markers/current", p.currentColor);
+    p.candidateColor = readColor(s, "markers/candidate", p.candidateColor);
+    p.attentionColor = readColor(s, "markers/attention", p.attentionColor);
+    p.markerSize = std::clamp(s.value("markers/size", p.markerSize).toDouble(), 3.0, 40.0);
+    p.pulseRate = std::clamp(s.value("markers/pulseRate", p.pulseRate).toDouble(), 0.0, 5.0);
+    p.pickRadius = std::clamp(s.value("view/pickRadius", p.pickRadius).toDouble(), 2.0, 50.0);
+    p.backgroundTop = readColor(s, "view/backgroundTop", p.backgroundTop);
+    p.backgroundBottom = readColor(s, "view/backgroundBottom", p.backgroundBottom);
+    p.trackball = s.value("view/navigation", "turntable").toString() == "trackball";
+    return p;
+}
+
+void Preferences::save() const
+{
+    QSettings s;
+    s.setValue("markers/defined", definedColor.name());
+    s.setValue("markers/current", currentColor.name());
+    s.setValue("markers/candidate", candidateColor.name());
+    s.setValue("markers/attention", attentionColor.name());
+    s.setValue("markers/size", markerSize);
+    s.setValue("markers/pulseRate", pulseRate);
+    s.setValue("view/pickRadius", pickRadius);
+    s.setValue("view/backgroundTop", backgroundTop.name());
+    s.setValue("view/backgroundBottom", backgroundBottom.name());
+    s.setValue("view/navigation", trackball ? "trackball" : "turntable");
+}
+
+render::MarkerStyle Preferences::markerStyle() const
+{
+    render::MarkerStyle style;
+    style.defined = toVec4(definedColor);
+    style.current = toVec4(currentColor);
+    style.candidate = toVec4(candidateColor);
+    style.attention = toVec4(attentionColor);
+    style.size = float(markerSize);
+    return style;
+}
+
+}  // namespace fdp

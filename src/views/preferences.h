@@ -1,0 +1,27 @@
+#pragma once
+
+#include "render/render_settings.h"
+
+#include <QColor>
+
+namespace fdp {
+
+// What the artist can set in Edit > Preferences, kept in QSettings between sessions.
+struct Preferences {
+    QColor definedColor{51, 217, 89};
+    QColor currentColor{255, 204, 26};
+    QColor candidateColor{51, 191, 255};
+    QColor attentionColor{255, 64, 64};
+    double markerSize = 9.0;   // device-independent pixels
+    double pulseRate = 1.2;    // pulses per second of the current point
+    double pickRadius = 10.0;  // device-independent pixels
+    QColor backgroundTop{59, 61, 66};
+    QColor backgroundBottom{31, 31, 33};
+    bool trackball = false;  // false: turntable
+
+    static Preferences load();
+    void save() const;
+    render::MarkerStyle markerStyle() const;
+};
+
+}  // namespace fdp

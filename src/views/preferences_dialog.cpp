@@ -1,0 +1,102 @@
+#include "preferences_dialog.h"
+
+#include <QColorDialog>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+namespace fdp {
+
+// A button that shows a colour and opens a colour picker.
+class ColorButton : public QPushButton {
+public:
+    ColorButton(const QColor& color, QWidget* parent) : QPushButton(parent) { setColor(color); connect(this, &QPushButton::clicked, this, &ColorButton::pick); }
+    QColor color() const { return m_color; }
+
+private:
+    void setColor(const QColor& c)
+    {
+        m_color = c;
+        setText(c.name());
+        setStyleSheet(QStringLiteral("QPushButton { background: %1; color: %2; min-width: 6em; }")
+                          .arg(c.name(), c.lightnessF() > 0.55 ? "#111" : "#eee"));
+    }
+    void pick()
+    {
+        const QColor c = QColorDialog::getColor(m_color, this);
+        if (c.isValid())
+            setColor(c);
+    }
+
+    QColor m_color;
+};
+
+PreferencesDialog::PreferencesDialog(const Preferences& p, QWidget* parent) : QDialog(parent)
+{
+    setWindowTitle(tr("Preferences"));
+    auto spin = [this](double value, double lo, double hi, double step, const QString& suffix) {
+        auto* s = new QDoubleSpinBox(this);
+        s->setRange(lo, hi);
+        s->setSingleStep(step);
+        s->setValue(value);
+        s->setSuffix(suffix);
+        return s;
+    };
+    m_defined = new ColorButton(p.definedColor, this);
+    m_current = new ColorButton(p.currentColor, this);
+    m_candidate = new ColorButton(p.candidateColor, this);
+    m_attention = new ColorButton(p.attentionColor, this);
+    m_markerSize = spin(p.markerSize, 3, 40, 1, tr(" px"));
+    m_pulseRate = spin(p.pulseRate, 0, 5, 0.1, tr(" /s"));
+    m_backgroundTop = new ColorButton(p.backgroundTop, this);
+    m_backgroundBottom = new ColorButton(p.backgroundBottom, this);
+    m_pickRadius = spin(p.pickRadius, 2, 50, 1, tr(" px"));
+    m_navigation = new QComboBox(this);
+    m_navigation->addItems({tr("Turntable (the up axis stays up)"), tr("Trackball (free rotation)")});
+    m_navigation->setCurrentIndex(p.trackball ? 1 : 0);
+
+    auto* markers = new QGroupBox(tr("Feature point markers"), this);
+    auto* mf = new QFormLayout(markers);
+    mf->addRow(tr("Defined"), m_defined);
+    mf->addRow(tr("Current"), m_current);
+    mf->addRow(tr("Candidate"), m_candidate);
+    mf->addRow(tr("Needs attention"), m_attention);
+    mf->addRow(tr("Size"), m_markerSize);
+    mf->addRow(tr("Pulse rate"), m_pulseRate);
+    auto* view = new QGroupBox(tr("View"), this);
+    auto* vf = new QFormLayout(view);
+    vf->addRow(tr("Background top"), m_backgroundTop);
+    vf->addRow(tr("Background bottom"), m_backgroundBottom);
+    vf->addRow(tr("Pick radius"), m_pickRadius);
+    vf->addRow(tr("Navigation"), m_navigation);
+
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(markers);
+    layout->addWidget(view);
+    layout->addWidget(buttons);
+}
+
+Preferences PreferencesDialog::preferences() const
+{
+    Preferences p;
+    p.definedColor = m_defined->color();
+    p.currentColor = m_current->color();
+    p.candidateColor = m_candidate->color();
+    p.attentionColor = m_attention->color();
+    p.markerSize = m_markerSize->value();
+    p.pulseRate = m_pulseRate->value();
+    p.backgroundTop = m_backgroundTop->color();
+    p.backgroundBottom = m_backgroundBottom->color();
+    p.pickRadius = m_pickRadius->value();
+    p.trackball = m_navigation->currentIndex() == 1;
+    return p;
+}
+
+}  // namespace fdp

@@ -1,0 +1,34 @@
+#pragma once
+
+#include "preferences.h"
+
+#include <QDialog>
+
+class QDoubleSpinBox;
+class QComboBox;
+
+namespace fdp {
+
+class ColorButton;
+
+// Edits a copy of the preferences; the caller applies and saves them when the dialog is accepted.
+class PreferencesDialog : public QDialog {
+    Q_OBJECT
+public:
+    explicit PreferencesDialog(const Preferences& preferences, QWidget* parent = nullptr);
+    Preferences preferences() const;
+
+private:
+    ColorButton* m_defined;
+    ColorButton* m_current;
+    ColorButton* m_candidate;
+    ColorButton* m_attention;
+    ColorButton* m_backgroundTop;
+    ColorButton* m_backgroundBottom;
+    QDoubleSpinBox* m_markerSize;
+    QDoubleSpinBox* m_pulseRate;
+    QDoubleSpinBox* m_pickRadius;
+    QComboBox* m_navigation;
+};
+
+}  // namespace fdp

@@ -1,0 +1,343 @@
+#include "viewport_widget.h"
+
+#include "document/document.h"
+#include "render/renderer.h"
+
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QWheelEvent>
+
+#include <cmath>
+
+namespace fdp {
+
+namespace {
+
+constexpr float kDragThreshold = 4.0f;  // logical pixels a press may move and still be a click
+
+glm::vec3 toGlm(const QColor& c) { return {float(c.redF()), float(c.greenF()), float(c.blueF())}; }
+
+}  // namespace
+
+ViewportWidget::ViewportWidget(Document* document, QWidget* parent) : QOpenGLWidget(parent), m_document(document)
+{
+    setFocusPolicy(Qt::StrongFocus);
+    setMouseTracking(true);
+    setMinimumSize(200, 150);
+    connect(m_document, &Document::sceneReplaced, this, &ViewportWidget::onSceneReplaced);
+    connect(m_document, &Document::visibilityChanged, this, &ViewportWidget::onVisibilityChanged);
+    m_pulseTimer.setInterval(33);
+    connect(&m_pulseTimer, &QTimer::timeout, this, qOverload<>(&QWidget::update));
+    m_clock.start();
+}
+
+ViewportWidget::~ViewportWidget()
+{
+    if (m_renderer && context()) {
+        makeCurrent();
+        releaseGL();
+        doneCurrent();
+    }
+}
+
+void ViewportWidget::releaseGL()
+{
+    if (m_renderer)
+        m_renderer->releaseGL();
+    m_renderer.reset();
+    m_sceneDirty = true;
+}
+
+render::Viewport ViewportWidget::viewport() const
+{
+    const qreal dpr = devicePixelRatioF();
+    return {std::max(1, int(std::lround(width() * dpr))), std::max(1, int(std::lround(height() * dpr))), float(dpr)};
+}
+
+glm::vec2 ViewportWidget::devicePoint(const QPointF& logical) const
+{
+    const float dpr = float(devicePixelRatioF());
+    return {float(logical.x()) * dpr, float(logical.y()) * dpr};
+}
+
+void ViewportWidget::initializeGL()
+{
+    std::string error;
+    m_renderer = render::Renderer::create(
+        reinterpret_cast<render::GetProcAddress>(+[](const char* name) {
+            return reinterpret_cast<void (*)()>(QOpenGLContext::currentContext()->getProcAddress(name));
+        }),
+        &error);
+    if (!m_renderer) {
+        emit glFailed(QString::fromStdString(error));
+        return;
+    }
+    m_glDescription = QString::fromStdString(m_renderer->glDescription());
+    // GL resources die with the context: free them while it is still current.
+    // initializeGL runs again when the widget moves to another window; connect to each new context once.
+    disconnect(m_contextConnection);
+    m_contextConnection = connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+        makeCurrent();
+        releaseGL();
+        doneCurrent();
+    });
+    m_sceneDirty = true;
+}
+
+void ViewportWidget::resizeGL(int, int) {}
+
+void ViewportWidget::paintGL()
+{
+    if (!m_renderer)
+        return;
+    if (m_sceneDirty) {
+        const LoadedModel* model = m_document->model();
+        m_renderer->setScene(model ? &model->scene : nullptr,
+                             model ? std::span<const render::TextureImage>(model->textures)
+                                   : std::span<const render::TextureImage>());
+        m_sceneDirty = false;
+    }
+    m_settings.pulsePhase = std::fmod(float(m_clock.elapsed()) * 0.001f * m_pulseRate, 1.0f);
+    m_frameMarkers = m_markers;
+    if (m_hover.surface >= 0)
+        m_frameMarkers.push_back({glm::vec3(m_hover.position.x(), m_hover.position.y(), m_hover.position.z()),
+                                  render::MarkerKind::Hover, {}});
+    m_renderer->render(m_camera, viewport(), m_settings, m_frameMarkers, defaultFramebufferObject());
+}
+
+void ViewportWidget::onSceneReplaced()
+{
+    m_sceneDirty = true;
+    m_hover = {};
+    m_settings.isolatedSurface = -1;
+    m_settings.hiddenSurfaces.clear();
+    frameAll();
+    emit hoverChanged(m_hover);
+}
+
+void ViewportWidget::onVisibilityChanged()
+{
+    m_settings.isolatedSurface = m_document->isolatedSurface();
+    m_settings.hiddenSurfaces = m_document->hiddenSurfaces();
+    if (m_hover.surface >= 0 && !m_document->isSurfaceVisible(m_hover.surface))
+        setHover({});
+    update();
+}
+
+void ViewportWidget::frameAll()
+{
+    const vrml::Scene* scene = m_document->scene();
+    const vrml::Bounds b = scene ? scene->bounds(true) : vrml::Bounds{};
+    if (b.empty)
+        m_camera.frame(glm::vec3(-1.0f), glm::vec3(1.0f));
+    else
+        m_camera.frame(b.min, b.max);
+    update();
+}
+
+void ViewportWidget::frameOn(const QVector3D& p)
+{
+    m_camera.focus({p.x(), p.y(), p.z()}, m_camera.sceneSize() * 0.08f);
+    update();
+}
+
+void ViewportWidget::setViewPreset(render::ViewPreset preset)
+{
+    m_camera.setPreset(preset);
+    update();
+}
+
+void ViewportWidget::toggleProjection()
+{
+    m_camera.setProjection(m_camera.projection() == render::Projection::Perspective ? render::Projection::Orthographic
+                                                                                    : render::Projection::Perspective);
+    update();
+}
+
+void ViewportWidget::setRenderMode(render::RenderMode mode)
+{
+    m_settings.mode = mode;
+    update();
+}
+
+void ViewportWidget::setXray(bool on)
+{
+    m_settings.xray = on;
+    update();
+}
+
+void ViewportWidget::setLabels(bool on)
+{
+    m_settings.markers.labels = on;
+    update();
+}
+
+void ViewportWidget::setMarkerStyle(const render::MarkerStyle& style)
+{
+    const bool labels = m_settings.markers.labels;
+    m_settings.markers = style;
+    m_settings.markers.labels = labels;
+    update();
+}
+
+void ViewportWidget::setBackground(const QColor& top, const QColor& bottom)
+{
+    m_settings.backgroundTop = toGlm(top);
+    m_settings.backgroundBottom = toGlm(bottom);
+    update();
+}
+
+void ViewportWidget::setMarkers(std::vector<render::Marker> markers)
+{
+    m_markers = std::move(markers);
+    bool pulsing = false;
+    for (const render::Marker& m : m_markers)
+        pulsing |= m.kind == render::MarkerKind::Current;
+    if (pulsing && !m_pulseTimer.isActive())
+        m_pulseTimer.start();
+    else if (!pulsing)
+        m_pulseTimer.stop();
+    update();
+}
+
+bool ViewportWidget::occlusionPicking() const
+{
+    const render::RenderMode mode = m_settings.mode;
+    return !m_settings.xray && (mode == render::RenderMode::Textured || mode == render::RenderMode::Solid ||
+                                mode == render::RenderMode::SolidWireframe);
+}
+
+render::PickResult ViewportWidget::pickAt(const QPointF& position)
+{
+    const vrml::Scene* scene = m_document->scene();
+    if (!scene || !m_renderer)
+        return {};
+    std::vector<render::PickSurface> surfaces;
+    surfaces.reserve(scene->surfaces.size());
+    for (std::size_t i = 0; i < scene->surfaces.size(); ++i)
+        surfaces.push_back({scene->surfaces[i].positions, m_document->isSurfaceVisible(int(i))});
+    render::PickQuery query;
+    query.cursor = devicePoint(position);
+    query.radius = m_pickRadius * float(devicePixelRatioF());
+    query.occlusion = occlusionPicking();
+    makeCurrent();
+    const unsigned fbo = defaultFramebufferObject();
+    const render::DepthSampler sampler = [this, fbo](int x, int y) { return m_renderer->readDepth(x, y, fbo); };
+    const render::PickResult result =
+        render::pickVertex(m_camera, viewport(), surfaces, query, query.occlusion ? &sampler : nullptr);
+    doneCurrent();
+    return result;
+}
+
+QPointF ViewportWidget::screenPosition(int surface, int vertex) const
+{
+    const vrml::Scene* scene = m_document->scene();
+    if (!scene || surface < 0 || std::size_t(surface) >= scene->surfaces.size() || vertex < 0 ||
+        std::size_t(vertex) >= scene->surfaces[std::size_t(surface)].positions.size())
+        return {-1, -1};
+    bool visible = false;
+    const glm::vec3 p = m_camera.worldToScreen(scene->surfaces[std::size_t(surface)].positions[std::size_t(vertex)],
+                                               viewport(), &visible);
+    if (!visible)
+        return {-1, -1};
+    const qreal dpr = devicePixelRatioF();
+    return {p.x / dpr, p.y / dpr};
+}
+
+QImage ViewportWidget::screenshot()
+{
+    return grabFramebuffer();
+}
+
+void ViewportWidget::setHover(const HoverInfo& hover)
+{
+    if (hover.surface == m_hover.surface && hover.vertex == m_hover.vertex && hover.occluded == m_hover.occluded)
+        return;
+    m_hover = hover;
+    emit hoverChanged(m_hover);
+    update();
+}
+
+void ViewportWidget::updateHover(const QPointF& position)
+{
+    const render::PickResult pick = pickAt(position);
+    if (!pick) {
+        setHover({});
+        return;
+    }
+    const glm::vec3 p = m_document->scene()->surfaces[std::size_t(pick.surface)].positions[std::size_t(pick.vertex)];
+    setHover({pick.surface, pick.vertex, QVector3D(p.x, p.y, p.z), pick.viewDistance, pick.occluded});
+}
+
+void ViewportWidget::mousePressEvent(QMouseEvent* event)
+{
+    m_pressPosition = m_lastPosition = event->position();
+    m_pressButton = event->button();
+    const bool alt = event->modifiers() & Qt::AltModifier;
+    const bool shift = event->modifiers() & Qt::ShiftModifier;
+    const bool ctrl = event->modifiers() & Qt::ControlModifier;
+    switch (event->button()) {
+    case Qt::LeftButton: m_drag = alt ? Drag::Orbit : Drag::Pending; break;
+    case Qt::MiddleButton: m_drag = shift || alt ? Drag::Pan : ctrl ? Drag::Zoom : Drag::Orbit; break;
+    case Qt::RightButton: m_drag = alt ? Drag::Zoom : Drag::Pan; break;
+    default: m_drag = Drag::None; break;
+    }
+    event->accept();
+}
+
+void ViewportWidget::mouseMoveEvent(QMouseEvent* event)
+{
+    const QPointF position = event->position();
+    if (m_drag == Drag::None) {
+        updateHover(position);
+        return;
+    }
+    if (m_drag == Drag::Pending) {
+        if (QLineF(position, m_pressPosition).length() < kDragThreshold)
+            return;
+        m_drag = Drag::Orbit;
+    }
+    const render::Viewport vp = viewport();
+    const glm::vec2 from = devicePoint(m_lastPosition), to = devicePoint(position);
+    switch (m_drag) {
+    case Drag::Orbit: m_camera.orbit(from, to, vp); break;
+    case Drag::Pan: m_camera.pan(from, to, vp); break;
+    case Drag::Zoom: m_camera.zoom((from.y - to.y) / (40.0f * vp.devicePixelRatio), devicePoint(m_pressPosition), vp); break;
+    default: break;
+    }
+    m_lastPosition = position;
+    update();
+}
+
+void ViewportWidget::mouseReleaseEvent(QMouseEvent* event)
+{
+    if (event->button() != m_pressButton)
+        return;
+    const bool click = m_drag == Drag::Pending;
+    m_drag = Drag::None;
+    m_pressButton = Qt::NoButton;
+    if (click) {
+        const render::PickResult pick = pickAt(event->position());
+        if (pick)
+            emit vertexPicked(pick.surface, pick.vertex);
+    }
+    updateHover(event->position());
+}
+
+void ViewportWidget::wheelEvent(QWheelEvent* event)
+{
+    const float steps = float(event->angleDelta().y()) / 120.0f;
+    if (steps != 0.0f) {
+        m_camera.zoom(steps, devicePoint(event->position()), viewport());
+        update();
+        updateHover(event->position());
+    }
+    event->accept();
+}
+
+void ViewportWidget::leaveEvent(QEvent*)
+{
+    setHover({});
+}
+
+}  // namespace fdp

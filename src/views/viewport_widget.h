@@ -1,0 +1,122 @@
+#pragma once
+
+#include "render/camera.h"
+#include "render/picking.h"
+#include "render/render_settings.h"
+
+#include <QElapsedTimer>
+#include <QOpenGLWidget>
+#include <QTimer>
+#include <QVector3D>
+
+#include <memory>
+#include <vector>
+
+namespace fdp {
+
+class Document;
+namespace render {
+class Renderer;
+}
+
+// What the cursor is over: a vertex of a visible surface, or nothing (surface -1).
+struct HoverInfo {
+    int surface = -1;
+    int vertex = -1;
+    QVector3D position;
+    float viewDistance = 0.0f;
+    bool occluded = false;  // behind geometry, pickable because of wireframe or x-ray
+};
+
+// A 3D view of the document's model. An adapter: initializeGL/resizeGL/paintGL only forward to the portable
+// renderer, mouse input goes to the camera and to the picker. Navigation, as in the artist's own tools:
+// left drag or Alt+left (Maya) or middle (Blender) orbits; right drag, Shift+middle or Alt+middle pans;
+// the wheel, Ctrl+middle or Alt+right zooms towards the cursor; a left click without dragging picks.
+class ViewportWidget : public QOpenGLWidget {
+    Q_OBJECT
+public:
+    explicit ViewportWidget(Document* document, QWidget* parent = nullptr);
+    ~ViewportWidget() override;
+
+    render::Camera& camera() { return m_camera; }
+    const render::RenderSettings& settings() const { return m_settings; }
+    render::Viewport viewport() const;
+
+    void setRenderMode(render::RenderMode mode);
+    render::RenderMode renderMode() const { return m_settings.mode; }
+    void setXray(bool on);
+    bool xray() const { return m_settings.xray; }
+    void setLabels(bool on);
+    void setMarkerStyle(const render::MarkerStyle& style);
+    void setBackground(const QColor& top, const QColor& bottom);
+    void setPickRadius(float deviceIndependentPixels) { m_pickRadius = deviceIndependentPixels; }
+    void setPulseRate(float hertz) { m_pulseRate = hertz; }
+    void setNavigationStyle(render::NavigationStyle style) { m_camera.setNavigationStyle(style); }
+    // Markers to draw over the model (feature points); the hover marker is added by the view itself.
+    void setMarkers(std::vector<render::Marker> markers);
+
+    void frameAll();
+    void frameOn(const QVector3D& point);
+    void setViewPreset(render::ViewPreset preset);
+    void toggleProjection();
+
+    // Whether a click now would test vertices against the rendered depth (solid and textured, no x-ray).
+    bool occlusionPicking() const;
+    // The pick a click at `position` (logical pixels, the widget's coordinates) would make.
+    render::PickResult pickAt(const QPointF& position);
+    // Where a vertex appears, in logical pixels; (-1, -1) when it is not in view. For tests and tools.
+    QPointF screenPosition(int surface, int vertex) const;
+    const HoverInfo& hover() const { return m_hover; }
+
+    // The view as it is on screen now.
+    QImage screenshot();
+    QString glDescription() const { return m_glDescription; }
+
+signals:
+    void vertexPicked(int surface, int vertex);
+    void hoverChanged(const fdp::HoverInfo& hover);
+    void glFailed(const QString& message);
+
+protected:
+    void initializeGL() override;
+    void resizeGL(int w, int h) override;
+    void paintGL() override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void leaveEvent(QEvent* event) override;
+
+private:
+    enum class Drag { None, Pending, Orbit, Pan, Zoom };
+
+    void onSceneReplaced();
+    void onVisibilityChanged();
+    void releaseGL();
+    void updateHover(const QPointF& position);
+    void setHover(const HoverInfo& hover);
+    glm::vec2 devicePoint(const QPointF& logical) const;
+
+    Document* m_document;
+    std::unique_ptr<render::Renderer> m_renderer;
+    render::Camera m_camera;
+    render::RenderSettings m_settings;
+    std::vector<render::Marker> m_markers;
+    std::vector<render::Marker> m_frameMarkers;
+    HoverInfo m_hover;
+    bool m_sceneDirty = true;
+    bool m_framePending = true;
+    QString m_glDescription;
+    QMetaObject::Connection m_contextConnection;
+
+    Drag m_drag = Drag::None;
+    QPointF m_pressPosition;
+    QPointF m_lastPosition;
+    Qt::MouseButton m_pressButton = Qt::NoButton;
+    float m_pickRadius = 10.0f;
+    float m_pulseRate = 1.2f;
+    QTimer m_pulseTimer;
+    QElapsedTimer m_clock;
+};
+
+}  // namespace fdp

@@ -1,0 +1,1 @@
+fdp_add_test_suite(facegen_tests fdp_facegen)
