@@ -22,6 +22,10 @@ option(FDP_WITH_COIN "Build the Coin3D differential test when libcoin-dev is pre
 option(FDP_SANITIZE "Build everything with ASan and UBSan" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 at -O3 reports std::string concatenation as an overlapping memcpy (GCC bug 105329, a false positive).
+  add_compile_options(-Wno-restrict)
+endif()
 if(FDP_BUILD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "FDP_BUILD_FUZZ needs clang (CC=clang CXX=clang++)")

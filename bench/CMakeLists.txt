@@ -4,7 +4,7 @@ find_package(benchmark REQUIRED)
 # Loading big models against a read-and-convert floor. The generated models (about 25 MB and 245 MB) are kept in
 # bench-data/ of the build folder and reused while their generator stamp is current.
 add_executable(vrml_load_bench vrml_load_bench.cpp)
-target_link_libraries(vrml_load_bench PRIVATE fdp_vrml fdp_facegen benchmark::benchmark)
+target_link_libraries(vrml_load_bench PRIVATE fdp_vrml fdp_facegen fdp_sys benchmark::benchmark)
 target_compile_definitions(vrml_load_bench PRIVATE FDP_BENCH_DATA_DIR="${CMAKE_BINARY_DIR}/bench-data")
 
 # Vertex picking against one transform pass.

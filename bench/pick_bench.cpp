@@ -1,5 +1,7 @@
-// pickVertex on big point clouds, against the cost of merely transforming every vertex once: the pick should
-// stay within a small multiple of one transform pass (and within 2 ms at 1M vertices).
+// pickVertex on big point clouds, against the cost of merely transforming every vertex once (BM_TransformPass):
+// the pick should cost no more than about one transform pass, and stay within 2 ms at 1M vertices. Times are wall
+// clock (UseRealTime), since the pick shares its scan with a helper thread. Run with --benchmark_repetitions=10
+// or so on a shared machine and read the _min rows.
 
 #include "render/camera.h"
 #include "render/picking.h"

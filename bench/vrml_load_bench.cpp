@@ -8,6 +8,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "sys/memory_tuning.h"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -232,4 +234,14 @@ BENCHMARK(BM_FloorReadAndConvert)
     ->UseRealTime();
 BENCHMARK(BM_LoadFile)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
-BENCHMARK_MAIN();
+// The same memory set-up as fdptool and fdpedit (src/sys/memory_tuning.h), so the figures are the programs'.
+int main(int argc, char** argv)
+{
+    fdp::sys::relaunchWithMemoryTuning(argv);
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv))
+        return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -1,4 +1,5 @@
 # Dependencies point one way: app -> views -> document -> render -> {fdp, vrml}.
+add_subdirectory(sys)
 add_subdirectory(vrml)
 add_subdirectory(facegen)
 add_subdirectory(render)

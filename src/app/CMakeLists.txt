@@ -10,4 +10,4 @@ target_link_libraries(fdp_app PUBLIC fdp_views)
 
 add_executable(fdpedit main.cpp)
 target_compile_definitions(fdpedit PRIVATE FDP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(fdpedit PRIVATE fdp_app)
+target_link_libraries(fdpedit PRIVATE fdp_app fdp_sys)

@@ -1,5 +1,6 @@
 #include "main_window.h"
 
+#include "sys/memory_tuning.h"
 #include "views/theme.h"
 
 #include <QApplication>
@@ -11,6 +12,7 @@
 
 int main(int argc, char** argv)
 {
+    fdp::sys::relaunchWithMemoryTuning(argv);
     QSurfaceFormat format;
     format.setVersion(3, 3);
     format.setProfile(QSurfaceFormat::CoreProfile);

@@ -5,4 +5,4 @@ add_executable(fdptool
   make_face_command.cpp
   json_writer.cpp
 )
-target_link_libraries(fdptool PRIVATE fdp_vrml fdp_facegen)
+target_link_libraries(fdptool PRIVATE fdp_vrml fdp_facegen fdp_sys)

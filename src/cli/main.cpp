@@ -1,5 +1,7 @@
 #include "commands.h"
 
+#include "sys/memory_tuning.h"
+
 #include <iostream>
 #include <string_view>
 #include <vector>
@@ -20,6 +22,7 @@ Run 'fdptool COMMAND --help' for the options of one command.
 
 int main(int argc, char** argv)
 {
+    fdp::sys::relaunchWithMemoryTuning(argv);
     std::vector<std::string_view> args(argv + 1, argv + argc);
     if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
         (args.empty() ? std::cerr : std::cout) << kUsage;

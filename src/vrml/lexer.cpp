@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 namespace fdp::vrml {
 
@@ -38,8 +39,12 @@ constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8
 // The decimals exporters write ("-0.123456", "6.13594e-005") have at most 19 significant digits and a small
 // exponent: then mantissa and power of ten are exact doubles and one multiplication or division rounds
 // correctly. Anything else goes to from_chars. Returns false for a malformed token.
+// Converts the number at `s` (sign, digits, point, exponent) and returns where it ends, or null when no
+// number starts there. The decimals exporters write ("-0.123456", "6.13594e-005") have at most 19
+// significant digits and a small exponent: then mantissa and power of ten are exact doubles and one
+// multiplication or division rounds correctly. Anything else goes to from_chars.
 template <typename T>
-bool parseNumber(const char* s, const char* end, T& out)
+const char* scanNumber(const char* s, const char* end, T& out)
 {
     const char* const start = s;
     bool negative = false;
@@ -78,7 +83,7 @@ bool parseNumber(const char* s, const char* end, T& out)
         }
     }
     if (!anyDigit)
-        return false;
+        return nullptr;
     if (s < end && (*s == 'e' || *s == 'E')) {
         ++s;
         bool negativeExp = false;
@@ -87,34 +92,38 @@ bool parseNumber(const char* s, const char* end, T& out)
             ++s;
         }
         if (s == end || !isDigit(*s))
-            return false;
+            return nullptr;
         int e = 0;
         for (; s < end && isDigit(*s); ++s)
             if (e < 100000)
                 e = e * 10 + (*s - '0');
         exponent += negativeExp ? -e : e;
     }
-    if (s != end)
-        return false;
     if (mantissa == 0) {
         out = negative ? T(-0.0) : T(0.0);
-        return true;
+        return s;
     }
     if (!lost && mantissa < (std::uint64_t(1) << 53) && exponent >= -22 && exponent <= 22) {
         double value = double(mantissa);
         value = exponent < 0 ? value / kPow10[-exponent] : value * kPow10[exponent];
         out = T(negative ? -value : value);
-        return true;
+        return s;
     }
     const char* digits = start + ((*start == '+' || *start == '-') ? 1 : 0);
     T value{};
-    const auto result = std::from_chars(digits, end, value);
-    if (result.ptr != end && result.ec != std::errc::result_out_of_range)
-        return false;
+    const auto result = std::from_chars(digits, s, value);
+    if (result.ptr != s && result.ec != std::errc::result_out_of_range)
+        return nullptr;
     if (result.ec == std::errc::result_out_of_range)
         value = exponent > 0 ? std::numeric_limits<T>::infinity() : T(0);
     out = negative ? -value : value;
-    return true;
+    return s;
+}
+
+template <typename T>
+bool parseNumber(const char* s, const char* end, T& out)
+{
+    return scanNumber(s, end, out) == end;
 }
 
 }  // namespace
@@ -342,7 +351,8 @@ std::size_t Lexer::numberSpan()
 std::string Lexer::badToken(std::size_t length) const
 {
     std::size_t n = length;
-    while (m_p + n < m_input.end() && n < 40 && kChars.idRest[static_cast<unsigned char>(m_p[n])])
+    while (m_p + n < m_input.end() && n < 40 &&
+           (kChars.idRest[static_cast<unsigned char>(m_p[n])] || m_p[n] == '.'))
         ++n;
     return std::string(m_p, std::min<std::size_t>(n, 40));
 }
@@ -471,5 +481,68 @@ bool Lexer::skipToken()
         return true;
     }
 }
+
+// Numbers of an MF field are the bulk of a model: read them in one tight loop over the window, without the
+// per-token bookkeeping of readFloat.
+template <typename T>
+bool Lexer::readNumbers(std::vector<T>& out)
+{
+    m_problem.clear();
+    m_found.clear();
+    for (;;) {
+        if (std::size_t(m_input.end() - m_p) < kMaxToken && !m_input.atEof())
+            ensure(kMaxToken);
+        const char* p = m_p;
+        const char* const end = m_input.end();
+        while (p < end && (*p == ' ' || *p == ',' || *p == '\t'))
+            ++p;
+        m_p = p;
+        if (p == end) {
+            if (!ensure(1))
+                return true;
+            continue;
+        }
+        const char c = *p;
+        if (c == '\n' || c == '\r' || c == '#') {
+            skipSpace();
+            continue;
+        }
+        if (!isDigit(c) && c != '-' && c != '+' && c != '.')
+            return true;
+        T value;
+        const char* after = nullptr;
+        if constexpr (std::is_same_v<T, std::int32_t>) {
+            // Decimal integers in range; anything else (hexadecimal, a point, overflow) takes readInt's path.
+            const char* s = p + (c == '-' || c == '+');
+            std::int64_t v = 0;
+            const char* q = s;
+            while (q < end && isDigit(*q) && q - s < 11)
+                v = v * 10 + (*q++ - '0');
+            const bool plain = q > s && q - s < 11 && (q == end || !kChars.number[static_cast<unsigned char>(*q)]);
+            if (plain && (c == '-' ? -v >= INT32_MIN : v <= INT32_MAX)) {
+                value = std::int32_t(c == '-' ? -v : v);
+                after = q;
+            } else {
+                std::int32_t slow;
+                if (!readInt(slow))
+                    return false;
+                out.push_back(slow);
+                continue;
+            }
+        } else {
+            after = scanNumber(p, end, value);
+        }
+        if (!after || (after < end && (kChars.number[static_cast<unsigned char>(*after)] ||
+                                       kChars.idRest[static_cast<unsigned char>(*after)]))) {
+            m_found = "the invalid number '" + badToken(std::size_t((after ? after : p + 1) - p)) + "'";
+            return false;
+        }
+        out.push_back(value);
+        m_p = after;
+    }
+}
+
+bool Lexer::readFloats(std::vector<float>& out) { return readNumbers(out); }
+bool Lexer::readInts(std::vector<std::int32_t>& out) { return readNumbers(out); }
 
 }  // namespace fdp::vrml

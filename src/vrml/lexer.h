@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace fdp::vrml {
 
@@ -40,6 +41,10 @@ public:
     bool readInt(std::int32_t& out);
     // TRUE or FALSE.
     bool readBool(bool& out);
+    // Appends numbers up to the first token that is not one (left for the caller: ']' normally). Returns false
+    // at a badly formed number, with lastFound() saying what it was. readInts takes decimal and hexadecimal.
+    bool readFloats(std::vector<float>& out);
+    bool readInts(std::vector<std::int32_t>& out);
 
     // Why the last read failed when the next token had the right kind but a bad form ("number out of range",
     // "unterminated string"); empty otherwise. Cleared by each read.
@@ -60,6 +65,8 @@ private:
     std::size_t numberSpan();
     bool finishNumber(std::size_t length);
     std::string badToken(std::size_t length) const;
+    template <typename T>
+    bool readNumbers(std::vector<T>& out);
 
     Input& m_input;
     const char* m_p;

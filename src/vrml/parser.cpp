@@ -570,25 +570,31 @@ private:
                        bool bracketed)
     {
         const int perElement = floatsPerElement(type);
-        if (perElement > 0) {
+        if (perElement > 0 && bracketed) {
             std::vector<float>& out = m_floatScratch;
             out.clear();
-            for (;;) {
-                if (bracketed && m_lex.accept(']'))
-                    break;
-                float x;
-                for (int i = 0; i < perElement; ++i) {
-                    if (!m_lex.readFloat(x)) {
-                        if (bracketed && i == 0)
-                            return expected(describeType(type) + " or ']' for " + quoted(name));
-                        return failValue(type, name);
-                    }
-                    out.push_back(x);
-                }
-                if (!bracketed)
-                    break;
-            }
+            if (!m_lex.readFloats(out))
+                return expected(describeType(type) + " or ']' for " + quoted(name));
+            if (out.size() % std::size_t(perElement) != 0)
+                return failValue(type, name);
+            if (!m_lex.accept(']'))
+                return expected(describeType(type) + " or ']' for " + quoted(name));
             v.floats.assign(out.begin(), out.end());
+            return true;
+        }
+        if (perElement > 0) {
+            v.floats.resize(std::size_t(perElement));
+            for (int i = 0; i < perElement; ++i)
+                if (!m_lex.readFloat(v.floats[std::size_t(i)]))
+                    return failValue(type, name);
+            return true;
+        }
+        if ((type == FieldType::MFInt32) && bracketed) {
+            std::vector<std::int32_t>& out = m_intScratch;
+            out.clear();
+            if (!m_lex.readInts(out) || !m_lex.accept(']'))
+                return expected("an integer or ']' for " + quoted(name));
+            v.ints.assign(out.begin(), out.end());
             return true;
         }
         switch (type) {
