@@ -3,6 +3,7 @@ add_executable(fdptool
   main.cpp
   info_command.cpp
   make_face_command.cpp
+  render_command.cpp
   json_writer.cpp
 )
-target_link_libraries(fdptool PRIVATE fdp_vrml fdp_facegen fdp_sys)
+target_link_libraries(fdptool PRIVATE fdp_vrml fdp_facegen fdp_render_headless fdp_sys)

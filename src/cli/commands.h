@@ -9,6 +9,7 @@ namespace fdp::cli {
 // Each command takes its own arguments (after the command name) and returns the process exit code:
 // 0 success, 1 the input could not be read or processed, 2 the arguments were wrong.
 int runInfo(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+int runRender(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 int runMakeFace(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
 }  // namespace fdp::cli

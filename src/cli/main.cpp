@@ -12,6 +12,8 @@ constexpr const char* kUsage = R"(usage: fdptool COMMAND [ARGS]
 
 commands:
   info MODEL [--json] [--vertices]   surfaces, counts, materials, textures, bounds and warnings of a VRML97 model
+  render MODEL -o OUT.png [--size WxH] [--mode MODE] [--view VIEW] [--ortho] [--surface N]
+                                     draw a model off-screen (OSMesa) into a PNG
   make-face -o OUT.wrl [--vertices N] [--variant K] [--scale S]
                                      write a generated face model (for tests, benchmarks and demos)
 
@@ -32,6 +34,8 @@ int main(int argc, char** argv)
     const std::span<const std::string_view> rest(args.data() + 1, args.size() - 1);
     if (command == "info")
         return fdp::cli::runInfo(rest, std::cout, std::cerr);
+    if (command == "render")
+        return fdp::cli::runRender(rest, std::cout, std::cerr);
     if (command == "make-face")
         return fdp::cli::runMakeFace(rest, std::cout, std::cerr);
     std::cerr << "fdptool: unknown command '" << command << "'\n" << kUsage;

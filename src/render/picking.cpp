@@ -3,11 +3,14 @@
 #include <glm/vec4.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
+#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <mutex>
 #include <system_error>
 #include <thread>
 #include <utility>
@@ -20,9 +23,11 @@ namespace {
 // Occlusion mode keeps this many of the nearest candidates per scan; only when all of them are hidden and more
 // were seen does it scan again for the next ones.
 constexpr std::size_t kOcclusionBatch = 256;
-// Below this many vertices a second thread is not worth it: starting and joining one costs 25-60 us here, and a
-// single-threaded scan of 200k vertices about 190 us (bench/pick_bench.cpp), of which it saves half.
-constexpr std::size_t kParallelMinVertices = 200'000;
+// Below this many vertices the helper thread is not worth waking (a few microseconds, more on a loaded machine):
+// one thread scans 100k vertices in about 100 us (bench/pick_bench.cpp).
+constexpr std::size_t kParallelMinVertices = 100'000;
+// The unit of work the two threads take turns at: about 30 us, the longest the caller waits for the helper.
+constexpr std::size_t kChunkVertices = 32 * 1024;
 // The scan's cheap box test is widened by this many pixels so that rounding never makes it stricter than the
 // exact per-candidate test.
 constexpr float kBoxSlack = 1.0f;
@@ -211,26 +216,113 @@ void scanRange(const Setup& s, std::span<const PickSurface> surfaces, std::size_
     }
 }
 
+// A scan shared out in chunks: whoever is free takes the next one.
+struct ScanJob {
+    const Setup& setup;
+    std::span<const PickSurface> surfaces;
+    std::size_t total;
+    std::atomic<std::size_t> next{0};
+    BestCandidates helperBest;  // touched only by the helper thread while it is in the job
+
+    void work(BestCandidates& best) {
+        for (;;) {
+            const std::size_t begin = next.fetch_add(kChunkVertices, std::memory_order_relaxed);
+            if (begin >= total) return;
+            scanRange(setup, surfaces, begin, std::min(begin + kChunkVertices, total), best);
+        }
+    }
+};
+
+// One helper thread for every pick in the process, started on the first big one and parked between picks. A
+// thread per pick would cost 25-60 us to start and join; worse, on a loaded machine the pick would wait for a
+// helper the scheduler has not run yet. Here the calling thread takes chunks itself and only waits for a chunk
+// the helper is in the middle of: a pick is never much slower than on one thread, and about twice as fast when
+// the second core is free. Serves one pick at a time; concurrent picks scan on their own threads.
+class ScanHelper {
+public:
+    // Null when there is no second core or no thread to be had.
+    static ScanHelper* instance() {
+        static ScanHelper* helper = [] {
+            if (std::thread::hardware_concurrency() < 2) return static_cast<ScanHelper*>(nullptr);
+            static ScanHelper instance;
+            return instance.m_thread.joinable() ? &instance : nullptr;
+        }();
+        return helper;
+    }
+
+    // Lets the helper join `job`; false when it is busy with another pick.
+    bool offer(ScanJob* job) {
+        const std::lock_guard<std::mutex> lock(m_mutex);
+        if (m_job || m_busy) return false;
+        m_job = job;
+        m_wake.notify_one();
+        return true;
+    }
+
+    // After the caller has run out of chunks: makes sure the helper is out of `job` (or never enters it).
+    void withdraw(ScanJob* job) {
+        std::unique_lock<std::mutex> lock(m_mutex);
+        if (m_job == job) m_job = nullptr;
+        m_left.wait(lock, [this] { return !m_busy; });
+    }
+
+    ~ScanHelper() {
+        {
+            const std::lock_guard<std::mutex> lock(m_mutex);
+            m_stop = true;
+        }
+        m_wake.notify_one();
+        if (m_thread.joinable()) m_thread.join();
+    }
+
+private:
+    ScanHelper() {
+        try {
+            m_thread = std::thread([this] { run(); });
+        } catch (const std::system_error&) {
+            // Stays unjoinable: instance() reports no helper.
+        }
+    }
+
+    void run() {
+        std::unique_lock<std::mutex> lock(m_mutex);
+        for (;;) {
+            m_wake.wait(lock, [this] { return m_stop || m_job; });
+            if (m_stop) return;
+            ScanJob* job = m_job;
+            m_job = nullptr;
+            m_busy = true;
+            lock.unlock();
+            job->work(job->helperBest);
+            lock.lock();
+            m_busy = false;
+            m_left.notify_all();
+        }
+    }
+
+    std::mutex m_mutex;
+    std::condition_variable m_wake, m_left;
+    ScanJob* m_job = nullptr;
+    bool m_busy = false;
+    bool m_stop = false;
+    std::thread m_thread;
+};
+
 BestCandidates collect(const Setup& s, std::span<const PickSurface> surfaces, std::size_t total,
                        std::size_t capacity, const Candidate* after) {
     BestCandidates best(capacity, after);
-    // hardware_concurrency() reads /sys on Linux: once is enough.
-    static const bool haveSecondCore = std::thread::hardware_concurrency() >= 2;
-    if (total >= kParallelMinVertices && haveSecondCore) {
-        BestCandidates other(capacity, after);
-        const std::size_t half = total / 2;
-        try {
-            std::thread helper([&] { scanRange(s, surfaces, half, total, other); });
-            scanRange(s, surfaces, 0, half, best);
-            helper.join();
-            best.merge(other);
-            return best;
-        } catch (const std::system_error&) {
-            // No thread to be had: fall through to one.
-            best = BestCandidates(capacity, after);
-        }
+    ScanHelper* helper = total >= kParallelMinVertices ? ScanHelper::instance() : nullptr;
+    if (!helper) {
+        scanRange(s, surfaces, 0, total, best);
+        return best;
     }
-    scanRange(s, surfaces, 0, total, best);
+    ScanJob job{s, surfaces, total, {0}, BestCandidates(capacity, after)};
+    const bool shared = helper->offer(&job);
+    job.work(best);
+    if (shared) {
+        helper->withdraw(&job);
+        best.merge(job.helperBest);
+    }
     return best;
 }
 

@@ -48,8 +48,8 @@ struct PickResult {
 // Details: "inside the viewport" means the projection lies in [0, width] x [0, height]; depth is sampled at the
 // vertex's own pixel (floor of its projection, clamped to the viewport); `depth` is only ever called on the
 // calling thread (so it may read back from the GL context current there), at most once per pixel, usually once
-// per pick. Above a few hundred thousand vertices the scan is split with one helper thread. Memory use does not
-// grow with the vertex count.
+// per pick. From 100k vertices on, the scan is shared with one helper thread (one per process, started on first
+// use, parked between picks). Memory use does not grow with the vertex count.
 PickResult pickVertex(const Camera& camera, const Viewport& viewport, std::span<const PickSurface> surfaces,
                       const PickQuery& query, const DepthSampler* depth = nullptr);
 

@@ -164,7 +164,7 @@ bool decodePng(std::span<const std::uint8_t> data, TextureImage& image, std::str
         return fail(error, "PNG: not a PNG file (bad signature)");
     std::size_t pos = kSignature.size();
     std::uint32_t width = 0, height = 0;
-    int colorType = -1;
+    int colorType = -1, depth = 0;
     bool seenHeader = false, seenEnd = false;
     std::vector<std::uint8_t> idat;
     std::vector<std::uint8_t> palette;  // RGBA entries
@@ -191,16 +191,18 @@ bool decodePng(std::span<const std::uint8_t> data, TextureImage& image, std::str
             seenHeader = true;
             width = getU32(body);
             height = getU32(body + 4);
-            const int depth = body[8];
+            depth = body[8];
             colorType = body[9];
             if (width == 0 || height == 0 || width > kMaxSide || height > kMaxSide)
                 return fail(error, "PNG: image size " + std::to_string(width) + "x" + std::to_string(height) +
                                        " out of range (at most 16384x16384)");
-            if (depth != 8)
-                return fail(error, "PNG: only 8-bit images are supported (this one has " + std::to_string(depth) +
-                                       " bits per sample)");
-            if (colorType != 0 && colorType != 2 && colorType != 3 && colorType != 4 && colorType != 6)
-                return fail(error, "PNG: bad colour type " + std::to_string(colorType));
+            const bool depthOk = colorType == 0   ? (depth == 1 || depth == 2 || depth == 4 || depth == 8 || depth == 16)
+                                 : colorType == 3 ? (depth == 1 || depth == 2 || depth == 4 || depth == 8)
+                                 : colorType == 2 || colorType == 4 || colorType == 6 ? (depth == 8 || depth == 16)
+                                                                                      : false;
+            if (!depthOk)
+                return fail(error, "PNG: bad colour type " + std::to_string(colorType) + " with " +
+                                       std::to_string(depth) + " bits per sample");
             if (body[10] != 0 || body[11] != 0)
                 return fail(error, "PNG: unknown compression or filter method");
             if (body[12] != 0)
@@ -236,7 +238,9 @@ bool decodePng(std::span<const std::uint8_t> data, TextureImage& image, std::str
         return fail(error, "PNG: palette image without a palette");
 
     const std::size_t channels = colorType == 0 ? 1 : colorType == 2 ? 3 : colorType == 3 ? 1 : colorType == 4 ? 2 : 4;
-    const std::size_t stride = std::size_t(width) * channels;
+    const std::size_t bitsPerPixel = channels * std::size_t(depth);
+    const std::size_t stride = (std::size_t(width) * bitsPerPixel + 7) / 8;
+    const std::size_t filterBpp = std::max<std::size_t>(1, bitsPerPixel / 8);
     const std::size_t rawSize = (stride + 1) * height;
     std::vector<std::uint8_t> raw(rawSize);
 
@@ -259,8 +263,22 @@ bool decodePng(std::span<const std::uint8_t> data, TextureImage& image, std::str
         if (row[0] > 4)
             return fail(error, "PNG: bad filter type in row " + std::to_string(y));
         const std::uint8_t* prior = y > 0 ? row - stride : zeros.data();
-        unfilterRow(row[0], row + 1, prior, stride, channels);
+        unfilterRow(row[0], row + 1, prior, stride, filterBpp);
     }
+
+    // Sample c of pixel x at its own depth (1 to 16 bits).
+    const auto sampleAt = [&](const std::uint8_t* src, std::uint32_t x, std::size_t c) -> unsigned {
+        const std::size_t index = std::size_t(x) * channels + c;
+        if (depth == 16)
+            return unsigned(src[2 * index]) << 8 | src[2 * index + 1];
+        if (depth == 8)
+            return src[index];
+        const std::size_t bit = index * std::size_t(depth);
+        return (src[bit / 8] >> (8 - depth - int(bit % 8))) & ((1u << depth) - 1);
+    };
+    const unsigned maxValue = (1u << depth) - 1;
+    const auto to8 = [&](unsigned v) { return std::uint8_t(depth == 16 ? v >> 8 : v * 255 / maxValue); };
+    const auto key = [&](int i) { return unsigned(transparentKey[std::size_t(2 * i)]) << 8 | transparentKey[std::size_t(2 * i + 1)]; };
 
     image.width = int(width);
     image.height = int(height);
@@ -269,30 +287,37 @@ bool decodePng(std::span<const std::uint8_t> data, TextureImage& image, std::str
         const std::uint8_t* src = raw.data() + (stride + 1) * y + 1;
         std::uint8_t* dst = image.rgba.data() + std::size_t(width) * 4 * y;
         for (std::uint32_t x = 0; x < width; ++x, dst += 4) {
-            const std::uint8_t* p = src + x * channels;
             switch (colorType) {
-            case 0:
-                dst[0] = dst[1] = dst[2] = p[0];
-                if (hasKey && transparentKey[1] == p[0] && transparentKey[0] == 0)
+            case 0: {
+                const unsigned v = sampleAt(src, x, 0);
+                dst[0] = dst[1] = dst[2] = to8(v);
+                if (hasKey && key(0) == v)
                     dst[3] = 0;
                 break;
-            case 2:
-                std::memcpy(dst, p, 3);
-                if (hasKey && transparentKey[1] == p[0] && transparentKey[3] == p[1] && transparentKey[5] == p[2] &&
-                    transparentKey[0] == 0 && transparentKey[2] == 0 && transparentKey[4] == 0)
+            }
+            case 2: {
+                const unsigned r = sampleAt(src, x, 0), g = sampleAt(src, x, 1), b = sampleAt(src, x, 2);
+                dst[0] = to8(r);
+                dst[1] = to8(g);
+                dst[2] = to8(b);
+                if (hasKey && key(0) == r && key(1) == g && key(2) == b)
                     dst[3] = 0;
                 break;
-            case 3:
-                if (std::size_t(p[0]) * 4 >= palette.size())
+            }
+            case 3: {
+                const std::size_t entry = sampleAt(src, x, 0);
+                if (entry * 4 >= palette.size())
                     return fail(error, "PNG: palette index out of range");
-                std::memcpy(dst, palette.data() + std::size_t(p[0]) * 4, 4);
+                std::memcpy(dst, palette.data() + entry * 4, 4);
                 break;
+            }
             case 4:
-                dst[0] = dst[1] = dst[2] = p[0];
-                dst[3] = p[1];
+                dst[0] = dst[1] = dst[2] = to8(sampleAt(src, x, 0));
+                dst[3] = to8(sampleAt(src, x, 1));
                 break;
             default:
-                std::memcpy(dst, p, 4);
+                for (std::size_t c = 0; c < 4; ++c)
+                    dst[c] = to8(sampleAt(src, x, c));
                 break;
             }
         }

@@ -39,8 +39,9 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    // Uploads the scene's surfaces and decorations. `textures[i]` is surface i's image (empty: none). The scene
-    // must outlive the renderer or the next setScene (its positions are not copied).
+    // Uploads the scene's surfaces and decorations. `textures[i]` is surface i's image (empty: none; a
+    // PixelTexture is then taken from the surface itself). The scene must outlive the renderer or the next
+    // setScene: the renderer keeps a pointer to it for the materials.
     void setScene(const vrml::Scene* scene, std::span<const TextureImage> textures = {});
 
     // Draws into framebuffer `framebuffer` (QOpenGLWidget's own, or 0) of the given size. The frame is drawn

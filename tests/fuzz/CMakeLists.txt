@@ -6,3 +6,4 @@ function(fdp_add_fuzzer name)
 endfunction()
 
 fdp_add_fuzzer(vrml_parser_fuzz fdp_vrml)
+fdp_add_fuzzer(sgi_image_fuzz fdp_image)

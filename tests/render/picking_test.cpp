@@ -364,6 +364,36 @@ TEST_P(PickDifferential, MatchesTheBruteForceReference) {
     EXPECT_GT(hits, picks);
 }
 
+TEST(Pick, ConcurrentPicksAgree) {
+    // Several threads picking at once share the one helper thread or scan alone; all get the same answers.
+    const Cloud cloud = makeCloud(400000, 11);
+    const Viewport vp{640, 480, 1.0f};
+    Camera camera;
+    camera.frame(glm::vec3(-1.0f), glm::vec3(1.0f));
+    std::vector<PickQuery> queries(6);
+    for (std::size_t k = 0; k < queries.size(); ++k) {
+        queries[k].cursor = glm::vec2(camera.worldToScreen(cloud.positions[0][k * 1000], vp));
+        queries[k].radius = 6.0f;
+    }
+    std::vector<PickResult> expected;
+    for (const PickQuery& q : queries) expected.push_back(pickVertex(camera, vp, cloud.surfaces, q));
+    std::vector<std::thread> threads;
+    std::vector<int> mismatches(4, 0);
+    for (std::size_t t = 0; t < mismatches.size(); ++t) {
+        threads.emplace_back([&, t] {
+            for (int round = 0; round < 3; ++round) {
+                for (std::size_t k = 0; k < queries.size(); ++k) {
+                    const PickResult r = pickVertex(camera, vp, cloud.surfaces, queries[k]);
+                    if (r.surface != expected[k].surface || r.vertex != expected[k].vertex) ++mismatches[t];
+                }
+            }
+        });
+    }
+    for (std::thread& t : threads) t.join();
+    for (const int m : mismatches) EXPECT_EQ(m, 0);
+    for (const PickResult& r : expected) EXPECT_TRUE(r);
+}
+
 TEST(Pick, ReadsEachDepthPixelAtMostOnceAndRescansPastManyHiddenCandidates) {
     // A thousand candidates left of the cursor, all behind a wall, and one visible vertex farther away on the
     // right: the pick must go past more candidates than it keeps at once, and sample each pixel only once.
