@@ -32,7 +32,7 @@ add_library(fdp_render STATIC
   label_font.cpp
 )
 target_include_directories(fdp_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(fdp_render PUBLIC fdp_vrml fdp_image glm::glm PRIVATE fdp_glad)
+target_link_libraries(fdp_render PUBLIC fdp_vrml fdp_image glm::glm PRIVATE fdp_glad Threads::Threads)
 
 # Off-screen contexts for fdptool render and the image tests. Kept apart so that the Qt views never link OSMesa.
 find_package(PkgConfig REQUIRED)
