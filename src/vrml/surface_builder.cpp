@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace fdp::vrml {
 
@@ -215,12 +216,10 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
     const glm::mat4& m = instance.matrix;
     surface.positions.resize(n);
     std::vector<bool> finite(n, true);
-    bool anyNonFinite = false;
     for (std::size_t i = 0; i < n; ++i) {
         const glm::vec3 p = vec3At(points, i);
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
             finite[i] = false;
-            anyNonFinite = true;
             warn.add(fieldPos(*coordNode, "point"), "coordinate point " + std::to_string(i) +
                                                         " is not a finite number; faces using it are skipped");
         }
@@ -245,7 +244,6 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
     while (k < coordIndex.size()) {
         slots.clear();
         bool bad = false;
-        std::size_t start = k;
         for (; k < coordIndex.size() && coordIndex[k] >= 0; ++k)
             slots.push_back(std::uint32_t(k));
         const bool terminated = k < coordIndex.size();
@@ -266,7 +264,6 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
             if (!finite[std::size_t(v)])
                 bad = true;
         }
-        (void)start;
         if (!bad && slots.size() >= 3) {
             polygon.clear();
             for (std::uint32_t s : slots)
@@ -286,142 +283,153 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
         }
         ++face;
     }
-    const std::uint32_t faceCount = face;
-    (void)anyNonFinite;
 
     surface.triangles.resize(cornerSlots.size());
     for (std::size_t t = 0; t < cornerSlots.size(); ++t)
         for (int c = 0; c < 3; ++c)
             surface.triangles[t].v[c] = std::uint32_t(coordIndex[cornerSlots[t][c]]);
 
-    // Per-corner attributes.
+    // Attributes are looked up per corner through the slot k of the corner in coordIndex; no per-corner array
+    // is kept except the computed normals, so a 2M-triangle face does not allocate (and fault in) 100 MB of
+    // temporaries.
     const std::size_t corners = cornerSlots.size() * 3;
-    std::vector<glm::vec3> cornerNormal(corners);
-    bool normalsGiven = false;
+    auto slotOf = [&](std::size_t c) { return cornerSlots[c / 3][c % 3]; };
+    auto indexAt = [&](const std::vector<std::int32_t>& index, bool perVertex, std::size_t c) -> std::int64_t {
+        const std::uint32_t slot = slotOf(c);
+        if (perVertex)
+            return index.empty() ? coordIndex[slot] : (slot < index.size() ? index[slot] : -1);
+        const std::uint32_t f = faceOf[c / 3];
+        return index.empty() ? std::int64_t(f) : (f < index.size() ? index[f] : -1);
+    };
+    // The attribute indices of every corner must lie in [0, count); returns the first bad one, if any.
+    auto firstBad = [&](const std::vector<std::int32_t>& index, bool perVertex,
+                        std::size_t count) -> std::optional<std::int64_t> {
+        for (std::size_t c = 0; c < corners; ++c) {
+            const std::int64_t idx = indexAt(index, perVertex, c);
+            if (idx < 0 || std::size_t(idx) >= count)
+                return idx;
+        }
+        return std::nullopt;
+    };
+    auto sameAsCoordIndex = [&](const std::vector<std::int32_t>& index) {
+        return index.empty() || index == coordIndex;
+    };
+
+    // Normals: given (an index per corner into `givenNormals`) or computed (a vector per corner).
+    const std::vector<float>* givenNormals = nullptr;
+    const std::vector<std::int32_t>* normalIndex = &kNoInts;
+    bool normalPerVertex = true;
     if (NodePtr normalNode = typedNode(ifs, "normal", "Normal", diagnostics); normalNode && normalNode->getFloats("vector")) {
-        const std::vector<float>& vectors = *normalNode->getFloats("vector");
-        const std::size_t count = vectors.size() / 3;
-        const std::vector<std::int32_t>& normalIndex = ifs.getInts("normalIndex") ? *ifs.getInts("normalIndex") : kNoInts;
-        const bool perVertex = ifs.getBool("normalPerVertex", true);
-        const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(m));
-        normalsGiven = true;
-        for (std::size_t t = 0; t < cornerSlots.size() && normalsGiven; ++t)
-            for (int c = 0; c < 3; ++c) {
-                const std::uint32_t slot = cornerSlots[t][c];
-                std::int64_t idx;
-                if (perVertex)
-                    idx = normalIndex.empty() ? coordIndex[slot] : (slot < normalIndex.size() ? normalIndex[slot] : -1);
-                else
-                    idx = normalIndex.empty() ? faceOf[t] : (faceOf[t] < normalIndex.size() ? normalIndex[faceOf[t]] : -1);
-                if (idx < 0 || std::size_t(idx) >= count) {
-                    warn.add(fieldPos(ifs, "normalIndex"), "normal index " + std::to_string(idx) + " is out of range (" +
-                                                               std::to_string(count) + " normals); normals are computed instead");
-                    normalsGiven = false;
-                    break;
-                }
-                glm::vec3 nrm = normalMatrix * vec3At(vectors, std::size_t(idx));
-                const float len = glm::length(nrm);
-                cornerNormal[3 * t + c] = len > 0.0f && std::isfinite(len) ? nrm / len : glm::vec3(0, 0, 1);
-            }
+        givenNormals = normalNode->getFloats("vector");
+        normalIndex = ifs.getInts("normalIndex") ? ifs.getInts("normalIndex") : &kNoInts;
+        normalPerVertex = ifs.getBool("normalPerVertex", true);
+        const auto bad = firstBad(*normalIndex, normalPerVertex, givenNormals->size() / 3);
+        if (bad) {
+            warn.add(fieldPos(ifs, "normalIndex"), "normal index " + std::to_string(*bad) + " is out of range (" +
+                                                       std::to_string(givenNormals->size() / 3) +
+                                                       " normals); normals are computed instead");
+            givenNormals = nullptr;
+        }
     }
-    if (!normalsGiven)
+    std::vector<glm::vec3> cornerNormal;
+    if (!givenNormals)
         cornerNormal = computeCornerNormals(surface.positions, surface.triangles, ifs.getFloat("creaseAngle", 0.0f), faceOf);
+    const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(m));
+    auto givenNormal = [&](std::int64_t idx) {
+        const glm::vec3 nrm = normalMatrix * vec3At(*givenNormals, std::size_t(idx));
+        const float len = glm::length(nrm);
+        return len > 0.0f && std::isfinite(len) ? nrm / len : glm::vec3(0, 0, 1);
+    };
 
     std::vector<glm::vec2> uvTable;
-    std::vector<std::uint32_t> cornerUv;  // index into uvTable per corner, kNone when absent
+    const std::vector<std::int32_t>* texIndex = &kNoInts;
+    bool hasUv = false;
     const NodePtr texCoordNode = typedNode(ifs, "texCoord", "TextureCoordinate", diagnostics);
     if (texCoordNode && texCoordNode->getFloats("point")) {
         const std::vector<float>& tp = *texCoordNode->getFloats("point");
         uvTable.resize(tp.size() / 2);
         for (std::size_t i = 0; i < uvTable.size(); ++i)
             uvTable[i] = {tp[2 * i], tp[2 * i + 1]};
-        const std::vector<std::int32_t>& texIndex = ifs.getInts("texCoordIndex") ? *ifs.getInts("texCoordIndex") : kNoInts;
-        cornerUv.assign(corners, kNone);
-        bool ok = true;
-        for (std::size_t c = 0; c < corners && ok; ++c) {
-            const std::uint32_t slot = cornerSlots[c / 3][c % 3];
-            const std::int64_t idx = texIndex.empty() ? coordIndex[slot] : (slot < texIndex.size() ? texIndex[slot] : -1);
-            if (idx < 0 || std::size_t(idx) >= uvTable.size()) {
-                warn.add(fieldPos(ifs, "texCoordIndex"), "texture coordinate index " + std::to_string(idx) +
-                                                             " is out of range (" + std::to_string(uvTable.size()) +
-                                                             " coordinates); texture coordinates are ignored");
-                ok = false;
-            } else {
-                cornerUv[c] = std::uint32_t(idx);
-            }
-        }
-        if (!ok) {
-            cornerUv.clear();
+        texIndex = ifs.getInts("texCoordIndex") ? ifs.getInts("texCoordIndex") : &kNoInts;
+        const auto bad = firstBad(*texIndex, true, uvTable.size());
+        hasUv = !bad;
+        if (bad) {
+            warn.add(fieldPos(ifs, "texCoordIndex"), "texture coordinate index " + std::to_string(*bad) +
+                                                         " is out of range (" + std::to_string(uvTable.size()) +
+                                                         " coordinates); texture coordinates are ignored");
             uvTable.clear();
         }
     } else if (surface.hasTexture && n > 0) {
-        uvTable = defaultTexCoords(points);
-        cornerUv.resize(corners);
-        for (std::size_t c = 0; c < corners; ++c)
-            cornerUv[c] = std::uint32_t(coordIndex[cornerSlots[c / 3][c % 3]]);
+        uvTable = defaultTexCoords(points);  // indexed like the points
+        hasUv = true;
     }
-    if (!uvTable.empty() && instance.appearance)
+    if (hasUv && instance.appearance)
         applyTextureTransform(instance.appearance->getNode("textureTransform").get(), uvTable);
 
-    std::vector<std::uint32_t> cornerColor;
     std::vector<glm::vec4> colorTable;
+    const std::vector<std::int32_t>* colorIndex = &kNoInts;
+    bool colorPerVertex = true;
+    bool hasColor = false;
     if (NodePtr colorNode = typedNode(ifs, "color", "Color", diagnostics); colorNode && colorNode->getFloats("color")) {
         const std::vector<float>& cf = *colorNode->getFloats("color");
         colorTable.resize(cf.size() / 3);
         for (std::size_t i = 0; i < colorTable.size(); ++i)
             colorTable[i] = colorAt(cf, i);
-        const std::vector<std::int32_t>& colorIndex = ifs.getInts("colorIndex") ? *ifs.getInts("colorIndex") : kNoInts;
-        const bool perVertex = ifs.getBool("colorPerVertex", true);
-        cornerColor.assign(corners, kNone);
-        bool ok = true;
-        for (std::size_t c = 0; c < corners && ok; ++c) {
-            const std::uint32_t slot = cornerSlots[c / 3][c % 3];
-            const std::uint32_t f = faceOf[c / 3];
-            std::int64_t idx;
-            if (perVertex)
-                idx = colorIndex.empty() ? coordIndex[slot] : (slot < colorIndex.size() ? colorIndex[slot] : -1);
-            else
-                idx = colorIndex.empty() ? f : (f < colorIndex.size() ? colorIndex[f] : -1);
-            if (idx < 0 || std::size_t(idx) >= colorTable.size()) {
-                warn.add(fieldPos(ifs, "colorIndex"), "color index " + std::to_string(idx) + " is out of range (" +
-                                                          std::to_string(colorTable.size()) + " colors); colors are ignored");
-                ok = false;
-            } else {
-                cornerColor[c] = std::uint32_t(idx);
-            }
-        }
-        if (!ok)
-            cornerColor.clear();
-        (void)faceCount;
+        colorIndex = ifs.getInts("colorIndex") ? ifs.getInts("colorIndex") : &kNoInts;
+        colorPerVertex = ifs.getBool("colorPerVertex", true);
+        const auto bad = firstBad(*colorIndex, colorPerVertex, colorTable.size());
+        hasColor = !bad;
+        if (bad)
+            warn.add(fieldPos(ifs, "colorIndex"), "color index " + std::to_string(*bad) + " is out of range (" +
+                                                      std::to_string(colorTable.size()) + " colors); colors are ignored");
     }
 
-    // Render vertices: corners of one position with equal attributes share one vertex. The candidates of a
-    // position are chained through `next`, so the search stays local and needs no hash map.
     RenderMesh& r = surface.render;
+    // The common export: every attribute indexed like the points. Then render vertex i is point i.
+    const bool identity = givenNormals && normalPerVertex && sameAsCoordIndex(*normalIndex) &&
+                          givenNormals->size() / 3 >= n && (!hasUv || (sameAsCoordIndex(*texIndex) && uvTable.size() >= n)) &&
+                          (!hasColor || (colorPerVertex && sameAsCoordIndex(*colorIndex) && colorTable.size() >= n));
+    if (identity) {
+        r.positionOf.resize(n);
+        r.normals.resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            r.positionOf[i] = std::uint32_t(i);
+            r.normals[i] = givenNormal(std::int64_t(i));
+        }
+        if (hasUv)
+            r.texCoords.assign(uvTable.begin(), uvTable.begin() + std::ptrdiff_t(n));
+        if (hasColor)
+            r.colors.assign(colorTable.begin(), colorTable.begin() + std::ptrdiff_t(n));
+        r.triangles = surface.triangles;
+        return surface;
+    }
+
+    // Otherwise corners of one point with equal attributes share one render vertex. The candidates of a point
+    // are chained through `next`, so the search stays local and needs no hash map.
     std::vector<std::uint32_t> head(n, kNone);
-    std::vector<std::uint32_t> next;
-    std::vector<std::uint32_t> renderUv, renderColor;
-    r.positionOf.reserve(n);
-    r.normals.reserve(n);
+    std::vector<std::uint32_t> next, renderNormal, renderUv, renderColor;
     next.reserve(n);
+    renderNormal.reserve(n);
+    r.positionOf.reserve(n);
     r.triangles.resize(cornerSlots.size());
-    const bool hasUv = !cornerUv.empty();
-    const bool hasColor = !cornerColor.empty();
     for (std::size_t c = 0; c < corners; ++c) {
         const std::uint32_t pos = surface.triangles[c / 3].v[c % 3];
-        const glm::vec3& nrm = cornerNormal[c];
-        const std::uint32_t uv = hasUv ? cornerUv[c] : kNone;
-        const std::uint32_t col = hasColor ? cornerColor[c] : kNone;
+        // Given normals compare by index; computed ones by value (the first corner of the vertex holds it).
+        const std::uint32_t nrm = givenNormals ? std::uint32_t(indexAt(*normalIndex, normalPerVertex, c)) : std::uint32_t(c);
+        const std::uint32_t uv = hasUv ? std::uint32_t(indexAt(*texIndex, true, c)) : kNone;
+        const std::uint32_t col = hasColor ? std::uint32_t(indexAt(*colorIndex, colorPerVertex, c)) : kNone;
         std::uint32_t found = kNone;
-        for (std::uint32_t rv = head[pos]; rv != kNone; rv = next[rv])
-            if (r.normals[rv] == nrm && (!hasUv || renderUv[rv] == uv) && (!hasColor || renderColor[rv] == col)) {
+        for (std::uint32_t rv = head[pos]; rv != kNone; rv = next[rv]) {
+            const bool sameNormal = givenNormals ? renderNormal[rv] == nrm : cornerNormal[renderNormal[rv]] == cornerNormal[c];
+            if (sameNormal && (!hasUv || renderUv[rv] == uv) && (!hasColor || renderColor[rv] == col)) {
                 found = rv;
                 break;
             }
+        }
         if (found == kNone) {
             found = std::uint32_t(r.positionOf.size());
             r.positionOf.push_back(pos);
-            r.normals.push_back(nrm);
+            renderNormal.push_back(nrm);
             next.push_back(head[pos]);
             head[pos] = found;
             if (hasUv)
@@ -431,6 +439,9 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
         }
         r.triangles[c / 3].v[c % 3] = found;
     }
+    r.normals.resize(renderNormal.size());
+    for (std::size_t i = 0; i < renderNormal.size(); ++i)
+        r.normals[i] = givenNormals ? givenNormal(renderNormal[i]) : cornerNormal[renderNormal[i]];
     if (hasUv) {
         r.texCoords.resize(renderUv.size());
         for (std::size_t i = 0; i < renderUv.size(); ++i)
