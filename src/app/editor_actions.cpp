@@ -59,6 +59,8 @@ EditorActions::EditorActions(QObject* parent)
 
     frameAll = make(parent, QObject::tr("&Frame all"), QObject::tr("Fit the whole model in the view"),
                     {QKeySequence(Qt::Key_Home), QKeySequence(Qt::Key_A | Qt::SHIFT)}, "frame-all");
+    frameVertex = make(parent, QObject::tr("Frame &vertex"), QObject::tr("Zoom in on the vertex under the cursor, or the one last picked"),
+                       {keypad(Qt::Key_Period), QKeySequence(Qt::Key_F)});
     viewFront = make(parent, QObject::tr("&Front"), QObject::tr("Look at the face from the front"), {keypad(Qt::Key_1), QKeySequence(Qt::ALT | Qt::Key_1)}, "view-front");
     viewBack = make(parent, QObject::tr("&Back"), QObject::tr("Look at the back of the head"), {keypad(Qt::Key_1, Qt::CTRL), QKeySequence(Qt::ALT | Qt::CTRL | Qt::Key_1)});
     viewLeft = make(parent, QObject::tr("&Left side"), QObject::tr("The face's left side (the camera on +x)"), {keypad(Qt::Key_3), QKeySequence(Qt::ALT | Qt::Key_3)}, "view-side");
@@ -82,7 +84,7 @@ EditorActions::EditorActions(QObject* parent)
 QList<QAction*> EditorActions::all() const
 {
     return {open, screenshot, quit, preferences, textured, solid, solidWireframe, wireframe, points, xray, labels,
-            frameAll, viewFront, viewBack, viewLeft, viewRight, viewTop, viewBottom, projection, isolate, hideSurface,
+            frameAll, frameVertex, viewFront, viewBack, viewLeft, viewRight, viewTop, viewBottom, projection, isolate, hideSurface,
             showAll, shortcuts, about};
 }
 

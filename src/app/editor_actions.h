@@ -28,6 +28,7 @@ struct EditorActions {
     QAction* labels;
 
     QAction* frameAll;
+    QAction* frameVertex;
     QAction* viewFront;
     QAction* viewBack;
     QAction* viewLeft;

@@ -117,6 +117,7 @@ void MainWindow::createMenus()
     view->addAction(a.labels);
     view->addSeparator();
     view->addAction(a.frameAll);
+    view->addAction(a.frameVertex);
     QMenu* cameras = view->addMenu(tr("&Camera"));
     for (QAction* c : {a.viewFront, a.viewBack, a.viewLeft, a.viewRight, a.viewTop, a.viewBottom})
         cameras->addAction(c);
@@ -202,6 +203,7 @@ void MainWindow::connectActions()
     connect(a.xray, &QAction::toggled, m_viewport, &ViewportWidget::setXray);
     connect(a.labels, &QAction::toggled, m_viewport, &ViewportWidget::setLabels);
     connect(a.frameAll, &QAction::triggered, m_viewport, &ViewportWidget::frameAll);
+    connect(a.frameVertex, &QAction::triggered, m_viewport, &ViewportWidget::frameOnVertex);
     const std::pair<QAction*, render::ViewPreset> presets[] = {
         {a.viewFront, render::ViewPreset::Front}, {a.viewBack, render::ViewPreset::Back},
         {a.viewLeft, render::ViewPreset::Left},   {a.viewRight, render::ViewPreset::Right},

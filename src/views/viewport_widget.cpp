@@ -109,6 +109,7 @@ void ViewportWidget::onSceneReplaced()
 {
     m_sceneDirty = true;
     m_hover = {};
+    m_hasPicked = false;
     m_settings.isolatedSurface = -1;
     m_settings.hiddenSurfaces.clear();
     frameAll();
@@ -139,6 +140,14 @@ void ViewportWidget::frameOn(const QVector3D& p)
 {
     m_camera.focus({p.x(), p.y(), p.z()}, m_camera.sceneSize() * 0.08f);
     update();
+}
+
+void ViewportWidget::frameOnVertex()
+{
+    if (m_hover.surface >= 0)
+        frameOn(m_hover.position);
+    else if (m_hasPicked)
+        frameOn(m_lastPicked);
 }
 
 void ViewportWidget::setViewPreset(render::ViewPreset preset)
@@ -318,8 +327,13 @@ void ViewportWidget::mouseReleaseEvent(QMouseEvent* event)
     m_pressButton = Qt::NoButton;
     if (click) {
         const render::PickResult pick = pickAt(event->position());
-        if (pick)
+        if (pick) {
+            const glm::vec3 p =
+                m_document->scene()->surfaces[std::size_t(pick.surface)].positions[std::size_t(pick.vertex)];
+            m_lastPicked = QVector3D(p.x, p.y, p.z);
+            m_hasPicked = true;
             emit vertexPicked(pick.surface, pick.vertex);
+        }
     }
     updateHover(event->position());
 }

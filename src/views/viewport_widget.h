@@ -57,6 +57,8 @@ public:
 
     void frameAll();
     void frameOn(const QVector3D& point);
+    // Zooms in on the hovered vertex, else on the last one picked; does nothing when there is neither.
+    void frameOnVertex();
     void setViewPreset(render::ViewPreset preset);
     void toggleProjection();
 
@@ -104,6 +106,8 @@ private:
     std::vector<render::Marker> m_markers;
     std::vector<render::Marker> m_frameMarkers;
     HoverInfo m_hover;
+    QVector3D m_lastPicked;
+    bool m_hasPicked = false;
     bool m_sceneDirty = true;
     bool m_framePending = true;
     QString m_glDescription;

@@ -30,6 +30,7 @@ std::shared_ptr<ParsedFile> parseFile(const std::string& path, const LoadOptions
     auto parsed = std::make_shared<ParsedFile>();
     ParseOptions parseOptions;
     parseOptions.maxNodeDepth = options.limits.maxNodeDepth;
+    parseOptions.maxProtoNodes = options.limits.maxProtoNodes;
     const bool ok = parseVrml(*input, path, parseOptions, *parsed, diagnostics);
     if (input->cancelled() && cancelled) {
         *cancelled = true;
@@ -83,6 +84,7 @@ LoadResult loadText(std::string_view text, const std::string& path, const LoadOp
     auto parsed = std::make_shared<ParsedFile>();
     ParseOptions parseOptions;
     parseOptions.maxNodeDepth = options.limits.maxNodeDepth;
+    parseOptions.maxProtoNodes = options.limits.maxProtoNodes;
     if (!parseVrml(*input, path, parseOptions, *parsed, diagnostics))
         parsed = nullptr;
     return finish(parsed, path, options, std::move(diagnostics));

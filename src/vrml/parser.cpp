@@ -472,9 +472,9 @@ private:
         const BodySize size = bodySize(proto);
         m_expandedNodes += size.nodes;
         m_expandedValues += size.values;
-        if (m_expandedNodes > kMaxExpandedNodes || m_expandedValues > kMaxExpandedValues)
-            return error(pos, "PROTO instances expand to more than " + std::to_string(kMaxExpandedNodes) +
-                                  " nodes or " + std::to_string(kMaxExpandedValues) + " values; the file is refused");
+        if (m_expandedNodes > m_options.maxProtoNodes || m_expandedValues > m_options.maxProtoValues)
+            return error(pos, "PROTO instances expand to more than " + std::to_string(m_options.maxProtoNodes) +
+                                  " nodes or " + std::to_string(m_options.maxProtoValues) + " values; the file is refused");
         std::unordered_map<const Node*, NodePtr> copies;
         out = instantiate(proto.body.front(), proto, given, copies);
         out->pos = pos;
@@ -772,9 +772,7 @@ private:
     std::vector<std::int32_t> m_intScratch;
     std::unordered_set<std::string> m_warnedProtos;
     std::vector<std::string> m_defining;  // DEF names whose nodes are being parsed
-    // PROTO expansion copies bodies while parsing; these bound what a hostile file can make it copy.
-    static constexpr std::size_t kMaxExpandedNodes = 500'000;
-    static constexpr std::size_t kMaxExpandedValues = 100'000'000;
+    // PROTO expansion copies bodies while parsing; ParseOptions bound what a hostile file can make it copy.
     std::size_t m_expandedNodes = 0;
     std::size_t m_expandedValues = 0;
     std::unordered_map<const ProtoDecl*, BodySize> m_bodySizes;

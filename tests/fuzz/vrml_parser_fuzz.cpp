@@ -13,6 +13,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     options.threads = 1;
     options.limits.maxShapeInstances = 2000;
     options.limits.maxWorldVertices = 2'000'000;
+    options.limits.maxNodeInstances = 200'000;
+    options.limits.maxProtoNodes = 20'000;  // the corpus' PROTO bomb must stay fast under the sanitizers
     const auto result = fdp::vrml::loadText(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.wrl",
                                             options);
     if (result.ok() != result.errorMessage().empty())

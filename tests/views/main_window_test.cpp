@@ -2,6 +2,7 @@
 #include "app/editor_actions.h"
 #include "app/main_window.h"
 #include "document/document.h"
+#include "document/model_loader.h"
 #include "views/surface_panel.h"
 #include "views/viewport_widget.h"
 
@@ -12,7 +13,9 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTest>
+#include <QTemporaryDir>
 #include <QTimer>
+#include <QFile>
 
 #include <string_view>
 
@@ -133,6 +136,40 @@ TEST_F(MainWindowTest, ScreenshotShowsTheModelOverTheBackground)
     const QColor atCorner = shot.pixelColor(2, 2);
     EXPECT_GT(std::abs(atModel.red() - atCorner.red()) + std::abs(atModel.green() - atCorner.green()), 40)
         << atModel.name().toStdString() << " vs " << atCorner.name().toStdString();
+}
+
+TEST_F(MainWindowTest, FrameVertexCentresTheCameraOnTheHoveredVertex)
+{
+    hoverAt(view->screenPosition(0, 2));
+    ASSERT_EQ(view->hover().vertex, 2);
+    const float before = view->camera().distance();
+    window->actions().frameVertex->trigger();
+    const glm::vec3 target = view->camera().target();
+    EXPECT_NEAR(target.x, 1.0f, 1e-4f);
+    EXPECT_NEAR(target.y, 1.0f, 1e-4f);
+    EXPECT_NEAR(target.z, 0.0f, 1e-4f);
+    EXPECT_LT(view->camera().distance(), before);
+}
+
+TEST_F(MainWindowTest, LoadingCanBeCancelledAndKeepsTheOpenModel)
+{
+    QTemporaryDir dir;
+    QFile big(dir.filePath("big.wrl"));
+    ASSERT_TRUE(big.open(QIODevice::WriteOnly));
+    big.write("#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { coord Coordinate { point [\n");
+    const QByteArray line = "0.123456 -0.654321 0.5,\n";
+    for (int i = 0; i < 400000; ++i)
+        big.write(line);
+    big.write("] } coordIndex [ 0 1 2 -1 ] } }\n");
+    big.close();
+    QSignalSpy failed(window.get(), &MainWindow::modelFailed);
+    QSignalSpy opened(window.get(), &MainWindow::modelOpened);
+    window->openModel(big.fileName());
+    window->loader()->cancel();
+    ASSERT_TRUE(failed.wait(10000));
+    EXPECT_TRUE(opened.isEmpty());
+    EXPECT_EQ(window->document()->surfaceCount(), 2);
+    EXPECT_TRUE(window->windowTitle().startsWith("two-layers.wrl"));
 }
 
 TEST_F(MainWindowTest, BrokenModelReportsItsErrorAndKeepsTheOldOne)
