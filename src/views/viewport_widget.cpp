@@ -118,7 +118,17 @@ void ViewportWidget::onSceneReplaced()
 
 void ViewportWidget::onVisibilityChanged()
 {
-    m_settings.isolatedSurface = m_document->isolatedSurface();
+    const int isolated = m_document->isolatedSurface();
+    const bool newlyIsolated = isolated >= 0 && isolated != m_settings.isolatedSurface;
+    m_settings.isolatedSurface = isolated;
+    // Like a local view: an isolated surface (a tongue, an eye) is brought to fill the view.
+    if (newlyIsolated) {
+        vrml::Bounds b;
+        for (const glm::vec3& p : m_document->scene()->surfaces[std::size_t(isolated)].positions)
+            b.extend(p);
+        if (!b.empty)
+            m_camera.frame(b.min, b.max);
+    }
     m_settings.hiddenSurfaces = m_document->hiddenSurfaces();
     if (m_hover.surface >= 0 && !m_document->isSurfaceVisible(m_hover.surface))
         setHover({});

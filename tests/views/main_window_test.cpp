@@ -110,6 +110,7 @@ TEST_F(MainWindowTest, IsolatingTheBackSurfaceMakesItsVerticesPickable)
     hoverAt(QPointF(2, 2));  // nothing hovered: the command takes the list's selection
     window->actions().isolate->trigger();
     EXPECT_EQ(window->document()->isolatedSurface(), 1);
+    EXPECT_NEAR(view->camera().target().z, -1.0f, 1e-4f);  // the view frames the isolated surface
     repaint();
     EXPECT_EQ(clickAt(view->screenPosition(1, 4)), std::make_pair(1, 4));
     EXPECT_EQ(clickAt(view->screenPosition(0, 4)), std::make_pair(-1, -1));  // the front sheet is not drawn
