@@ -20,7 +20,7 @@ function(fdp_add_test_suite name)
     FDP_TEST_DATA_DIR="${FDP_TEST_DATA_DIR}"
     FDP_SHARED_DATA_DIR="${FDP_SHARED_DATA_DIR}"
     FDP_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 endfunction()
 
 add_subdirectory(vrml)
