@@ -4,6 +4,10 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <thread>
 #include <type_traits>
 
 namespace fdp::vrml {
@@ -482,6 +486,195 @@ bool Lexer::skipToken()
     }
 }
 
+namespace {
+
+// One helper thread that parses the second half of a window while the lexer's thread parses the first.
+class HalfWorker {
+public:
+    HalfWorker() : m_thread([this] { loop(); }) {}
+    ~HalfWorker()
+    {
+        {
+            std::lock_guard<std::mutex> lock(m_mutex);
+            m_quit = true;
+        }
+        m_wake.notify_one();
+        m_thread.join();
+    }
+    void start(std::function<void()> job)
+    {
+        {
+            std::lock_guard<std::mutex> lock(m_mutex);
+            m_job = std::move(job);
+            m_done = false;
+        }
+        m_wake.notify_one();
+    }
+    void wait()
+    {
+        std::unique_lock<std::mutex> lock(m_mutex);
+        m_finished.wait(lock, [this] { return m_done; });
+    }
+
+private:
+    void loop()
+    {
+        std::unique_lock<std::mutex> lock(m_mutex);
+        for (;;) {
+            m_wake.wait(lock, [this] { return m_quit || m_job; });
+            if (m_quit)
+                return;
+            std::function<void()> job = std::move(m_job);
+            m_job = nullptr;
+            lock.unlock();
+            job();
+            lock.lock();
+            m_done = true;
+            m_finished.notify_one();
+        }
+    }
+
+    std::mutex m_mutex;
+    std::condition_variable m_wake;
+    std::condition_variable m_finished;
+    std::function<void()> m_job;
+    bool m_done = true;
+    bool m_quit = false;
+    std::thread m_thread;
+};
+
+// Numbers and separators only, from `p` to `end` (which the caller cut at white space). Returns false at
+// anything else: the caller then reads the run again the careful way, which reports the exact problem.
+template <typename T>
+bool parseRun(const char* p, const char* end, std::vector<T>& out, std::uint64_t& lines, const char*& lineStart)
+{
+    while (p < end) {
+        const char c = *p;
+        if (c == ' ' || c == '\t' || c == ',') {
+            ++p;
+            continue;
+        }
+        if (c == '\n' || c == '\r') {
+            ++p;
+            if (c == '\r' && p < end && *p == '\n')
+                ++p;
+            ++lines;
+            lineStart = p;
+            continue;
+        }
+        T value;
+        const char* after;
+        if constexpr (std::is_same_v<T, std::int32_t>) {
+            const bool negative = c == '-';
+            const char* s = p + (c == '-' || c == '+');
+            std::int64_t v = 0;
+            const char* q = s;
+            while (q < end && isDigit(*q) && q - s < 11)
+                v = v * 10 + (*q++ - '0');
+            if (q == s || q - s >= 11 || (negative ? -v < INT32_MIN : v > INT32_MAX))
+                return false;
+            value = std::int32_t(negative ? -v : v);
+            after = q;
+        } else {
+            after = scanNumber(p, end, value);
+            if (!after)
+                return false;
+        }
+        if (after < end && (kChars.number[static_cast<unsigned char>(*after)] || kChars.idRest[static_cast<unsigned char>(*after)]))
+            return false;
+        out.push_back(value);
+        p = after;
+    }
+    return true;
+}
+
+}  // namespace
+
+struct Lexer::Bulk {
+    HalfWorker worker;
+    std::vector<float> floats;
+    std::vector<std::int32_t> ints;
+};
+
+Lexer::~Lexer() = default;
+
+// The numbers of a large array, one window at a time, on two cores: the window up to ']' (or up to its last
+// white space) is cut at a line end near its middle and each half is converted on its own thread. Returns
+// false, having consumed nothing, when the window is small or holds anything but numbers.
+template <typename T>
+bool Lexer::readNumbersInBulk(std::vector<T>& out)
+{
+    constexpr std::size_t kMinBulk = 256 * 1024;
+    const char* const begin = m_p;
+    const char* const windowEnd = m_input.end();
+    if (std::size_t(windowEnd - begin) < kMinBulk)
+        return false;
+    // After a run that failed, the careful path reads up to its end before bulk is tried again.
+    const std::uint64_t here = m_input.baseOffset() + std::uint64_t(begin - m_input.begin());
+    if (here < m_bulkRetryAt)
+        return false;
+    // Whatever makes this window unfit for bulk holds for the rest of it: do not look again before its end.
+    const auto notHere = [&] {
+        m_bulkRetryAt = m_input.baseOffset() + std::uint64_t(windowEnd - m_input.begin());
+        return false;
+    };
+    const std::size_t span = std::size_t(windowEnd - begin);
+    const char* stop = static_cast<const char*>(std::memchr(begin, ']', span));
+    if (std::memchr(begin, '#', std::size_t((stop ? stop : windowEnd) - begin)))
+        return notHere();  // comments inside the array: the careful path
+    if (!stop) {
+        if (m_input.atEof())
+            return notHere();
+        stop = windowEnd;
+        while (stop > begin && stop[-1] != '\n')
+            --stop;  // a number may continue in the next window: stop at the last line end
+    }
+    if (std::size_t(stop - begin) < kMinBulk)
+        return notHere();
+    const char* middle = begin + (stop - begin) / 2;
+    while (middle < stop && *middle != '\n')
+        ++middle;
+    if (middle == stop)
+        return notHere();
+    ++middle;
+    if (!m_bulk)
+        m_bulk = std::make_unique<Bulk>();
+    std::vector<T>& second = [this]() -> std::vector<T>& {
+        if constexpr (std::is_same_v<T, float>)
+            return m_bulk->floats;
+        else
+            return m_bulk->ints;
+    }();
+    second.clear();
+    std::uint64_t secondLines = 0;
+    const char* secondLineStart = nullptr;
+    bool secondOk = false;
+    m_bulk->worker.start([&] { secondOk = parseRun(middle, stop, second, secondLines, secondLineStart); });
+    const std::size_t before = out.size();
+    // Grow geometrically: reserving just this window's share each time would copy the whole array each time.
+    const std::size_t needed = before + std::size_t(stop - begin) / 6;
+    if (out.capacity() < needed)
+        out.reserve(std::max(needed, 2 * out.capacity()));
+    std::uint64_t firstLines = 0;
+    const char* firstLineStart = nullptr;
+    const bool firstOk = parseRun(begin, middle, out, firstLines, firstLineStart);
+    m_bulk->worker.wait();
+    if (!firstOk || !secondOk) {
+        out.resize(before);
+        m_bulkRetryAt = m_input.baseOffset() + std::uint64_t(stop - m_input.begin());
+        return false;
+    }
+    out.insert(out.end(), second.begin(), second.end());
+    const char* lastLineStart = secondLineStart ? secondLineStart : firstLineStart;
+    m_line += firstLines + secondLines;
+    if (lastLineStart) {
+        m_lineStart = m_input.baseOffset() + std::uint64_t(lastLineStart - m_input.begin());
+        m_lineContinuations = 0;
+    }
+    m_p = stop;
+    return true;
+}
+
 // Numbers of an MF field are the bulk of a model: read them in one tight loop over the window, without the
 // per-token bookkeeping of readFloat.
 template <typename T>
@@ -492,6 +685,8 @@ bool Lexer::readNumbers(std::vector<T>& out)
     for (;;) {
         if (std::size_t(m_input.end() - m_p) < kMaxToken && !m_input.atEof())
             ensure(kMaxToken);
+        if (readNumbersInBulk(out))
+            continue;
         const char* p = m_p;
         const char* const end = m_input.end();
         while (p < end && (*p == ' ' || *p == ',' || *p == '\t'))

@@ -4,6 +4,7 @@
 #include "input.h"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,6 +22,7 @@ public:
 
     // Starts `skip` bytes into the input's window (past a byte order mark).
     explicit Lexer(Input& input, std::size_t skip = 0);
+    ~Lexer();
 
     // The kind of the next token (after white space); Token::End at the end of the input.
     Token peek();
@@ -67,6 +69,11 @@ private:
     std::string badToken(std::size_t length) const;
     template <typename T>
     bool readNumbers(std::vector<T>& out);
+    template <typename T>
+    bool readNumbersInBulk(std::vector<T>& out);
+    struct Bulk;
+    std::unique_ptr<Bulk> m_bulk;  // the helper thread, started by the first large array
+    std::uint64_t m_bulkRetryAt = 0;
 
     Input& m_input;
     const char* m_p;

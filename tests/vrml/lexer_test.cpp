@@ -215,3 +215,89 @@ TEST(Lexer, TokensAcrossWindowBoundaries)
 
 }  // namespace
 }  // namespace fdp::vrml
+
+namespace fdp::vrml {
+namespace {
+
+// Large arrays are converted on two threads a window at a time; the result, the line count and the place of
+// a bad number must be exactly what the one-number-at-a-time path gives.
+std::string writeTemp(const std::string& text)
+{
+    char path[] = "/tmp/fdp-bulk-XXXXXX";
+    const int fd = mkstemp(path);
+    EXPECT_GE(fd, 0);
+    EXPECT_EQ(write(fd, text.data(), text.size()), ssize_t(text.size()));
+    close(fd);
+    return path;
+}
+
+TEST(Lexer, BulkArraysMatchTheCarefulPath)
+{
+    std::string text;
+    std::vector<float> expected;
+    std::vector<std::int32_t> expectedInts;
+    int lines = 0;
+    for (int i = 0; text.size() < 5 * Input::kChunk; ++i) {
+        const float v = float(i % 1000) * 0.0137f - 3.0f;
+        char buf[32];
+        const auto r = std::to_chars(buf, buf + sizeof buf, v);
+        text.append(buf, r.ptr);
+        text += (i % 3 == 2) ? (i % 2 ? ",\r\n" : ",\n") : " ";
+        lines += i % 3 == 2;
+        expected.push_back(v);
+    }
+    text += "] ";
+    for (int i = 0; text.size() < 9 * Input::kChunk; ++i) {
+        text += std::to_string(i % 7 == 6 ? -1 : i * 37 % 100003);
+        text += i % 8 == 7 ? "\n" : ", ";
+        lines += i % 8 == 7;
+        expectedInts.push_back(i % 7 == 6 ? -1 : i * 37 % 100003);
+    }
+    text += "]\nend";
+    ++lines;
+    const std::string path = writeTemp(text);
+    std::string error;
+    auto input = Input::openFile(path, error);
+    ASSERT_TRUE(input) << error;
+    Lexer lexer(*input);
+    std::vector<float> floats;
+    ASSERT_TRUE(lexer.readFloats(floats));
+    ASSERT_EQ(floats.size(), expected.size());
+    EXPECT_EQ(floats, expected);
+    ASSERT_TRUE(lexer.accept(']'));
+    std::vector<std::int32_t> ints;
+    ASSERT_TRUE(lexer.readInts(ints));
+    EXPECT_EQ(ints, expectedInts);
+    ASSERT_TRUE(lexer.accept(']'));
+    EXPECT_EQ(lexer.pos().line, lines + 1);
+    EXPECT_EQ(lexer.pos().column, 1);
+    unlink(path.c_str());
+}
+
+TEST(Lexer, BadNumberDeepInABulkArrayIsReportedWhereItIs)
+{
+    std::string text;
+    int line = 1;
+    while (text.size() < 3 * Input::kChunk) {
+        text += "0.25 -1.5 2\n";
+        ++line;
+    }
+    text += "0.25 1.2.3 2\n";
+    for (int i = 0; i < 1000; ++i)
+        text += "1 2 3\n";
+    text += "]";
+    const std::string path = writeTemp(text);
+    std::string error;
+    auto input = Input::openFile(path, error);
+    ASSERT_TRUE(input) << error;
+    Lexer lexer(*input);
+    std::vector<float> floats;
+    EXPECT_FALSE(lexer.readFloats(floats));
+    EXPECT_EQ(lexer.lastFound(), "the invalid number '1.2.3'");
+    EXPECT_EQ(lexer.pos().line, line);
+    EXPECT_EQ(lexer.pos().column, 6);
+    unlink(path.c_str());
+}
+
+}  // namespace
+}  // namespace fdp::vrml
