@@ -74,39 +74,27 @@ bool MarkerPass::create(const GladGLContext& gl, std::string* error)
         !m_labelProgram.build(gl, "label", shaders::kLabelVertex, shaders::kLabelFragment, error))
         return false;
 
+    // One attribute of a per-instance vertex layout.
+    const auto instanced = [&gl](GLuint index, GLint size, GLsizei stride, std::size_t offset) {
+        gl.EnableVertexAttribArray(index);
+        gl.VertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offset));
+        gl.VertexAttribDivisor(index, 1);
+    };
     gl.GenVertexArrays(1, &m_markerVao);
     gl.GenBuffers(1, &m_markerVbo);
     gl.BindVertexArray(m_markerVao);
     gl.BindBuffer(GL_ARRAY_BUFFER, m_markerVbo);
-    gl.EnableVertexAttribArray(0);
-    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MarkerInstance),
-                           reinterpret_cast<void*>(offsetof(MarkerInstance, center)));
-    gl.VertexAttribDivisor(0, 1);
-    gl.EnableVertexAttribArray(1);
-    gl.VertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(MarkerInstance),
-                           reinterpret_cast<void*>(offsetof(MarkerInstance, color)));
-    gl.VertexAttribDivisor(1, 1);
-    gl.EnableVertexAttribArray(2);
-    gl.VertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(MarkerInstance),
-                           reinterpret_cast<void*>(offsetof(MarkerInstance, kind)));
-    gl.VertexAttribDivisor(2, 1);
+    instanced(0, 3, sizeof(MarkerInstance), offsetof(MarkerInstance, center));
+    instanced(1, 4, sizeof(MarkerInstance), offsetof(MarkerInstance, color));
+    instanced(2, 1, sizeof(MarkerInstance), offsetof(MarkerInstance, kind));
 
     gl.GenVertexArrays(1, &m_labelVao);
     gl.GenBuffers(1, &m_labelVbo);
     gl.BindVertexArray(m_labelVao);
     gl.BindBuffer(GL_ARRAY_BUFFER, m_labelVbo);
-    gl.EnableVertexAttribArray(0);
-    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(GlyphInstance),
-                           reinterpret_cast<void*>(offsetof(GlyphInstance, anchor)));
-    gl.VertexAttribDivisor(0, 1);
-    gl.EnableVertexAttribArray(1);
-    gl.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(GlyphInstance),
-                           reinterpret_cast<void*>(offsetof(GlyphInstance, offset)));
-    gl.VertexAttribDivisor(1, 1);
-    gl.EnableVertexAttribArray(2);
-    gl.VertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(GlyphInstance),
-                           reinterpret_cast<void*>(offsetof(GlyphInstance, glyph)));
-    gl.VertexAttribDivisor(2, 1);
+    instanced(0, 3, sizeof(GlyphInstance), offsetof(GlyphInstance, anchor));
+    instanced(1, 2, sizeof(GlyphInstance), offsetof(GlyphInstance, offset));
+    instanced(2, 1, sizeof(GlyphInstance), offsetof(GlyphInstance, glyph));
     gl.BindVertexArray(0);
 
     const font::Atlas atlas = font::buildAtlas();

@@ -57,41 +57,33 @@ int paeth(int a, int b, int c)
 
 // Applies (encode) or undoes (decode) filter `type` on one row of `bpp`-byte pixels; `prior` is the row above
 // after decoding (zeros for the first row).
-void filterRow(int type, const std::uint8_t* row, const std::uint8_t* prior, std::size_t length, std::size_t bpp,
-               std::uint8_t* out)
+// The PNG filter predictor of byte i (RFC 2083, 6): from the byte to the left, above, and above-left.
+int predictorAt(int type, const std::uint8_t* row, const std::uint8_t* prior, std::size_t i, std::size_t bpp)
 {
-    for (std::size_t i = 0; i < length; ++i) {
-        const int a = i >= bpp ? row[i - bpp] : 0;
-        const int b = prior[i];
-        const int c = i >= bpp ? prior[i - bpp] : 0;
-        int predictor = 0;
-        switch (type) {
-        case 1: predictor = a; break;
-        case 2: predictor = b; break;
-        case 3: predictor = (a + b) / 2; break;
-        case 4: predictor = paeth(a, b, c); break;
-        default: break;
-        }
-        out[i] = std::uint8_t(row[i] - predictor);
+    const int a = i >= bpp ? row[i - bpp] : 0;
+    const int b = prior[i];
+    const int c = i >= bpp ? prior[i - bpp] : 0;
+    switch (type) {
+    case 1: return a;
+    case 2: return b;
+    case 3: return (a + b) / 2;
+    case 4: return paeth(a, b, c);
+    default: return 0;
     }
 }
 
+void filterRow(int type, const std::uint8_t* row, const std::uint8_t* prior, std::size_t length, std::size_t bpp,
+               std::uint8_t* out)
+{
+    for (std::size_t i = 0; i < length; ++i)
+        out[i] = std::uint8_t(row[i] - predictorAt(type, row, prior, i, bpp));
+}
+
+// In place: the bytes to the left are already reconstructed when byte i needs them.
 void unfilterRow(int type, std::uint8_t* row, const std::uint8_t* prior, std::size_t length, std::size_t bpp)
 {
-    for (std::size_t i = 0; i < length; ++i) {
-        const int a = i >= bpp ? row[i - bpp] : 0;
-        const int b = prior[i];
-        const int c = i >= bpp ? prior[i - bpp] : 0;
-        int predictor = 0;
-        switch (type) {
-        case 1: predictor = a; break;
-        case 2: predictor = b; break;
-        case 3: predictor = (a + b) / 2; break;
-        case 4: predictor = paeth(a, b, c); break;
-        default: break;
-        }
-        row[i] = std::uint8_t(row[i] + predictor);
-    }
+    for (std::size_t i = 0; i < length; ++i)
+        row[i] = std::uint8_t(row[i] + predictorAt(type, row, prior, i, bpp));
 }
 
 }  // namespace
