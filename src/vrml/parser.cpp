@@ -560,6 +560,19 @@ private:
         return parseElements(scope, type, v, name, depth, false);
     }
 
+    // Large arrays take the scratch buffer itself (no copy of 20 MB of indices); small ones are copied, so the
+    // scratch keeps its capacity for the next field.
+    template <typename T>
+    static void adopt(std::vector<T>& scratch, std::vector<T>& target)
+    {
+        if (scratch.size() * sizeof(T) >= (std::size_t(1) << 20) && scratch.size() >= scratch.capacity() / 2) {
+            target.swap(scratch);
+            scratch.clear();
+        } else {
+            target.assign(scratch.begin(), scratch.end());
+        }
+    }
+
     bool failValue(FieldType type, const std::string& name)
     {
         return expected(describeType(type) + " for " + quoted(name));
@@ -579,7 +592,7 @@ private:
                 return failValue(type, name);
             if (!m_lex.accept(']'))
                 return expected(describeType(type) + " or ']' for " + quoted(name));
-            v.floats.assign(out.begin(), out.end());
+            adopt(out, v.floats);
             return true;
         }
         if (perElement > 0) {
@@ -594,7 +607,7 @@ private:
             out.clear();
             if (!m_lex.readInts(out) || !m_lex.accept(']'))
                 return expected("an integer or ']' for " + quoted(name));
-            v.ints.assign(out.begin(), out.end());
+            adopt(out, v.ints);
             return true;
         }
         switch (type) {
