@@ -6,6 +6,7 @@ add_library(fdp_vrml STATIC
   node_spec.cpp
   node.cpp
   parser.cpp
+  proto_expansion.cpp
   flatten.cpp
   surface_builder.cpp
   loader.cpp

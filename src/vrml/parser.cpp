@@ -1,6 +1,7 @@
 #include "parser.h"
 
 #include "lexer.h"
+#include "proto_expansion.h"
 
 #include <algorithm>
 #include <cstring>
@@ -469,83 +470,19 @@ private:
             return true;
         }
         // Refused before copying: a nested PROTO bomb must not get to allocate what it asks for.
-        const BodySize size = bodySize(proto);
+        if (auto it = m_bodySizes.find(&proto); it == m_bodySizes.end())
+            m_bodySizes.emplace(&proto, protoBodySize(proto));
+        const ProtoBodySize size = m_bodySizes.at(&proto);
         m_expandedNodes += size.nodes;
         m_expandedValues += size.values;
         if (m_expandedNodes > m_options.maxProtoNodes || m_expandedValues > m_options.maxProtoValues)
             return error(pos, "PROTO instances expand to more than " + std::to_string(m_options.maxProtoNodes) +
                                   " nodes or " + std::to_string(m_options.maxProtoValues) + " values; the file is refused");
-        std::unordered_map<const Node*, NodePtr> copies;
-        out = instantiate(proto.body.front(), proto, given, copies);
+        out = instantiateProto(proto, given);
         out->pos = pos;
         return true;
     }
 
-    struct BodySize {
-        std::size_t nodes = 0;
-        std::size_t values = 0;
-    };
-
-    // What one instance of `proto` copies: the distinct nodes of its first body node and their values.
-    BodySize bodySize(const ProtoDecl& proto)
-    {
-        if (auto it = m_bodySizes.find(&proto); it != m_bodySizes.end())
-            return it->second;
-        BodySize size;
-        std::unordered_set<const Node*> seen;
-        std::vector<const Node*> stack{proto.body.front().get()};
-        while (!stack.empty()) {
-            const Node* n = stack.back();
-            stack.pop_back();
-            if (!seen.insert(n).second)
-                continue;
-            ++size.nodes;
-            for (const Field& f : n->fields) {
-                size.values += f.value.floats.size() + f.value.ints.size() + f.value.strings.size();
-                if (f.isRef.empty())
-                    for (const NodePtr& child : f.value.nodes)
-                        if (child)
-                            stack.push_back(child.get());
-            }
-        }
-        m_bodySizes[&proto] = size;
-        return size;
-    }
-
-    NodePtr instantiate(const NodePtr& source, const ProtoDecl& proto, const std::vector<Field>& given,
-                        std::unordered_map<const Node*, NodePtr>& copies)
-    {
-        if (auto it = copies.find(source.get()); it != copies.end())
-            return it->second;
-        auto copy = std::make_shared<Node>(*source);
-        copies.emplace(source.get(), copy);
-        for (Field& f : copy->fields) {
-            if (!f.isRef.empty()) {
-                const std::string ref = f.isRef;
-                f.isRef.clear();
-                const Field* value = nullptr;
-                for (const Field& g : given)
-                    if (g.name == ref)
-                        value = &g;
-                const InterfaceField* iface = proto.find(ref);
-                if (value && !value->isRef.empty()) {
-                    // An instance inside another PROTO's body forwards that PROTO's field: it is bound when the
-                    // outer PROTO is instantiated.
-                    f.isRef = value->isRef;
-                    f.value = FieldValue{};
-                    f.value.type = iface->type;
-                    continue;
-                }
-                f.value = value ? value->value : iface->defaultValue;
-                f.value.type = iface->type;
-                continue;
-            }
-            for (NodePtr& child : f.value.nodes)
-                if (child)
-                    child = instantiate(child, proto, given, copies);
-        }
-        return copy;
-    }
 
     // ---- values ----------------------------------------------------------------------------------------------
     bool parseValue(Scope& scope, FieldType type, FieldValue& v, const std::string& name, int depth)
@@ -788,7 +725,7 @@ private:
     // PROTO expansion copies bodies while parsing; ParseOptions bound what a hostile file can make it copy.
     std::size_t m_expandedNodes = 0;
     std::size_t m_expandedValues = 0;
-    std::unordered_map<const ProtoDecl*, BodySize> m_bodySizes;
+    std::unordered_map<const ProtoDecl*, ProtoBodySize> m_bodySizes;
 };
 
 }  // namespace
