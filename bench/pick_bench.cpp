@@ -31,7 +31,8 @@ const Viewport kViewport{1920, 1080, 1.0f};
 
 // A bumpy unit sphere, shuffled so that memory order says nothing about screen position (as in a real mesh
 // whose vertex order follows its modelling history). Built once per size.
-const std::vector<glm::vec3>& cloud(std::size_t n) {
+const std::vector<glm::vec3>& cloud(std::size_t n)
+{
     static std::map<std::size_t, std::vector<glm::vec3>> cache;
     std::vector<glm::vec3>& points = cache[n];
     if (points.empty()) {
@@ -42,7 +43,8 @@ const std::vector<glm::vec3>& cloud(std::size_t n) {
         while (points.size() < n) {
             const glm::vec3 g(gauss(rng), gauss(rng), gauss(rng));
             const float len = std::sqrt(g.x * g.x + g.y * g.y + g.z * g.z);
-            if (len > 1e-6f) points.push_back(g * (bump(rng) / len));
+            if (len > 1e-6f)
+                points.push_back(g * (bump(rng) / len));
         }
     }
     return points;
@@ -50,13 +52,15 @@ const std::vector<glm::vec3>& cloud(std::size_t n) {
 
 // The cloud's bounding sphere (radius 1.05) fills the view's height: the cursor in the middle has the front and
 // the back of the sphere under it, a few hundred vertices within 8 px at 1M.
-Camera framedCamera() {
+Camera framedCamera()
+{
     Camera camera;
     camera.frame(glm::vec3(-0.61f), glm::vec3(0.61f));
     return camera;
 }
 
-void pick(benchmark::State& state, bool withSampler) {
+void pick(benchmark::State& state, bool withSampler)
+{
     const std::vector<glm::vec3>& points = cloud(std::size_t(state.range(0)));
     const Camera camera = framedCamera();
     const PickSurface surface{points, true};
@@ -71,7 +75,8 @@ void pick(benchmark::State& state, bool withSampler) {
         found += r ? 1 : 0;
         benchmark::DoNotOptimize(r);
     }
-    if (found != int(state.iterations())) state.SkipWithError("nothing picked");
+    if (found != int(state.iterations()))
+        state.SkipWithError("nothing picked");
     state.SetItemsProcessed(std::int64_t(state.iterations()) * state.range(0));
 }
 
@@ -79,13 +84,15 @@ void BM_Pick(benchmark::State& state) { pick(state, false); }
 void BM_PickWithDepthSampler(benchmark::State& state) { pick(state, true); }
 
 // The baseline: one pass of the view-projection transform over every vertex into a reused buffer.
-void BM_TransformPass(benchmark::State& state) {
+void BM_TransformPass(benchmark::State& state)
+{
     const std::vector<glm::vec3>& points = cloud(std::size_t(state.range(0)));
     const Camera camera = framedCamera();
     const glm::mat4 viewProjection = camera.projectionMatrix(kViewport) * camera.viewMatrix();
     std::vector<glm::vec4> clip(points.size());
     for (auto _ : state) {
-        for (std::size_t i = 0; i < points.size(); ++i) clip[i] = viewProjection * glm::vec4(points[i], 1.0f);
+        for (std::size_t i = 0; i < points.size(); ++i)
+            clip[i] = viewProjection * glm::vec4(points[i], 1.0f);
         benchmark::DoNotOptimize(clip.data());
         benchmark::ClobberMemory();
     }

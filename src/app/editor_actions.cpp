@@ -23,35 +23,40 @@ QAction* make(QObject* parent, const QString& text, const QString& tip, const QL
     return a;
 }
 
-QKeySequence keypad(int key, int modifiers = 0)
-{
-    return QKeySequence(Qt::KeypadModifier | modifiers | key);
-}
+QKeySequence keypad(int key, int modifiers = 0) { return QKeySequence(Qt::KeypadModifier | modifiers | key); }
 
 }  // namespace
 
 EditorActions::EditorActions(QObject* parent)
 {
-    open = make(parent, QObject::tr("&Open model..."), QObject::tr("Open a VRML97 face model"), {QKeySequence::Open}, "open");
+    open = make(parent, QObject::tr("&Open model..."), QObject::tr("Open a VRML97 face model"), {QKeySequence::Open},
+                "open");
     screenshot = make(parent, QObject::tr("Save &screenshot..."), QObject::tr("Save the 3D view as a PNG image"),
                       {QKeySequence(Qt::Key_F12)}, "screenshot");
     quit = make(parent, QObject::tr("&Quit"), QObject::tr("Quit fdpedit"), {QKeySequence::Quit});
-    preferences = make(parent, QObject::tr("&Preferences..."), QObject::tr("Marker colours and size, background, navigation"),
-                       {QKeySequence(Qt::CTRL | Qt::Key_Comma)});
+    preferences =
+        make(parent, QObject::tr("&Preferences..."), QObject::tr("Marker colours and size, background, navigation"),
+             {QKeySequence(Qt::CTRL | Qt::Key_Comma)});
 
     modes = new QActionGroup(parent);
-    textured = make(parent, QObject::tr("&Textured"), QObject::tr("Materials, lighting and textures"), {QKeySequence(Qt::Key_6)}, "mode-textured");
-    solid = make(parent, QObject::tr("&Solid"), QObject::tr("Neutral clay shading: the shape reads best"), {QKeySequence(Qt::Key_5)}, "mode-solid");
-    solidWireframe = make(parent, QObject::tr("Solid with &wireframe"), QObject::tr("Solid shading with the mesh edges over it"),
-                          {QKeySequence(Qt::Key_7)}, "mode-solid-wire");
-    wireframe = make(parent, QObject::tr("&Wireframe"), QObject::tr("Edges only; hidden vertices can be picked"), {QKeySequence(Qt::Key_4)}, "mode-wireframe");
-    points = make(parent, QObject::tr("&Points"), QObject::tr("Vertices only"), {QKeySequence(Qt::Key_8)}, "mode-points");
+    textured = make(parent, QObject::tr("&Textured"), QObject::tr("Materials, lighting and textures"),
+                    {QKeySequence(Qt::Key_6)}, "mode-textured");
+    solid = make(parent, QObject::tr("&Solid"), QObject::tr("Neutral clay shading: the shape reads best"),
+                 {QKeySequence(Qt::Key_5)}, "mode-solid");
+    solidWireframe =
+        make(parent, QObject::tr("Solid with &wireframe"), QObject::tr("Solid shading with the mesh edges over it"),
+             {QKeySequence(Qt::Key_7)}, "mode-solid-wire");
+    wireframe = make(parent, QObject::tr("&Wireframe"), QObject::tr("Edges only; hidden vertices can be picked"),
+                     {QKeySequence(Qt::Key_4)}, "mode-wireframe");
+    points =
+        make(parent, QObject::tr("&Points"), QObject::tr("Vertices only"), {QKeySequence(Qt::Key_8)}, "mode-points");
     for (QAction* a : {textured, solid, solidWireframe, wireframe, points}) {
         a->setCheckable(true);
         modes->addAction(a);
     }
     textured->setChecked(true);
-    xray = make(parent, QObject::tr("&X-ray"), QObject::tr("Markers and picking through the mesh"), {QKeySequence(Qt::ALT | Qt::Key_Z)}, "xray");
+    xray = make(parent, QObject::tr("&X-ray"), QObject::tr("Markers and picking through the mesh"),
+                {QKeySequence(Qt::ALT | Qt::Key_Z)}, "xray");
     xray->setCheckable(true);
     labels = make(parent, QObject::tr("Point &labels"), QObject::tr("Show feature point ids next to the markers"),
                   {QKeySequence(Qt::ALT | Qt::Key_L)}, "labels");
@@ -59,33 +64,44 @@ EditorActions::EditorActions(QObject* parent)
 
     frameAll = make(parent, QObject::tr("&Frame all"), QObject::tr("Fit the whole model in the view"),
                     {QKeySequence(Qt::Key_Home), QKeySequence(Qt::Key_A | Qt::SHIFT)}, "frame-all");
-    frameVertex = make(parent, QObject::tr("Frame &vertex"), QObject::tr("Zoom in on the vertex under the cursor, or the one last picked"),
+    frameVertex = make(parent, QObject::tr("Frame &vertex"),
+                       QObject::tr("Zoom in on the vertex under the cursor, or the one last picked"),
                        {keypad(Qt::Key_Period), QKeySequence(Qt::Key_F)});
-    viewFront = make(parent, QObject::tr("&Front"), QObject::tr("Look at the face from the front"), {keypad(Qt::Key_1), QKeySequence(Qt::ALT | Qt::Key_1)}, "view-front");
-    viewBack = make(parent, QObject::tr("&Back"), QObject::tr("Look at the back of the head"), {keypad(Qt::Key_1, Qt::CTRL), QKeySequence(Qt::ALT | Qt::CTRL | Qt::Key_1)});
-    viewLeft = make(parent, QObject::tr("&Left side"), QObject::tr("The face's left side (the camera on +x)"), {keypad(Qt::Key_3), QKeySequence(Qt::ALT | Qt::Key_3)}, "view-side");
-    viewRight = make(parent, QObject::tr("&Right side"), QObject::tr("The face's right side (the camera on -x)"), {keypad(Qt::Key_3, Qt::CTRL), QKeySequence(Qt::ALT | Qt::CTRL | Qt::Key_3)});
-    viewTop = make(parent, QObject::tr("&Top"), QObject::tr("Look down on the head"), {keypad(Qt::Key_7), QKeySequence(Qt::ALT | Qt::Key_7)}, "view-top");
-    viewBottom = make(parent, QObject::tr("B&ottom"), QObject::tr("Look up at the chin"), {keypad(Qt::Key_7, Qt::CTRL), QKeySequence(Qt::ALT | Qt::CTRL | Qt::Key_7)});
+    viewFront = make(parent, QObject::tr("&Front"), QObject::tr("Look at the face from the front"),
+                     {keypad(Qt::Key_1), QKeySequence(Qt::ALT | Qt::Key_1)}, "view-front");
+    viewBack = make(parent, QObject::tr("&Back"), QObject::tr("Look at the back of the head"),
+                    {keypad(Qt::Key_1, Qt::CTRL), QKeySequence(Qt::ALT | Qt::CTRL | Qt::Key_1)});
+    viewLeft = make(parent, QObject::tr("&Left side"), QObject::tr("The face's left side (the camera on +x)"),
+                    {keypad(Qt::Key_3), QKeySequence(Qt::ALT | Qt::Key_3)}, "view-side");
+    viewRight = make(parent, QObject::tr("&Right side"), QObject::tr("The face's right side (the camera on -x)"),
+                     {keypad(Qt::Key_3, Qt::CTRL), QKeySequence(Qt::ALT | Qt::CTRL | Qt::Key_3)});
+    viewTop = make(parent, QObject::tr("&Top"), QObject::tr("Look down on the head"),
+                   {keypad(Qt::Key_7), QKeySequence(Qt::ALT | Qt::Key_7)}, "view-top");
+    viewBottom = make(parent, QObject::tr("B&ottom"), QObject::tr("Look up at the chin"),
+                      {keypad(Qt::Key_7, Qt::CTRL), QKeySequence(Qt::ALT | Qt::CTRL | Qt::Key_7)});
     projection = make(parent, QObject::tr("&Orthographic"), QObject::tr("Switch between perspective and orthographic"),
                       {keypad(Qt::Key_5), QKeySequence(Qt::ALT | Qt::Key_5)}, "projection");
     projection->setCheckable(true);
 
-    isolate = make(parent, QObject::tr("&Isolate surface"), QObject::tr("Show only the surface under the cursor or selected in the list"),
+    isolate = make(parent, QObject::tr("&Isolate surface"),
+                   QObject::tr("Show only the surface under the cursor or selected in the list"),
                    {QKeySequence(Qt::Key_Slash)}, "isolate");
-    hideSurface = make(parent, QObject::tr("&Hide surface"), QObject::tr("Hide the surface under the cursor or selected in the list"),
-                       {QKeySequence(Qt::Key_H)});
-    showAll = make(parent, QObject::tr("Show &all surfaces"), QObject::tr("Show every surface again"), {QKeySequence(Qt::ALT | Qt::Key_H)}, "show-all");
+    hideSurface =
+        make(parent, QObject::tr("&Hide surface"),
+             QObject::tr("Hide the surface under the cursor or selected in the list"), {QKeySequence(Qt::Key_H)});
+    showAll = make(parent, QObject::tr("Show &all surfaces"), QObject::tr("Show every surface again"),
+                   {QKeySequence(Qt::ALT | Qt::Key_H)}, "show-all");
 
-    shortcuts = make(parent, QObject::tr("&Keyboard and mouse..."), QObject::tr("Every shortcut and mouse control"), {QKeySequence::HelpContents});
+    shortcuts = make(parent, QObject::tr("&Keyboard and mouse..."), QObject::tr("Every shortcut and mouse control"),
+                     {QKeySequence::HelpContents});
     about = make(parent, QObject::tr("&About fdpedit"), QObject::tr("Version and OpenGL information"), {});
 }
 
 QList<QAction*> EditorActions::all() const
 {
-    return {open, screenshot, quit, preferences, textured, solid, solidWireframe, wireframe, points, xray, labels,
-            frameAll, frameVertex, viewFront, viewBack, viewLeft, viewRight, viewTop, viewBottom, projection, isolate, hideSurface,
-            showAll, shortcuts, about};
+    return {open,       screenshot, quit,     preferences, textured,  solid,     solidWireframe, wireframe, points,
+            xray,       labels,     frameAll, frameVertex, viewFront, viewBack,  viewLeft,       viewRight, viewTop,
+            viewBottom, projection, isolate,  hideSurface, showAll,   shortcuts, about};
 }
 
 }  // namespace fdp

@@ -44,7 +44,7 @@ int main(int argc, char** argv)
     if (!args.isEmpty())
         window.openModel(args.front());
     if (args.size() == 2)
-        std::cerr << "fdpedit: opening .fdp files comes with the feature point editor; "
-                  << args[1].toStdString() << " is ignored\n";
+        std::cerr << "fdpedit: opening .fdp files comes with the feature point editor; " << args[1].toStdString()
+                  << " is ignored\n";
     return app.exec();
 }

@@ -29,10 +29,7 @@
 #include <QToolButton>
 
 // The icons are compiled into the fdp_app static library; a static library's resources must be registered.
-static void initResources()
-{
-    Q_INIT_RESOURCE(fdpedit);
-}
+static void initResources() { Q_INIT_RESOURCE(fdpedit); }
 
 namespace fdp {
 
@@ -194,10 +191,11 @@ void MainWindow::connectActions()
     connect(a.screenshot, &QAction::triggered, this, &MainWindow::saveScreenshot);
     connect(a.quit, &QAction::triggered, this, &QWidget::close);
     connect(a.preferences, &QAction::triggered, this, &MainWindow::editPreferences);
-    const std::pair<QAction*, render::RenderMode> modes[] = {
-        {a.textured, render::RenderMode::Textured}, {a.solid, render::RenderMode::Solid},
-        {a.solidWireframe, render::RenderMode::SolidWireframe}, {a.wireframe, render::RenderMode::Wireframe},
-        {a.points, render::RenderMode::Points}};
+    const std::pair<QAction*, render::RenderMode> modes[] = {{a.textured, render::RenderMode::Textured},
+                                                             {a.solid, render::RenderMode::Solid},
+                                                             {a.solidWireframe, render::RenderMode::SolidWireframe},
+                                                             {a.wireframe, render::RenderMode::Wireframe},
+                                                             {a.points, render::RenderMode::Points}};
     for (const auto& [action, mode] : modes)
         connect(action, &QAction::triggered, m_viewport, [this, mode = mode] { m_viewport->setRenderMode(mode); });
     connect(a.xray, &QAction::toggled, m_viewport, &ViewportWidget::setXray);
@@ -209,7 +207,8 @@ void MainWindow::connectActions()
         {a.viewLeft, render::ViewPreset::Left},   {a.viewRight, render::ViewPreset::Right},
         {a.viewTop, render::ViewPreset::Top},     {a.viewBottom, render::ViewPreset::Bottom}};
     for (const auto& [action, preset] : presets)
-        connect(action, &QAction::triggered, m_viewport, [this, preset = preset] { m_viewport->setViewPreset(preset); });
+        connect(action, &QAction::triggered, m_viewport,
+                [this, preset = preset] { m_viewport->setViewPreset(preset); });
     connect(a.projection, &QAction::toggled, m_viewport, [this](bool ortho) {
         m_viewport->camera().setProjection(ortho ? render::Projection::Orthographic : render::Projection::Perspective);
         m_viewport->update();
@@ -263,12 +262,13 @@ void MainWindow::onLoaded(std::shared_ptr<LoadedModel> model)
     if (!model->diagnostics.empty())
         m_messages->parentWidget()->show();
     const vrml::Scene& scene = model->scene;
-    m_modelLabel->setText(tr("%1: %2 surfaces, %3 vertices, %4 triangles%5")
-                              .arg(QFileInfo(path).fileName())
-                              .arg(scene.surfaces.size())
-                              .arg(QLocale().toString(qulonglong(scene.vertexCount())))
-                              .arg(QLocale().toString(qulonglong(scene.triangleCount())))
-                              .arg(model->diagnostics.empty() ? QString() : tr(", %n warning(s)", "", int(model->diagnostics.size()))));
+    m_modelLabel->setText(
+        tr("%1: %2 surfaces, %3 vertices, %4 triangles%5")
+            .arg(QFileInfo(path).fileName())
+            .arg(scene.surfaces.size())
+            .arg(QLocale().toString(qulonglong(scene.vertexCount())))
+            .arg(QLocale().toString(qulonglong(scene.triangleCount())))
+            .arg(model->diagnostics.empty() ? QString() : tr(", %n warning(s)", "", int(model->diagnostics.size()))));
     m_document->setModel(std::move(model));
     setWindowTitle(QStringLiteral("%1 - fdpedit").arg(QFileInfo(path).fileName()));
     addRecentFile(path);
@@ -296,15 +296,16 @@ void MainWindow::onHover(const HoverInfo& h)
     }
     const vrml::Scene* scene = m_document->scene();
     const QString name = scene ? QString::fromStdString(scene->surfaces[std::size_t(h.surface)].name) : QString();
-    m_hoverLabel->setText(tr("%1.%2  (%3)   x %4  y %5  z %6%7")
-                              .arg(h.surface)
-                              .arg(h.vertex)
-                              .arg(name)
-                              .arg(double(h.position.x()), 0, 'g', 6)
-                              .arg(double(h.position.y()), 0, 'g', 6)
-                              .arg(double(h.position.z()), 0, 'g', 6)
-                              .arg(h.occluded ? tr("   behind the surface, %1 from the eye").arg(double(h.viewDistance), 0, 'g', 4)
-                                              : QString()));
+    m_hoverLabel->setText(
+        tr("%1.%2  (%3)   x %4  y %5  z %6%7")
+            .arg(h.surface)
+            .arg(h.vertex)
+            .arg(name)
+            .arg(double(h.position.x()), 0, 'g', 6)
+            .arg(double(h.position.y()), 0, 'g', 6)
+            .arg(double(h.position.z()), 0, 'g', 6)
+            .arg(h.occluded ? tr("   behind the surface, %1 from the eye").arg(double(h.viewDistance), 0, 'g', 4)
+                            : QString()));
 }
 
 void MainWindow::chooseModel()

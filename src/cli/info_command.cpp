@@ -31,10 +31,7 @@ std::string number(float f)
     return std::string(buf, r.ptr);
 }
 
-std::string vec(const glm::vec3& v)
-{
-    return number(v.x) + " " + number(v.y) + " " + number(v.z);
-}
+std::string vec(const glm::vec3& v) { return number(v.x) + " " + number(v.y) + " " + number(v.z); }
 
 std::string describeMaterial(const vrml::Surface& s)
 {

@@ -14,7 +14,8 @@ namespace fdp::cli {
 
 namespace {
 
-constexpr const char* kRenderUsage = R"(usage: fdptool render MODEL -o OUT.png [--size WxH] [--mode MODE] [--view VIEW] [--ortho]
+constexpr const char* kRenderUsage =
+    R"(usage: fdptool render MODEL -o OUT.png [--size WxH] [--mode MODE] [--view VIEW] [--ortho]
                       [--surface N] [--fdp FILE]
 
 Draws a VRML97 model off-screen (OSMesa) with the editor's renderer and writes a PNG. Exit status 0 when the
@@ -42,8 +43,8 @@ bool parseInt(std::string_view text, int& value)
 bool parseSize(std::string_view text, int& width, int& height)
 {
     const std::size_t x = text.find('x');
-    return x != std::string_view::npos && parseInt(text.substr(0, x), width) &&
-           parseInt(text.substr(x + 1), height) && width >= 1 && height >= 1 && width <= 8192 && height <= 8192;
+    return x != std::string_view::npos && parseInt(text.substr(0, x), width) && parseInt(text.substr(x + 1), height) &&
+           width >= 1 && height >= 1 && width <= 8192 && height <= 8192;
 }
 
 bool parseMode(std::string_view text, render::RenderMode& mode)
@@ -67,9 +68,9 @@ bool parseMode(std::string_view text, render::RenderMode& mode)
 bool parseView(std::string_view text, render::ViewPreset& view)
 {
     using render::ViewPreset;
-    const std::pair<std::string_view, ViewPreset> names[] = {{"front", ViewPreset::Front}, {"back", ViewPreset::Back},
-                                                             {"left", ViewPreset::Left},   {"right", ViewPreset::Right},
-                                                             {"top", ViewPreset::Top},     {"bottom", ViewPreset::Bottom}};
+    const std::pair<std::string_view, ViewPreset> names[] = {
+        {"front", ViewPreset::Front}, {"back", ViewPreset::Back}, {"left", ViewPreset::Left},
+        {"right", ViewPreset::Right}, {"top", ViewPreset::Top},   {"bottom", ViewPreset::Bottom}};
     for (const auto& [name, preset] : names)
         if (text == name) {
             view = preset;

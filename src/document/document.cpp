@@ -12,15 +12,9 @@ void Document::setModel(std::shared_ptr<const LoadedModel> model)
     emit sceneReplaced();
 }
 
-QString Document::path() const
-{
-    return m_model ? QString::fromStdString(m_model->path) : QString();
-}
+QString Document::path() const { return m_model ? QString::fromStdString(m_model->path) : QString(); }
 
-int Document::surfaceCount() const
-{
-    return m_model ? int(m_model->scene.surfaces.size()) : 0;
-}
+int Document::surfaceCount() const { return m_model ? int(m_model->scene.surfaces.size()) : 0; }
 
 void Document::setIsolatedSurface(int surface)
 {

@@ -10,10 +10,7 @@
 
 namespace fdp {
 
-ModelLoader::ModelLoader(QObject* parent) : QObject(parent)
-{
-    qRegisterMetaType<std::shared_ptr<fdp::LoadedModel>>();
-}
+ModelLoader::ModelLoader(QObject* parent) : QObject(parent) { qRegisterMetaType<std::shared_ptr<fdp::LoadedModel>>(); }
 
 ModelLoader::~ModelLoader()
 {
@@ -45,16 +42,20 @@ void ModelLoader::start(const QString& path)
         bool cancelled = false;
         auto model = loadNow(path, &error, &cancelled, flag.get(), [this, flag](double f) {
             if (!flag->load())
-                QMetaObject::invokeMethod(this, [this, f] { emit progress(f); }, Qt::QueuedConnection);
+                QMetaObject::invokeMethod(
+                    this, [this, f] { emit progress(f); }, Qt::QueuedConnection);
         });
         // Queued to the loader's thread; the destructor joins first, so `this` outlives the call.
-        QMetaObject::invokeMethod(this, [this, model, error, cancelled] {
-            m_running = false;
-            if (model)
-                emit loaded(model);
-            else
-                emit failed(error, cancelled);
-        }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this,
+            [this, model, error, cancelled] {
+                m_running = false;
+                if (model)
+                    emit loaded(model);
+                else
+                    emit failed(error, cancelled);
+            },
+            Qt::QueuedConnection);
     });
 }
 

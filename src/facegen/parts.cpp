@@ -187,8 +187,7 @@ FaceSurface buildTeeth(const Anatomy& a, bool upper, std::size_t vertexBudget, b
     return s;
 }
 
-FaceSurface buildTongue(const Anatomy& a, std::size_t vertexBudget, bool texCoords,
-                        std::vector<RawLandmark>& landmarks)
+FaceSurface buildTongue(const Anatomy& a, std::size_t vertexBudget, bool texCoords, std::vector<RawLandmark>& landmarks)
 {
     // A flattened, forward-tapering ellipsoid lying on the floor of the mouth; its tip (the front pole) rests
     // behind the lower incisors at about the height where the teeth meet.

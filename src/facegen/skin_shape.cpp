@@ -135,9 +135,9 @@ float SkinShape::field(const vec3& p) const
     const float es = m_a.eyeSpacing;
     const float mw = m_a.mouthWidth;
 
-    float d = ellipsoid(q, {0.0f, 2.6f, -0.8f}, {7.6f, 8.9f, 9.5f});             // cranium
-    d = smin(d, ellipsoid(q, {0.0f, -3.0f, 2.2f}, {6.1f, 8.0f, 6.6f}), 3.0f);    // face
-    d = smin(d, ellipsoid(q, {0.0f, -7.7f, 1.6f}, {5.3f * jw, 3.6f, 7.0f}), 2.0f);  // jaw
+    float d = ellipsoid(q, {0.0f, 2.6f, -0.8f}, {7.6f, 8.9f, 9.5f});                                 // cranium
+    d = smin(d, ellipsoid(q, {0.0f, -3.0f, 2.2f}, {6.1f, 8.0f, 6.6f}), 3.0f);                        // face
+    d = smin(d, ellipsoid(q, {0.0f, -7.7f, 1.6f}, {5.3f * jw, 3.6f, 7.0f}), 2.0f);                   // jaw
     d = smin(d, ellipsoid(q, {0.0f, -10.1f, 7.2f}, {2.4f * (0.6f + 0.4f * jw), 1.8f, 2.3f}), 1.2f);  // chin
 
     {
@@ -147,19 +147,19 @@ float SkinShape::field(const vec3& p) const
         d = smin(d, glm::length(n) - 4.9f, 2.2f);
     }
     for (float s : {-1.0f, 1.0f}) {
-        d = smin(d, ellipsoid(q, {s * 4.7f, -1.6f, 5.2f}, {2.0f, 1.4f, 2.4f}), 2.5f);     // cheek bone
-        d = smin(d, ellipsoid(q, {s * 3.7f, -5.3f, 5.3f}, {2.1f, 2.3f, 2.6f}), 2.0f);     // cheek
+        d = smin(d, ellipsoid(q, {s * 4.7f, -1.6f, 5.2f}, {2.0f, 1.4f, 2.4f}), 2.5f);        // cheek bone
+        d = smin(d, ellipsoid(q, {s * 3.7f, -5.3f, 5.3f}, {2.1f, 2.3f, 2.6f}), 2.0f);        // cheek
         d = smin(d, ellipsoid(q, {s * 2.9f * es, 2.55f, 7.2f}, {2.7f, 1.0f, 1.75f}), 1.5f);  // brow ridge
     }
-    d = smin(d, ellipsoid(q, {0.0f, 1.6f, 8.2f}, {1.6f, 1.4f, 1.2f}), 1.0f);           // glabella
-    d = smin(d, ellipsoid(q, {0.0f, -7.0f, 6.0f}, {3.3f * mw, 3.3f, 3.4f}), 2.0f);      // muzzle
+    d = smin(d, ellipsoid(q, {0.0f, 1.6f, 8.2f}, {1.6f, 1.4f, 1.2f}), 1.0f);        // glabella
+    d = smin(d, ellipsoid(q, {0.0f, -7.0f, 6.0f}, {3.3f * mw, 3.3f, 3.4f}), 2.0f);  // muzzle
 
     const vec3 tip{0.0f, 0.5f - 3.8f * nl, 8.8f + 1.75f * nl};
     float nose = roundCone(q, {0.0f, 0.6f, 8.75f}, tip, 0.5f, 0.95f);
     nose = smin(nose, ellipsoid(q, tip, {1.05f, 0.95f, 1.0f}), 0.5f);
     for (float s : {-1.0f, 1.0f})
         nose = smin(nose, ellipsoid(q, tip + vec3(s * 1.2f, -0.9f, -1.6f), {0.7f, 0.68f, 0.95f}), 0.6f);  // ala
-    nose = smin(nose, ellipsoid(q, tip + vec3(0.0f, -0.8f, -1.2f), {0.9f, 0.55f, 1.2f}), 0.5f);        // base
+    nose = smin(nose, ellipsoid(q, tip + vec3(0.0f, -0.8f, -1.2f), {0.9f, 0.55f, 1.2f}), 0.5f);           // base
     d = smin(d, nose, 1.1f);
 
     // A mound that keeps each eyeball under the skin; applyEye shapes the lids on top of it.
@@ -358,11 +358,11 @@ float SkinShape::lidRadius(float alpha, float beta) const
     const float up = upperLidBeta(alpha);
     const float lo = lowerLidBeta(alpha);
     const float a = std::max({beta - up, lo - beta, std::abs(alpha - f.alpha0) - f.halfWidth});
-    float rho = m_a.eyeRadius - kFissureDepth +
-                (m_a.lidThickness + kFissureDepth) * smoothstep(-kLidMargin, kLidMargin, a);
+    float rho =
+        m_a.eyeRadius - kFissureDepth + (m_a.lidThickness + kFissureDepth) * smoothstep(-kLidMargin, kLidMargin, a);
     const float t = std::clamp((alpha - f.alpha0) / f.halfWidth, -1.0f, 1.0f);
-    rho -= 0.1f * (1.0f - t * t) * gauss(beta - up - 0.42f, 0.1f);  // upper lid crease
-    rho += 0.04f * (1.0f - t * t) * gauss(lo - beta - 0.15f, 0.1f);   // lower lid edge
+    rho -= 0.1f * (1.0f - t * t) * gauss(beta - up - 0.42f, 0.1f);   // upper lid crease
+    rho += 0.04f * (1.0f - t * t) * gauss(lo - beta - 0.15f, 0.1f);  // lower lid edge
     return rho;
 }
 

@@ -258,8 +258,8 @@ void writeSurface(TextSink& out, const FaceSurface& s)
 
 std::string generatorStamp(const FaceOptions& o)
 {
-    std::string s = "# fdp facegen " + std::to_string(kGeneratorVersion) +
-                    "; targetVertices " + std::to_string(o.targetVertices) + "; variant " + std::to_string(o.variant);
+    std::string s = "# fdp facegen " + std::to_string(kGeneratorVersion) + "; targetVertices " +
+                    std::to_string(o.targetVertices) + "; variant " + std::to_string(o.variant);
     char buffer[32];
     const auto add = [&](const char* label, float v) {
         s += label;
@@ -278,8 +278,9 @@ void writeVrml(const FaceModel& model, std::ostream& stream)
     TextSink out(stream);
     out.text("#VRML V2.0 utf8\n");
     out.text(generatorStamp(model.options));
-    out.text("\n# A procedural head: skin (upper and lower lips cut apart), eyes, teeth and tongue. +x is the face's\n"
-             "# left, +y up, the gaze along +z.\n");
+    out.text(
+        "\n# A procedural head: skin (upper and lower lips cut apart), eyes, teeth and tongue. +x is the face's\n"
+        "# left, +y up, the gaze along +z.\n");
     out.text("WorldInfo {\n  title \"fdpedit generated face\"\n  info [ \"");
     out.text(std::to_string(model.vertexCount()));
     out.text(" vertices\" ]\n}\n");

@@ -30,10 +30,7 @@ struct Token {
     int column = 0;  // from 1
 };
 
-bool isBlank(char ch)
-{
-    return ch == ' ' || ch == '\t' || ch == '\r' || ch == '\f' || ch == '\v';
-}
+bool isBlank(char ch) { return ch == ' ' || ch == '\t' || ch == '\r' || ch == '\f' || ch == '\v'; }
 
 std::string_view trimRight(std::string_view s)
 {
@@ -123,7 +120,6 @@ NumberStatus parseFloat(std::string_view s, float& out)
     return std::isfinite(out) ? NumberStatus::Ok : NumberStatus::NotFinite;
 }
 
-
 const char* const kAxisNames[3] = {"x", "y", "z"};
 
 struct LipListState {
@@ -150,8 +146,7 @@ private:
                       std::vector<LipVertex>& list);
     void readLipEntry(std::string_view content, const std::vector<Token>& tokens, const LipListState& state,
                       std::vector<LipVertex>& list);
-    bool readCoordinates(std::string_view content, const std::vector<Token>& tokens, std::size_t first,
-                         Position& out);
+    bool readCoordinates(std::string_view content, const std::vector<Token>& tokens, std::size_t first, Position& out);
     void checkLipCount(const LipListState& state, const std::vector<LipVertex>& list);
 
     void warn(int column, std::string message) { add(Severity::Warning, column, std::move(message)); }
@@ -197,6 +192,9 @@ ReadResult Reader::run()
     }
     checkLipCount(m_upper, m_result.file.upperLip);
     checkLipCount(m_lower, m_result.file.lowerLip);
+    // The count checks run at the end; report in line order all the same.
+    std::stable_sort(m_result.diagnostics.begin(), m_result.diagnostics.end(),
+                     [](const FdpDiagnostic& a, const FdpDiagnostic& b) { return a.line < b.line; });
     if (!m_headerSeen) {
         m_line = 0;
         add(Severity::Error, 0, "no header line: this is not an .fdp file (expected \"1.0 <name> 0 0 0 0 0 0\")");
@@ -250,8 +248,8 @@ void Reader::readHeader(std::string_view content, const std::vector<Token>& toke
     }
     FdpFile& file = m_result.file;
     file.version = std::string(tokens[0].text);
-    file.headerRest = tokens.size() > 1 ? std::string(content.substr(static_cast<std::size_t>(tokens[1].column - 1)))
-                                        : std::string();
+    file.headerRest =
+        tokens.size() > 1 ? std::string(content.substr(static_cast<std::size_t>(tokens[1].column - 1))) : std::string();
     float version = 0.0f;
     if (parseFloat(tokens[0].text, version) != NumberStatus::Ok || version != 1.0f)
         warn(tokens[0].column, "version '" + file.version + "' is not 1.0; visage refuses such a file");
@@ -269,20 +267,19 @@ bool Reader::readCoordinates(std::string_view content, const std::vector<Token>&
             return false;
         }
         switch (parseFloat(tokens[t].text, *axes[k])) {
-        case NumberStatus::Ok:
-            break;
-        case NumberStatus::NotANumber:
-            fail(tokens[t].column,
-                 "expected a number for the " + axis + " coordinate, found '" + std::string(tokens[t].text) + "'");
-            return false;
-        case NumberStatus::OutOfRange:
-            fail(tokens[t].column, "the " + axis + " coordinate '" + std::string(tokens[t].text) +
-                                       "' is out of range for a float");
-            return false;
-        case NumberStatus::NotFinite:
-            fail(tokens[t].column, "the " + axis + " coordinate '" + std::string(tokens[t].text) +
-                                       "' is not a finite number");
-            return false;
+            case NumberStatus::Ok: break;
+            case NumberStatus::NotANumber:
+                fail(tokens[t].column,
+                     "expected a number for the " + axis + " coordinate, found '" + std::string(tokens[t].text) + "'");
+                return false;
+            case NumberStatus::OutOfRange:
+                fail(tokens[t].column,
+                     "the " + axis + " coordinate '" + std::string(tokens[t].text) + "' is out of range for a float");
+                return false;
+            case NumberStatus::NotFinite:
+                fail(tokens[t].column,
+                     "the " + axis + " coordinate '" + std::string(tokens[t].text) + "' is not a finite number");
+                return false;
         }
     }
     return true;
@@ -292,8 +289,8 @@ void Reader::readPoint(std::string_view content, const std::vector<Token>& token
 {
     const auto id = parseFeaturePointId(tokens[0].text);
     if (!id) {
-        fail(tokens[0].column, "expected a feature point id <group>.<index> such as 8.10, found '" +
-                                   std::string(tokens[0].text) + "'");
+        fail(tokens[0].column,
+             "expected a feature point id <group>.<index> such as 8.10, found '" + std::string(tokens[0].text) + "'");
         return;
     }
     FeaturePoint point;
@@ -305,8 +302,8 @@ void Reader::readPoint(std::string_view content, const std::vector<Token>& token
     if (!positionOnly) {
         const auto sv = parseSurfaceVertex(tokens[4].text);
         if (!sv) {
-            fail(tokens[4].column, "expected <surface>.<vertex>, two integers such as 0.21, found '" +
-                                       std::string(tokens[4].text) + "'");
+            fail(tokens[4].column,
+                 "expected <surface>.<vertex>, two integers such as 0.21, found '" + std::string(tokens[4].text) + "'");
             return;
         }
         if (tokens.size() > 5) {
@@ -332,16 +329,16 @@ void Reader::readPoint(std::string_view content, const std::vector<Token>& token
         m_result.file.oldFormat = true;
         if (!m_oldFormatReported) {
             m_oldFormatReported = true;
-            warn(endColumn(content), "old format: " + name +
-                                         " has a position but no <surface>.<vertex>; the points need re-indexing");
+            warn(endColumn(content),
+                 "old format: " + name + " has a position but no <surface>.<vertex>; the points need re-indexing");
         }
     }
     auto& points = m_result.file.points;
     const auto it = std::find_if(points.begin(), points.end(), [&](const FeaturePoint& q) { return q.id() == *id; });
     if (it != points.end()) {
         const auto i = static_cast<std::size_t>(it - points.begin());
-        warn(tokens[0].column, "feature point " + name + " is defined again; this line replaces line " +
-                                   std::to_string(m_pointLine[i]));
+        warn(tokens[0].column,
+             "feature point " + name + " is defined again; this line replaces line " + std::to_string(m_pointLine[i]));
         points.erase(it);
         m_pointLine.erase(m_pointLine.begin() + static_cast<std::ptrdiff_t>(i));
     }
@@ -375,8 +372,8 @@ void Reader::readLipCount(std::string_view content, const std::vector<Token>& to
     }
     const auto count = parseCount(tokens[1].text);
     if (!count) {
-        fail(tokens[1].column, "expected the number of vertices after " + keyword + ", found '" +
-                                   std::string(tokens[1].text) + "'");
+        fail(tokens[1].column,
+             "expected the number of vertices after " + keyword + ", found '" + std::string(tokens[1].text) + "'");
         return;
     }
     if (tokens.size() > 2) {
@@ -493,15 +490,9 @@ void appendLipList(std::string& out, const char* countKeyword, const char* entry
     }
 }
 
-bool finite(const Position& p)
-{
-    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-}
+bool finite(const Position& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
-std::string errnoText(int error)
-{
-    return std::generic_category().message(error);
-}
+std::string errnoText(int error) { return std::generic_category().message(error); }
 
 bool writeAll(int fd, std::string_view data)
 {
@@ -544,10 +535,7 @@ bool ReadResult::hasErrors() const
                        [](const FdpDiagnostic& d) { return d.severity == Severity::Error; });
 }
 
-ReadResult readFdp(std::string_view text, const std::string& path)
-{
-    return Reader(text, path).run();
-}
+ReadResult readFdp(std::string_view text, const std::string& path) { return Reader(text, path).run(); }
 
 ReadResult readFdpFile(const std::string& path)
 {

@@ -70,7 +70,7 @@ struct FdpDiagnostic {
 
     Severity severity = Severity::Error;
     std::string file;
-    int line = 0;  // from 1; 0 when the message is about the whole file
+    int line = 0;    // from 1; 0 when the message is about the whole file
     int column = 0;  // from 1, in bytes; 0 when unknown
     std::string message;
 

@@ -124,8 +124,17 @@ static_assert(std::size(kRows) == kStandardPointCount);
 // Index 0 is group 2. Group 12 is visage's (FDP.cpp), not the standard's.
 constexpr std::array<int, 11> kGroupSizes = {14, 14, 6, 4, 4, 1, 10, 15, 10, 6, 47};
 constexpr std::array<std::string_view, 11> kGroupNames = {
-    "chin, jaw, inner lips", "eyes", "eyebrows", "cheeks", "tongue", "head rotation",
-    "outer lips", "nose", "ears", "head", "visage extra (non-standard)",
+    "chin, jaw, inner lips",
+    "eyes",
+    "eyebrows",
+    "cheeks",
+    "tongue",
+    "head rotation",
+    "outer lips",
+    "nose",
+    "ears",
+    "head",
+    "visage extra (non-standard)",
 };
 
 struct Catalogue {
@@ -175,15 +184,9 @@ const Catalogue& catalogue()
 
 }  // namespace
 
-std::span<const FeaturePointInfo> allFeaturePoints()
-{
-    return catalogue().points;
-}
+std::span<const FeaturePointInfo> allFeaturePoints() { return catalogue().points; }
 
-std::span<const FeaturePointInfo> standardFeaturePoints()
-{
-    return allFeaturePoints().first(kStandardPointCount);
-}
+std::span<const FeaturePointInfo> standardFeaturePoints() { return allFeaturePoints().first(kStandardPointCount); }
 
 int groupSize(int group)
 {

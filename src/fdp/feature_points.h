@@ -3,8 +3,8 @@
 // The MPEG-4 facial feature points (ISO/IEC 14496-2 Annex C, groups 2 to 11, 84 points) and visage's
 // non-standard group 12 (47 points), with their descriptions, group names and mirror partners.
 // Left and right are the face's own left and right; the face's left is +x.
-// Descriptions follow /work/shared/mpeg4-feature-points.md section 1; most of its wording is from memory of the
-// standard ([MEM]) and must be checked against Annex C before it is frozen in the UI. Group 12 has generic text.
+// Descriptions follow the facts file (shared/mpeg4-feature-points.md, section 1); most of its wording is from memory of
+// the standard ([MEM]) and must be checked against Annex C before it is frozen in the UI. Group 12 has generic text.
 
 #include <compare>
 #include <optional>

@@ -37,7 +37,8 @@ float safeAspect(const Viewport& v) { return safeWidth(v) / safeHeight(v); }
 
 // The one place where screen space (device pixels, top-left origin, y down) meets OpenGL's normalised device
 // coordinates (bottom-left, y up) and window depth: windowMatrix maps NDC to screen, screenToNdc undoes it.
-glm::mat4 windowMatrix(const Viewport& v) {
+glm::mat4 windowMatrix(const Viewport& v)
+{
     const float w = safeWidth(v), h = safeHeight(v);
     glm::mat4 m(1.0f);
     m[0][0] = 0.5f * w;
@@ -47,14 +48,16 @@ glm::mat4 windowMatrix(const Viewport& v) {
     return m;
 }
 
-glm::vec2 screenToNdc(const glm::vec2& pixel, const Viewport& v) {
+glm::vec2 screenToNdc(const glm::vec2& pixel, const Viewport& v)
+{
     return {2.0f * pixel.x / safeWidth(v) - 1.0f, 1.0f - 2.0f * pixel.y / safeHeight(v)};
 }
 
 // Yaw about world +y and pitch about the camera's x axis of a camera-to-world rotation, such that
 // orientation = angleAxis(yaw, y) * angleAxis(pitch, x) when it has no roll. Positive pitch puts the eye
 // below the target.
-void yawPitch(const glm::quat& q, float& yaw, float& pitch) {
+void yawPitch(const glm::quat& q, float& yaw, float& pitch)
+{
     const glm::vec3 back = q * kAxisZ;
     pitch = -std::asin(std::clamp(back.y, -1.0f, 1.0f));
     if (std::abs(back.y) < 0.999f) {
@@ -66,14 +69,16 @@ void yawPitch(const glm::quat& q, float& yaw, float& pitch) {
     }
 }
 
-glm::quat fromYawPitch(float yaw, float pitch) {
+glm::quat fromYawPitch(float yaw, float pitch)
+{
     return glm::normalize(glm::angleAxis(yaw, kAxisY) * glm::angleAxis(pitch, kAxisX));
 }
 
 // A point on the virtual trackball for a drag position, in camera space: a sphere of radius 1 (half the smaller
 // viewport side) that blends into a hyperbolic sheet outside (Holroyd), so drags beyond it keep turning
 // smoothly instead of jumping.
-glm::vec3 trackballPoint(const glm::vec2& pixel, const Viewport& v) {
+glm::vec3 trackballPoint(const glm::vec2& pixel, const Viewport& v)
+{
     const glm::vec2 ndc = screenToNdc(pixel, v);
     const float w = safeWidth(v), h = safeHeight(v), s = std::min(w, h);
     const glm::vec2 p(ndc.x * w / s, ndc.y * h / s);
@@ -90,9 +95,11 @@ float Camera::minimumDistance() const { return kMinDistanceFraction * m_sceneSiz
 
 glm::vec3 Camera::eye() const { return m_target + m_orientation * (kAxisZ * m_distance); }
 
-void Camera::frame(const glm::vec3& boundsMin, const glm::vec3& boundsMax) {
+void Camera::frame(const glm::vec3& boundsMin, const glm::vec3& boundsMax)
+{
     for (int i = 0; i < 3; ++i) {
-        if (!std::isfinite(boundsMin[i]) || !std::isfinite(boundsMax[i]) || boundsMin[i] > boundsMax[i]) return;
+        if (!std::isfinite(boundsMin[i]) || !std::isfinite(boundsMax[i]) || boundsMin[i] > boundsMax[i])
+            return;
     }
     const glm::vec3 centre = 0.5f * (boundsMin + boundsMax);
     float radius = 0.5f * glm::length(boundsMax - boundsMin);
@@ -107,13 +114,15 @@ void Camera::frame(const glm::vec3& boundsMin, const glm::vec3& boundsMax) {
     m_distance = kFrameMargin * radius / std::sin(0.5f * m_fovY);
 }
 
-void Camera::focus(const glm::vec3& point, float radius) {
+void Camera::focus(const glm::vec3& point, float radius)
+{
     const float r = radius > 0.0f ? radius : 0.05f * m_sceneSize;
     m_target = point;
     m_distance = std::max(r / (kFocusFraction * std::tan(0.5f * m_fovY)), minimumDistance());
 }
 
-void Camera::setPreset(ViewPreset preset) {
+void Camera::setPreset(ViewPreset preset)
+{
     float yaw = 0.0f, pitch = 0.0f;
     switch (preset) {
         case ViewPreset::Front: break;
@@ -126,7 +135,8 @@ void Camera::setPreset(ViewPreset preset) {
     m_orientation = fromYawPitch(yaw, pitch);
 }
 
-void Camera::orbit(const glm::vec2& from, const glm::vec2& to, const Viewport& viewport) {
+void Camera::orbit(const glm::vec2& from, const glm::vec2& to, const Viewport& viewport)
+{
     if (m_navigation == NavigationStyle::Turntable) {
         // Grab-the-model feel: dragging right turns the model's front to the right (the eye goes left), dragging
         // down tips its top towards the viewer (the eye goes up).
@@ -145,14 +155,16 @@ void Camera::orbit(const glm::vec2& from, const glm::vec2& to, const Viewport& v
     const glm::vec3 b = trackballPoint(to, viewport);
     const glm::vec3 axis = glm::cross(a, b);
     const float sine = glm::length(axis);
-    if (!(sine > 1e-7f)) return;
+    if (!(sine > 1e-7f))
+        return;
     const float angle = std::atan2(sine, glm::dot(a, b));
     // The model turns by `angle` about `axis` in camera space, so the camera turns the other way.
     const glm::quat turn = glm::angleAxis(angle, axis / sine);
     m_orientation = glm::normalize(m_orientation * glm::conjugate(turn));
 }
 
-void Camera::pan(const glm::vec2& from, const glm::vec2& to, const Viewport& viewport) {
+void Camera::pan(const glm::vec2& from, const glm::vec2& to, const Viewport& viewport)
+{
     // The grabbed point sits at the target's depth, where both projections show half-extents
     // (halfHeight * aspect, halfHeight); moving the camera parallel to the screen keeps that depth.
     const float halfHeight = m_distance * std::tan(0.5f * m_fovY);
@@ -162,12 +174,15 @@ void Camera::pan(const glm::vec2& from, const glm::vec2& to, const Viewport& vie
     m_target -= shift;
 }
 
-void Camera::zoom(float steps, const glm::vec2& cursor, const Viewport& viewport) {
-    if (!std::isfinite(steps)) return;
+void Camera::zoom(float steps, const glm::vec2& cursor, const Viewport& viewport)
+{
+    if (!std::isfinite(steps))
+        return;
     const float oldDistance = m_distance;
-    const float newDistance = std::clamp(oldDistance * std::pow(kZoomPerStep, steps), minimumDistance(),
-                                         kMaxDistanceFraction * m_sceneSize);
-    if (newDistance == oldDistance) return;
+    const float newDistance =
+        std::clamp(oldDistance * std::pow(kZoomPerStep, steps), minimumDistance(), kMaxDistanceFraction * m_sceneSize);
+    if (newDistance == oldDistance)
+        return;
     // The point under the cursor at the target's depth, relative to the target. Scaling the distance scales the
     // visible extent at the target's depth alike (perspective: the frustum; orthographic: the view height), so
     // moving the target by (1 - new/old) of that offset keeps the point under the cursor.
@@ -179,7 +194,8 @@ void Camera::zoom(float steps, const glm::vec2& cursor, const Viewport& viewport
     m_distance = newDistance;
 }
 
-glm::mat4 Camera::viewMatrix() const {
+glm::mat4 Camera::viewMatrix() const
+{
     const glm::quat toCamera = glm::conjugate(m_orientation);
     glm::mat4 view = glm::mat4_cast(toCamera);
     view[3] = glm::vec4(-(toCamera * eye()), 1.0f);
@@ -195,41 +211,50 @@ glm::mat4 Camera::viewMatrix() const {
 // a step of 6e-8 r at the target. Every quantity is relative to r, so a 2 cm and a 2 m model get the same
 // precision (a few nanometres and a few tenths of a micrometre). Orthographic depth is linear, so it simply
 // takes the whole range, behind the eye included.
-float Camera::nearPlane() const {
+float Camera::nearPlane() const
+{
     const glm::vec3 forward = m_orientation * -kAxisZ;
     const float centreDepth = glm::dot(m_sceneCentre - eye(), forward);
     const float lo = std::min(centreDepth - m_sceneSize, m_distance) - 0.02f * m_sceneSize;
-    if (m_projection == Projection::Orthographic) return lo;
+    if (m_projection == Projection::Orthographic)
+        return lo;
     return std::max(lo, 0.01f * m_distance);
 }
 
-float Camera::farPlane() const {
+float Camera::farPlane() const
+{
     const glm::vec3 forward = m_orientation * -kAxisZ;
     const float centreDepth = glm::dot(m_sceneCentre - eye(), forward);
     return std::max(centreDepth + m_sceneSize, m_distance) + 0.02f * m_sceneSize;
 }
 
-glm::mat4 Camera::projectionMatrix(const Viewport& viewport) const {
+glm::mat4 Camera::projectionMatrix(const Viewport& viewport) const
+{
     const float aspect = safeAspect(viewport);
     const float nearZ = nearPlane(), farZ = farPlane();
-    if (m_projection == Projection::Perspective) return glm::perspectiveRH_NO(m_fovY, aspect, nearZ, farZ);
+    if (m_projection == Projection::Perspective)
+        return glm::perspectiveRH_NO(m_fovY, aspect, nearZ, farZ);
     const float halfHeight = m_distance * std::tan(0.5f * m_fovY);
     const float halfWidth = halfHeight * aspect;
     return glm::orthoRH_NO(-halfWidth, halfWidth, -halfHeight, halfHeight, nearZ, farZ);
 }
 
-glm::mat4 Camera::screenMatrix(const Viewport& viewport) const {
+glm::mat4 Camera::screenMatrix(const Viewport& viewport) const
+{
     return windowMatrix(viewport) * projectionMatrix(viewport) * viewMatrix();
 }
 
-glm::vec3 Camera::worldToScreen(const glm::vec3& world, const Viewport& viewport, bool* visible) const {
+glm::vec3 Camera::worldToScreen(const glm::vec3& world, const Viewport& viewport, bool* visible) const
+{
     const glm::vec4 s = screenMatrix(viewport) * glm::vec4(world, 1.0f);
-    if (visible) *visible = s.w > 0.0f && s.z >= 0.0f && s.z <= s.w;
+    if (visible)
+        *visible = s.w > 0.0f && s.z >= 0.0f && s.z <= s.w;
     const float w = std::abs(s.w) > 1e-30f ? s.w : 1e-30f;
     return glm::vec3(s) / w;
 }
 
-Ray Camera::screenRay(const glm::vec2& pixel, const Viewport& viewport) const {
+Ray Camera::screenRay(const glm::vec2& pixel, const Viewport& viewport) const
+{
     const glm::vec2 ndc = screenToNdc(pixel, viewport);
     const float tanHalf = std::tan(0.5f * m_fovY);
     const float aspect = safeAspect(viewport);
@@ -247,7 +272,8 @@ Ray Camera::screenRay(const glm::vec2& pixel, const Viewport& viewport) const {
     return ray;
 }
 
-float Camera::pixelSizeAtTarget(const Viewport& viewport) const {
+float Camera::pixelSizeAtTarget(const Viewport& viewport) const
+{
     return 2.0f * m_distance * std::tan(0.5f * m_fovY) / safeHeight(viewport);
 }
 

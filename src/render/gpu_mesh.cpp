@@ -60,13 +60,11 @@ void uploadPositions(const GladGLContext& gl, GpuMesh& mesh, const std::vector<g
 {
     gl.GenBuffers(1, &mesh.positionVbo);
     gl.BindBuffer(GL_ARRAY_BUFFER, mesh.positionVbo);
-    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(positions.size() * sizeof(glm::vec3)), positions.data(),
-                  GL_STATIC_DRAW);
+    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(positions.size() * sizeof(glm::vec3)), positions.data(), GL_STATIC_DRAW);
     if (colors && colors->size() == positions.size()) {
         gl.GenBuffers(1, &mesh.colorVbo);
         gl.BindBuffer(GL_ARRAY_BUFFER, mesh.colorVbo);
-        gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(colors->size() * sizeof(glm::vec4)), colors->data(),
-                      GL_STATIC_DRAW);
+        gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(colors->size() * sizeof(glm::vec4)), colors->data(), GL_STATIC_DRAW);
         mesh.hasColors = true;
     }
     const auto bindAttributes = [&] {
@@ -117,8 +115,8 @@ void uploadTriangles(const GladGLContext& gl, GpuMesh& mesh, const std::vector<V
 }
 
 // Uploads RGBA8 rows bottom first (GL's and VRML's texture origin), with mipmaps.
-GLuint uploadTexture(const GladGLContext& gl, int width, int height, const std::uint8_t* bottomUpRows,
-                     bool repeatS, bool repeatT)
+GLuint uploadTexture(const GladGLContext& gl, int width, int height, const std::uint8_t* bottomUpRows, bool repeatS,
+                     bool repeatT)
 {
     GLuint texture = 0;
     gl.GenTextures(1, &texture);
@@ -198,8 +196,7 @@ GpuMesh uploadSurface(const GladGLContext& gl, const vrml::Surface& surface, con
                             image.rgba.data() + stride * std::size_t(image.height - 1 - y), stride);
             mesh.texture = uploadTexture(gl, image.width, image.height, flipped.data(), tex.repeatS, tex.repeatT);
             inspectPixels(image.rgba.data(), std::size_t(image.width) * std::size_t(image.height), mesh);
-        } else if (tex.isPixelTexture() &&
-                   tex.pixels.size() == std::size_t(tex.width) * std::size_t(tex.height) * 4) {
+        } else if (tex.isPixelTexture() && tex.pixels.size() == std::size_t(tex.width) * std::size_t(tex.height) * 4) {
             mesh.texture = uploadTexture(gl, tex.width, tex.height, tex.pixels.data(), tex.repeatS, tex.repeatT);
             inspectPixels(tex.pixels.data(), std::size_t(tex.width) * std::size_t(tex.height), mesh);
         }
@@ -210,8 +207,8 @@ GpuMesh uploadSurface(const GladGLContext& gl, const vrml::Surface& surface, con
         sum += glm::dvec3(p);
     if (!surface.positions.empty())
         mesh.centroid = glm::vec3(sum / double(surface.positions.size()));
-    mesh.translucent = (surface.hasMaterial && surface.material.transparency > 0.0f) ||
-                       (mesh.texture && mesh.textureHasAlpha);
+    mesh.translucent =
+        (surface.hasMaterial && surface.material.transparency > 0.0f) || (mesh.texture && mesh.textureHasAlpha);
     return mesh;
 }
 

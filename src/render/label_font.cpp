@@ -83,10 +83,7 @@ static_assert(sizeof kGlyphs / sizeof kGlyphs[0] == std::char_traits<char>::leng
 
 }  // namespace
 
-int glyphCount()
-{
-    return int(sizeof kGlyphs / sizeof kGlyphs[0]);
-}
+int glyphCount() { return int(sizeof kGlyphs / sizeof kGlyphs[0]); }
 
 int glyphIndex(char c)
 {
@@ -104,13 +101,11 @@ Atlas buildAtlas()
         for (int row = 0; row < kGlyphHeight; ++row)
             for (int col = 0; col < kGlyphWidth; ++col)
                 if (kGlyphs[g][row] & (0x10 >> col))
-                    atlas.pixels[std::size_t(row + 1) * std::size_t(atlas.width) + std::size_t(g * kCellWidth + col + 1)] = 255;
+                    atlas.pixels[std::size_t(row + 1) * std::size_t(atlas.width) +
+                                 std::size_t(g * kCellWidth + col + 1)] = 255;
     return atlas;
 }
 
-int textWidth(std::string_view text)
-{
-    return text.empty() ? 0 : int(text.size()) * kAdvance - 1;
-}
+int textWidth(std::string_view text) { return text.empty() ? 0 : int(text.size()) * kAdvance - 1; }
 
 }  // namespace fdp::render::font

@@ -28,12 +28,12 @@ struct GlyphInstance {
 glm::vec4 colorOf(const MarkerStyle& style, MarkerKind kind)
 {
     switch (kind) {
-    case MarkerKind::Defined: return style.defined;
-    case MarkerKind::Current: return style.current;
-    case MarkerKind::Candidate: return style.candidate;
-    case MarkerKind::Attention: return style.attention;
-    case MarkerKind::Hover: return style.hover;
-    case MarkerKind::Ghost: return style.ghost;
+        case MarkerKind::Defined: return style.defined;
+        case MarkerKind::Current: return style.current;
+        case MarkerKind::Candidate: return style.candidate;
+        case MarkerKind::Attention: return style.attention;
+        case MarkerKind::Hover: return style.hover;
+        case MarkerKind::Ghost: return style.ghost;
     }
     return style.defined;
 }
@@ -42,12 +42,12 @@ glm::vec4 colorOf(const MarkerStyle& style, MarkerKind kind)
 int layer(MarkerKind kind)
 {
     switch (kind) {
-    case MarkerKind::Ghost: return 0;
-    case MarkerKind::Defined: return 1;
-    case MarkerKind::Attention: return 2;
-    case MarkerKind::Candidate: return 3;
-    case MarkerKind::Current: return 4;
-    case MarkerKind::Hover: return 5;
+        case MarkerKind::Ghost: return 0;
+        case MarkerKind::Defined: return 1;
+        case MarkerKind::Attention: return 2;
+        case MarkerKind::Candidate: return 3;
+        case MarkerKind::Current: return 4;
+        case MarkerKind::Hover: return 5;
     }
     return 1;
 }
@@ -58,11 +58,11 @@ float reach(MarkerKind kind, float radius, float dpr)
 {
     const float outline = 1.25f * dpr;
     switch (kind) {
-    case MarkerKind::Current: return radius * 1.25f * 1.12f + 3.5f * dpr + 1.0f * dpr + outline;
-    case MarkerKind::Candidate: return radius * 1.25f + 1.1f * dpr + outline;
-    case MarkerKind::Attention: return radius * 1.4f * 0.866f + outline;
-    case MarkerKind::Hover: return radius * 1.5f + 0.75f * dpr + outline;
-    default: return radius + outline;
+        case MarkerKind::Current: return radius * 1.25f * 1.12f + 3.5f * dpr + 1.0f * dpr + outline;
+        case MarkerKind::Candidate: return radius * 1.25f + 1.1f * dpr + outline;
+        case MarkerKind::Attention: return radius * 1.4f * 0.866f + outline;
+        case MarkerKind::Hover: return radius * 1.5f + 0.75f * dpr + outline;
+        default: return radius + outline;
     }
 }
 
@@ -101,8 +101,7 @@ bool MarkerPass::create(const GladGLContext& gl, std::string* error)
     gl.GenTextures(1, &m_atlas);
     gl.BindTexture(GL_TEXTURE_2D, m_atlas);
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas.width, atlas.height, 0, GL_RED, GL_UNSIGNED_BYTE,
-                  atlas.pixels.data());
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas.width, atlas.height, 0, GL_RED, GL_UNSIGNED_BYTE, atlas.pixels.data());
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);

@@ -5,10 +5,7 @@
 // Mesa 22's OSMesaMakeCurrent leaks 480 bytes that OSMesaDestroyContext never frees (a plain C program that
 // creates, binds and destroys one context shows it too). LeakSanitizer reads this hook in every program that
 // links the off-screen context; without a sanitizer it is an unused function.
-extern "C" const char* __lsan_default_suppressions()
-{
-    return "leak:libOSMesa.so\n";
-}
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
 
 namespace fdp::render {
 
@@ -22,14 +19,24 @@ std::unique_ptr<OsMesaContext> OsMesaContext::create(int width, int height, std:
 {
     if (width < 1 || height < 1 || width > kMaxSide || height > kMaxSide) {
         if (error)
-            *error = "off-screen context: size " + std::to_string(width) + "x" + std::to_string(height) +
-                     " out of range";
+            *error =
+                "off-screen context: size " + std::to_string(width) + "x" + std::to_string(height) + " out of range";
         return nullptr;
     }
     // Mesa hands out the highest core version it supports for a 3.3 request.
-    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
-                              OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                              OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              24,
+                              OSMESA_STENCIL_BITS,
+                              8,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              3,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              3,
+                              0};
     OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
     if (!context) {
         if (error)
@@ -77,9 +84,6 @@ bool OsMesaContext::resize(int width, int height)
     return true;
 }
 
-GetProcAddress OsMesaContext::procAddress()
-{
-    return &OSMesaGetProcAddress;
-}
+GetProcAddress OsMesaContext::procAddress() { return &OSMesaGetProcAddress; }
 
 }  // namespace fdp::render

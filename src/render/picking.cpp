@@ -41,10 +41,14 @@ struct Candidate {
 };
 
 // The order of preference: nearest to the viewer, then nearest to the cursor, then lowest surface and vertex.
-bool before(const Candidate& a, const Candidate& b) {
-    if (a.depth != b.depth) return a.depth < b.depth;
-    if (a.distance2 != b.distance2) return a.distance2 < b.distance2;
-    if (a.surface != b.surface) return a.surface < b.surface;
+bool before(const Candidate& a, const Candidate& b)
+{
+    if (a.depth != b.depth)
+        return a.depth < b.depth;
+    if (a.distance2 != b.distance2)
+        return a.distance2 < b.distance2;
+    if (a.surface != b.surface)
+        return a.surface < b.surface;
     return a.vertex < b.vertex;
 }
 
@@ -52,33 +56,40 @@ bool before(const Candidate& a, const Candidate& b) {
 // as a max-heap on `before`. Memory is bounded by the capacity, never by the vertex count.
 class BestCandidates {
 public:
-    BestCandidates(std::size_t capacity, const Candidate* after) : m_capacity(capacity), m_after(after) {
+    BestCandidates(std::size_t capacity, const Candidate* after) : m_capacity(capacity), m_after(after)
+    {
         m_heap.reserve(capacity);
     }
 
-    void offer(const Candidate& c) {
-        if (m_after && !before(*m_after, c)) return;
+    void offer(const Candidate& c)
+    {
+        if (m_after && !before(*m_after, c))
+            return;
         if (m_heap.size() < m_capacity) {
             m_heap.push_back(c);
             std::push_heap(m_heap.begin(), m_heap.end(), before);
             return;
         }
         m_dropped = true;
-        if (!before(c, m_heap.front())) return;
+        if (!before(c, m_heap.front()))
+            return;
         std::pop_heap(m_heap.begin(), m_heap.end(), before);
         m_heap.back() = c;
         std::push_heap(m_heap.begin(), m_heap.end(), before);
     }
 
-    void merge(const BestCandidates& other) {
+    void merge(const BestCandidates& other)
+    {
         m_dropped = m_dropped || other.m_dropped;
-        for (const Candidate& c : other.m_heap) offer(c);
+        for (const Candidate& c : other.m_heap)
+            offer(c);
     }
 
     // True when a candidate was left out for lack of room.
     bool dropped() const { return m_dropped; }
 
-    std::vector<Candidate> takeSorted() {
+    std::vector<Candidate> takeSorted()
+    {
         std::sort_heap(m_heap.begin(), m_heap.end(), before);
         return std::move(m_heap);
     }
@@ -103,7 +114,8 @@ static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "positions must be packed 
 
 V4 splat(float f) { return V4{f, f, f, f}; }
 
-bool anyLane(const M4& m) {
+bool anyLane(const M4& m)
+{
     std::uint64_t lo, hi;
     std::memcpy(&lo, &m, 8);
     std::memcpy(&hi, reinterpret_cast<const char*>(&m) + 8, 8);
@@ -112,7 +124,8 @@ bool anyLane(const M4& m) {
 
 // Four packed vec3 (x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3) into x, y and z lanes. Every shuffle takes two
 // lanes of each operand, so each is one shufps on x86.
-void load4(const glm::vec3* p, V4& x, V4& y, V4& z) {
+void load4(const glm::vec3* p, V4& x, V4& y, V4& z)
+{
     V4 a, b, c;
     std::memcpy(&a, reinterpret_cast<const char*>(p), 16);
     std::memcpy(&b, reinterpret_cast<const char*>(p) + 16, 16);
@@ -138,16 +151,21 @@ struct Setup {
 };
 
 // The exact test of a vertex that passed the scan's box test.
-void consider(const Setup& s, const glm::vec3& p, int surface, int vertex, BestCandidates& best) {
+void consider(const Setup& s, const glm::vec3& p, int surface, int vertex, BestCandidates& best)
+{
     const glm::vec4 h = s.screen * glm::vec4(p, 1.0f);
-    if (!(h.w > 0.0f)) return;
+    if (!(h.w > 0.0f))
+        return;
     const glm::vec2 pixel(h.x / h.w, h.y / h.w);
-    if (!(pixel.x >= 0.0f && pixel.x <= s.width && pixel.y >= 0.0f && pixel.y <= s.height)) return;
+    if (!(pixel.x >= 0.0f && pixel.x <= s.width && pixel.y >= 0.0f && pixel.y <= s.height))
+        return;
     const glm::vec2 d = pixel - s.cursor;
     const float distance2 = d.x * d.x + d.y * d.y;
-    if (!(distance2 <= s.radius2)) return;
+    if (!(distance2 <= s.radius2))
+        return;
     const float depth = h.z / h.w;
-    if (!(depth >= 0.0f && depth <= 1.0f)) return;
+    if (!(depth >= 0.0f && depth <= 1.0f))
+        return;
     best.offer({depth, distance2, surface, vertex, pixel});
 }
 
@@ -157,7 +175,8 @@ void consider(const Setup& s, const glm::vec3& p, int surface, int vertex, BestC
 // With GCC or Clang it runs four vertices at a time in 128-bit vectors (SSE2 on x86-64, NEON on ARM), which
 // the compilers do not find on their own at -O2 because of the 3-float stride.
 void scanSurface(const Setup& s, const glm::vec3* positions, std::size_t begin, std::size_t end, int surface,
-                 BestCandidates& best) {
+                 BestCandidates& best)
+{
     const float ax = s.screen[0][0], bx = s.screen[1][0], cx = s.screen[2][0], dx = s.screen[3][0];
     const float ay = s.screen[0][1], by = s.screen[1][1], cy = s.screen[2][1], dy = s.screen[3][1];
     const float aw = s.screen[0][3], bw = s.screen[1][3], cw = s.screen[2][3], dw = s.screen[3][3];
@@ -188,30 +207,36 @@ void scanSurface(const Setup& s, const glm::vec3* positions, std::size_t begin, 
             masks[g] = (x >= vx0 * w) & (x <= vx1 * w) & (y >= vy0 * w) & (y <= vy1 * w);
             any |= masks[g];
         }
-        if (!anyLane(any)) continue;
+        if (!anyLane(any))
+            continue;
         for (std::size_t g = 0; g < kGroups; ++g) {
             for (std::size_t lane = 0; lane < 4; ++lane) {
                 const std::size_t k = i + 4 * g + lane;
-                if (masks[g][lane]) consider(s, positions[k], surface, int(k), best);
+                if (masks[g][lane])
+                    consider(s, positions[k], surface, int(k), best);
             }
         }
     }
 #endif
     for (; i < end; ++i) {
-        if (inside(positions[i])) consider(s, positions[i], surface, int(i), best);
+        if (inside(positions[i]))
+            consider(s, positions[i], surface, int(i), best);
     }
 }
 
 // Scans the vertices numbered [begin, end) when the pickable surfaces' vertices are numbered one after another.
 void scanRange(const Setup& s, std::span<const PickSurface> surfaces, std::size_t begin, std::size_t end,
-               BestCandidates& best) {
+               BestCandidates& best)
+{
     std::size_t offset = 0;
     for (std::size_t k = 0; k < surfaces.size() && offset < end; ++k) {
         const PickSurface& surface = surfaces[k];
-        if (!surface.pickable) continue;
+        if (!surface.pickable)
+            continue;
         const std::size_t n = surface.positions.size();
         const std::size_t from = std::max(begin, offset), to = std::min(end, offset + n);
-        if (from < to) scanSurface(s, surface.positions.data(), from - offset, to - offset, int(k), best);
+        if (from < to)
+            scanSurface(s, surface.positions.data(), from - offset, to - offset, int(k), best);
         offset += n;
     }
 }
@@ -224,10 +249,12 @@ struct ScanJob {
     std::atomic<std::size_t> next{0};
     BestCandidates helperBest;  // touched only by the helper thread while it is in the job
 
-    void work(BestCandidates& best) {
+    void work(BestCandidates& best)
+    {
         for (;;) {
             const std::size_t begin = next.fetch_add(kChunkVertices, std::memory_order_relaxed);
-            if (begin >= total) return;
+            if (begin >= total)
+                return;
             scanRange(setup, surfaces, begin, std::min(begin + kChunkVertices, total), best);
         }
     }
@@ -241,9 +268,11 @@ struct ScanJob {
 class ScanHelper {
 public:
     // Null when there is no second core or no thread to be had.
-    static ScanHelper* instance() {
+    static ScanHelper* instance()
+    {
         static ScanHelper* helper = [] {
-            if (std::thread::hardware_concurrency() < 2) return static_cast<ScanHelper*>(nullptr);
+            if (std::thread::hardware_concurrency() < 2)
+                return static_cast<ScanHelper*>(nullptr);
             static ScanHelper instance;
             return instance.m_thread.joinable() ? &instance : nullptr;
         }();
@@ -251,32 +280,39 @@ public:
     }
 
     // Lets the helper join `job`; false when it is busy with another pick.
-    bool offer(ScanJob* job) {
+    bool offer(ScanJob* job)
+    {
         const std::lock_guard<std::mutex> lock(m_mutex);
-        if (m_job || m_busy) return false;
+        if (m_job || m_busy)
+            return false;
         m_job = job;
         m_wake.notify_one();
         return true;
     }
 
     // After the caller has run out of chunks: makes sure the helper is out of `job` (or never enters it).
-    void withdraw(ScanJob* job) {
+    void withdraw(ScanJob* job)
+    {
         std::unique_lock<std::mutex> lock(m_mutex);
-        if (m_job == job) m_job = nullptr;
+        if (m_job == job)
+            m_job = nullptr;
         m_left.wait(lock, [this] { return !m_busy; });
     }
 
-    ~ScanHelper() {
+    ~ScanHelper()
+    {
         {
             const std::lock_guard<std::mutex> lock(m_mutex);
             m_stop = true;
         }
         m_wake.notify_one();
-        if (m_thread.joinable()) m_thread.join();
+        if (m_thread.joinable())
+            m_thread.join();
     }
 
 private:
-    ScanHelper() {
+    ScanHelper()
+    {
         try {
             m_thread = std::thread([this] { run(); });
         } catch (const std::system_error&) {
@@ -284,11 +320,13 @@ private:
         }
     }
 
-    void run() {
+    void run()
+    {
         std::unique_lock<std::mutex> lock(m_mutex);
         for (;;) {
             m_wake.wait(lock, [this] { return m_stop || m_job; });
-            if (m_stop) return;
+            if (m_stop)
+                return;
             ScanJob* job = m_job;
             m_job = nullptr;
             m_busy = true;
@@ -308,8 +346,9 @@ private:
     std::thread m_thread;
 };
 
-BestCandidates collect(const Setup& s, std::span<const PickSurface> surfaces, std::size_t total,
-                       std::size_t capacity, const Candidate* after) {
+BestCandidates collect(const Setup& s, std::span<const PickSurface> surfaces, std::size_t total, std::size_t capacity,
+                       const Candidate* after)
+{
     BestCandidates best(capacity, after);
     ScanHelper* helper = total >= kParallelMinVertices ? ScanHelper::instance() : nullptr;
     if (!helper) {
@@ -330,14 +369,17 @@ BestCandidates collect(const Setup& s, std::span<const PickSurface> surfaces, st
 class DepthCache {
 public:
     DepthCache(const DepthSampler& sampler, const Setup& s)
-        : m_sampler(sampler), m_width(int(s.width)), m_height(int(s.height)) {}
+        : m_sampler(sampler), m_width(int(s.width)), m_height(int(s.height))
+    {}
 
-    float at(const glm::vec2& pixel) {
+    float at(const glm::vec2& pixel)
+    {
         const int x = std::clamp(int(std::floor(pixel.x)), 0, m_width - 1);
         const int y = std::clamp(int(std::floor(pixel.y)), 0, m_height - 1);
         const long long key = static_cast<long long>(y) * m_width + x;
         for (const auto& [k, value] : m_samples) {
-            if (k == key) return value;
+            if (k == key)
+                return value;
         }
         const float value = m_sampler(x, y);
         m_samples.emplace_back(key, value);
@@ -350,8 +392,8 @@ private:
     std::vector<std::pair<long long, float>> m_samples;
 };
 
-PickResult resultOf(const Candidate& c, std::span<const PickSurface> surfaces, const glm::vec3& eye,
-                    bool occluded) {
+PickResult resultOf(const Candidate& c, std::span<const PickSurface> surfaces, const glm::vec3& eye, bool occluded)
+{
     PickResult r;
     r.surface = c.surface;
     r.vertex = c.vertex;
@@ -367,8 +409,10 @@ PickResult resultOf(const Candidate& c, std::span<const PickSurface> surfaces, c
 }  // namespace
 
 PickResult pickVertex(const Camera& camera, const Viewport& viewport, std::span<const PickSurface> surfaces,
-                      const PickQuery& query, const DepthSampler* depth) {
-    if (viewport.width <= 0 || viewport.height <= 0 || !(query.radius >= 0.0f)) return {};
+                      const PickQuery& query, const DepthSampler* depth)
+{
+    if (viewport.width <= 0 || viewport.height <= 0 || !(query.radius >= 0.0f))
+        return {};
     Setup s;
     s.screen = camera.screenMatrix(viewport);
     s.cursor = query.cursor;
@@ -379,19 +423,23 @@ PickResult pickVertex(const Camera& camera, const Viewport& viewport, std::span<
     s.boxX1 = std::min(query.cursor.x + query.radius + kBoxSlack, s.width);
     s.boxY0 = std::max(query.cursor.y - query.radius - kBoxSlack, 0.0f);
     s.boxY1 = std::min(query.cursor.y + query.radius + kBoxSlack, s.height);
-    if (!(s.boxX0 <= s.boxX1 && s.boxY0 <= s.boxY1)) return {};
+    if (!(s.boxX0 <= s.boxX1 && s.boxY0 <= s.boxY1))
+        return {};
 
     std::size_t total = 0;
     for (const PickSurface& surface : surfaces) {
-        if (surface.pickable) total += surface.positions.size();
+        if (surface.pickable)
+            total += surface.positions.size();
     }
-    if (total == 0) return {};
+    if (total == 0)
+        return {};
 
     const glm::vec3 eye = camera.eye();
     const bool haveSampler = depth != nullptr && bool(*depth);
     if (!haveSampler || !query.occlusion) {
         std::vector<Candidate> best = collect(s, surfaces, total, 1, nullptr).takeSorted();
-        if (best.empty()) return {};
+        if (best.empty())
+            return {};
         bool occluded = false;
         if (haveSampler) {
             occluded = best.front().depth > DepthCache(*depth, s).at(best.front().pixel) + query.depthTolerance;
@@ -408,9 +456,11 @@ PickResult pickVertex(const Camera& camera, const Viewport& viewport, std::span<
         const bool more = batch.dropped();
         const std::vector<Candidate> sorted = batch.takeSorted();
         for (const Candidate& c : sorted) {
-            if (c.depth <= cache.at(c.pixel) + query.depthTolerance) return resultOf(c, surfaces, eye, false);
+            if (c.depth <= cache.at(c.pixel) + query.depthTolerance)
+                return resultOf(c, surfaces, eye, false);
         }
-        if (!more || sorted.empty()) return {};
+        if (!more || sorted.empty())
+            return {};
         last = sorted.back();
         after = &last;
     }

@@ -64,11 +64,11 @@ int predictorAt(int type, const std::uint8_t* row, const std::uint8_t* prior, st
     const int b = prior[i];
     const int c = i >= bpp ? prior[i - bpp] : 0;
     switch (type) {
-    case 1: return a;
-    case 2: return b;
-    case 3: return (a + b) / 2;
-    case 4: return paeth(a, b, c);
-    default: return 0;
+        case 1: return a;
+        case 2: return b;
+        case 3: return (a + b) / 2;
+        case 4: return paeth(a, b, c);
+        default: return 0;
     }
 }
 
@@ -188,7 +188,7 @@ bool decodePng(std::span<const std::uint8_t> data, TextureImage& image, std::str
             if (width == 0 || height == 0 || width > kMaxSide || height > kMaxSide)
                 return fail(error, "PNG: image size " + std::to_string(width) + "x" + std::to_string(height) +
                                        " out of range (at most 16384x16384)");
-            const bool depthOk = colorType == 0   ? (depth == 1 || depth == 2 || depth == 4 || depth == 8 || depth == 16)
+            const bool depthOk = colorType == 0 ? (depth == 1 || depth == 2 || depth == 4 || depth == 8 || depth == 16)
                                  : colorType == 3 ? (depth == 1 || depth == 2 || depth == 4 || depth == 8)
                                  : colorType == 2 || colorType == 4 || colorType == 6 ? (depth == 8 || depth == 16)
                                                                                       : false;
@@ -270,7 +270,9 @@ bool decodePng(std::span<const std::uint8_t> data, TextureImage& image, std::str
     };
     const unsigned maxValue = (1u << depth) - 1;
     const auto to8 = [&](unsigned v) { return std::uint8_t(depth == 16 ? v >> 8 : v * 255 / maxValue); };
-    const auto key = [&](int i) { return unsigned(transparentKey[std::size_t(2 * i)]) << 8 | transparentKey[std::size_t(2 * i + 1)]; };
+    const auto key = [&](int i) {
+        return unsigned(transparentKey[std::size_t(2 * i)]) << 8 | transparentKey[std::size_t(2 * i + 1)];
+    };
 
     image.width = int(width);
     image.height = int(height);
@@ -280,45 +282,44 @@ bool decodePng(std::span<const std::uint8_t> data, TextureImage& image, std::str
         std::uint8_t* dst = image.rgba.data() + std::size_t(width) * 4 * y;
         for (std::uint32_t x = 0; x < width; ++x, dst += 4) {
             switch (colorType) {
-            case 0: {
-                const unsigned v = sampleAt(src, x, 0);
-                dst[0] = dst[1] = dst[2] = to8(v);
-                if (hasKey && key(0) == v)
-                    dst[3] = 0;
-                break;
-            }
-            case 2: {
-                const unsigned r = sampleAt(src, x, 0), g = sampleAt(src, x, 1), b = sampleAt(src, x, 2);
-                dst[0] = to8(r);
-                dst[1] = to8(g);
-                dst[2] = to8(b);
-                if (hasKey && key(0) == r && key(1) == g && key(2) == b)
-                    dst[3] = 0;
-                break;
-            }
-            case 3: {
-                const std::size_t entry = sampleAt(src, x, 0);
-                if (entry * 4 >= palette.size())
-                    return fail(error, "PNG: palette index out of range");
-                std::memcpy(dst, palette.data() + entry * 4, 4);
-                break;
-            }
-            case 4:
-                dst[0] = dst[1] = dst[2] = to8(sampleAt(src, x, 0));
-                dst[3] = to8(sampleAt(src, x, 1));
-                break;
-            default:
-                for (std::size_t c = 0; c < 4; ++c)
-                    dst[c] = to8(sampleAt(src, x, c));
-                break;
+                case 0: {
+                    const unsigned v = sampleAt(src, x, 0);
+                    dst[0] = dst[1] = dst[2] = to8(v);
+                    if (hasKey && key(0) == v)
+                        dst[3] = 0;
+                    break;
+                }
+                case 2: {
+                    const unsigned r = sampleAt(src, x, 0), g = sampleAt(src, x, 1), b = sampleAt(src, x, 2);
+                    dst[0] = to8(r);
+                    dst[1] = to8(g);
+                    dst[2] = to8(b);
+                    if (hasKey && key(0) == r && key(1) == g && key(2) == b)
+                        dst[3] = 0;
+                    break;
+                }
+                case 3: {
+                    const std::size_t entry = sampleAt(src, x, 0);
+                    if (entry * 4 >= palette.size())
+                        return fail(error, "PNG: palette index out of range");
+                    std::memcpy(dst, palette.data() + entry * 4, 4);
+                    break;
+                }
+                case 4:
+                    dst[0] = dst[1] = dst[2] = to8(sampleAt(src, x, 0));
+                    dst[3] = to8(sampleAt(src, x, 1));
+                    break;
+                default:
+                    for (std::size_t c = 0; c < 4; ++c)
+                        dst[c] = to8(sampleAt(src, x, c));
+                    break;
             }
         }
     }
     return true;
 }
 
-bool readBinaryFile(const std::string& path, std::vector<std::uint8_t>& bytes, std::string* error,
-                    std::size_t maxBytes)
+bool readBinaryFile(const std::string& path, std::vector<std::uint8_t>& bytes, std::string* error, std::size_t maxBytes)
 {
     std::ifstream in(path, std::ios::binary | std::ios::ate);
     if (!in)

@@ -20,12 +20,12 @@ enum class RenderMode {
 // How a feature point marker is drawn. The renderer knows no feature point ids or states: the caller maps
 // its points to these kinds.
 enum class MarkerKind : std::uint8_t {
-    Defined,     // accepted
-    Current,     // the point being placed (pulses)
-    Candidate,   // picked, not accepted yet
-    Attention,   // needs the artist (flagged by re-matching, low confidence, ...)
-    Hover,       // the vertex a click would pick
-    Ghost,       // a suggestion
+    Defined,    // accepted
+    Current,    // the point being placed (pulses)
+    Candidate,  // picked, not accepted yet
+    Attention,  // needs the artist (flagged by re-matching, low confidence, ...)
+    Hover,      // the vertex a click would pick
+    Ghost,      // a suggestion
 };
 
 struct Marker {

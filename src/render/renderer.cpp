@@ -15,10 +15,7 @@ namespace fdp::render {
 
 namespace {
 
-float luminance(const glm::vec3& c)
-{
-    return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b;
-}
+float luminance(const glm::vec3& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
 
 // The settings' wire colour where it stands out from the background; otherwise a light grey-blue (the default
 // wire colour is dark, for lines over clay, and would vanish on the default dark background).
@@ -69,8 +66,7 @@ struct Renderer::Impl {
         glm::vec2 cueRange;
     };
     void drawTriangles(const FrameState& f, const GpuMesh& m, const vrml::Material* material, bool lit);
-    void drawFlat(const GpuMesh& m, GLenum primitive, const glm::vec4& color, float cue,
-                  float pointSize);
+    void drawFlat(const GpuMesh& m, GLenum primitive, const glm::vec4& color, float cue, float pointSize);
 };
 
 bool Renderer::Impl::createPrograms(std::string* error)
@@ -223,8 +219,7 @@ void Renderer::Impl::drawTriangles(const FrameState& f, const GpuMesh& m, const 
     gl.DrawElements(GL_TRIANGLES, m.triangleIndices, GL_UNSIGNED_INT, nullptr);
 }
 
-void Renderer::Impl::drawFlat(const GpuMesh& m, GLenum primitive, const glm::vec4& color,
-                              float cue, float pointSize)
+void Renderer::Impl::drawFlat(const GpuMesh& m, GLenum primitive, const glm::vec4& color, float cue, float pointSize)
 {
     const bool points = primitive == GL_POINTS;
     if (points ? m.points == 0 : m.edgeIndices == 0)
@@ -365,8 +360,8 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
 
     const vrml::Scene* scene = d.scene;
     const RenderMode mode = settings.mode;
-    const bool drawSurfaces = mode == RenderMode::Textured || mode == RenderMode::Solid ||
-                              mode == RenderMode::SolidWireframe;
+    const bool drawSurfaces =
+        mode == RenderMode::Textured || mode == RenderMode::Solid || mode == RenderMode::SolidWireframe;
     const float dpr = std::max(viewport.devicePixelRatio, 0.25f);
     GLfloat lineRange[2] = {1.0f, 1.0f};
     gl.GetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, lineRange);

@@ -19,10 +19,7 @@ bool fail(std::string* error, const std::string& message)
     return false;
 }
 
-std::uint16_t be16(const std::uint8_t* p)
-{
-    return std::uint16_t(p[0] << 8 | p[1]);
-}
+std::uint16_t be16(const std::uint8_t* p) { return std::uint16_t(p[0] << 8 | p[1]); }
 
 std::uint32_t be32(const std::uint8_t* p)
 {
@@ -70,10 +67,7 @@ bool decodeRleRow(std::span<const std::uint8_t> data, std::uint32_t start, std::
 
 }  // namespace
 
-bool looksLikeSgi(std::span<const std::uint8_t> data)
-{
-    return data.size() >= 2 && be16(data.data()) == 474;
-}
+bool looksLikeSgi(std::span<const std::uint8_t> data) { return data.size() >= 2 && be16(data.data()) == 474; }
 
 bool decodeSgi(std::span<const std::uint8_t> data, TextureImage& image, std::string* error)
 {
@@ -114,8 +108,8 @@ bool decodeSgi(std::span<const std::uint8_t> data, TextureImage& image, std::str
     if (storage == 0) {
         const std::size_t need = kHeaderSize + planeRows * width * std::size_t(bpc);
         if (data.size() < need)
-            return fail(error, "truncated pixel data (" + std::to_string(data.size()) + " of " +
-                                   std::to_string(need) + " bytes)");
+            return fail(error, "truncated pixel data (" + std::to_string(data.size()) + " of " + std::to_string(need) +
+                                   " bytes)");
     } else if (data.size() - kHeaderSize < planeRows * 8) {
         return fail(error, "truncated RLE offset table");
     }
@@ -141,7 +135,9 @@ bool decodeSgi(std::span<const std::uint8_t> data, TextureImage& image, std::str
     image.width = int(width);
     image.height = int(height);
     image.rgba.assign(std::size_t(width) * height * 4, 255);
-    const auto plane = [&](std::uint32_t z, std::uint32_t y) { return planes.data() + (std::size_t(z) * height + y) * width; };
+    const auto plane = [&](std::uint32_t z, std::uint32_t y) {
+        return planes.data() + (std::size_t(z) * height + y) * width;
+    };
     for (std::uint32_t y = 0; y < height; ++y) {
         std::uint8_t* dst = image.rgba.data() + std::size_t(height - 1 - y) * width * 4;
         for (std::uint32_t x = 0; x < width; ++x, dst += 4) {

@@ -28,8 +28,8 @@ GLuint compile(const GladGLContext& gl, GLenum type, const char* source, const c
 
 }  // namespace
 
-bool GlProgram::build(const GladGLContext& gl, const char* name, const char* vertexSource,
-                      const char* fragmentSource, std::string* error)
+bool GlProgram::build(const GladGLContext& gl, const char* name, const char* vertexSource, const char* fragmentSource,
+                      std::string* error)
 {
     const GLuint vs = compile(gl, GL_VERTEX_SHADER, vertexSource, name, error);
     if (!vs)

@@ -14,7 +14,11 @@ namespace fdp {
 // A button that shows a colour and opens a colour picker.
 class ColorButton : public QPushButton {
 public:
-    ColorButton(const QColor& color, QWidget* parent) : QPushButton(parent) { setColor(color); connect(this, &QPushButton::clicked, this, &ColorButton::pick); }
+    ColorButton(const QColor& color, QWidget* parent) : QPushButton(parent)
+    {
+        setColor(color);
+        connect(this, &QPushButton::clicked, this, &ColorButton::pick);
+    }
     QColor color() const { return m_color; }
 
 private:

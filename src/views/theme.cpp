@@ -34,10 +34,11 @@ void applyDarkTheme(QApplication& app)
     for (auto role : {QPalette::WindowText, QPalette::Text, QPalette::ButtonText})
         p.setColor(QPalette::Disabled, role, disabled);
     app.setPalette(p);
-    app.setStyleSheet("QToolTip { border: 1px solid #55585f; padding: 3px; }"
-                      "QDockWidget::title { padding: 4px 6px; background: #35373c; }"
-                      "QToolBar { border: none; spacing: 2px; padding: 2px; }"
-                      "QStatusBar QLabel { padding: 0 6px; }");
+    app.setStyleSheet(
+        "QToolTip { border: 1px solid #55585f; padding: 3px; }"
+        "QDockWidget::title { padding: 4px 6px; background: #35373c; }"
+        "QToolBar { border: none; spacing: 2px; padding: 2px; }"
+        "QStatusBar QLabel { padding: 0 6px; }");
 }
 
 }  // namespace fdp

@@ -92,16 +92,17 @@ void ViewportWidget::paintGL()
         return;
     if (m_sceneDirty) {
         const LoadedModel* model = m_document->model();
-        m_renderer->setScene(model ? &model->scene : nullptr,
-                             model ? std::span<const render::TextureImage>(model->textures)
-                                   : std::span<const render::TextureImage>());
+        m_renderer->setScene(
+            model ? &model->scene : nullptr,
+            model ? std::span<const render::TextureImage>(model->textures) : std::span<const render::TextureImage>());
         m_sceneDirty = false;
     }
     m_settings.pulsePhase = std::fmod(float(m_clock.elapsed()) * 0.001f * m_pulseRate, 1.0f);
     m_frameMarkers = m_markers;
     if (m_hover.surface >= 0)
         m_frameMarkers.push_back({glm::vec3(m_hover.position.x(), m_hover.position.y(), m_hover.position.z()),
-                                  render::MarkerKind::Hover, {}});
+                                  render::MarkerKind::Hover,
+                                  {}});
     m_renderer->render(m_camera, viewport(), m_settings, m_frameMarkers, defaultFramebufferObject());
 }
 
@@ -263,10 +264,7 @@ QPointF ViewportWidget::screenPosition(int surface, int vertex) const
     return {p.x / dpr, p.y / dpr};
 }
 
-QImage ViewportWidget::screenshot()
-{
-    return grabFramebuffer();
-}
+QImage ViewportWidget::screenshot() { return grabFramebuffer(); }
 
 void ViewportWidget::setHover(const HoverInfo& hover)
 {
@@ -296,10 +294,10 @@ void ViewportWidget::mousePressEvent(QMouseEvent* event)
     const bool shift = event->modifiers() & Qt::ShiftModifier;
     const bool ctrl = event->modifiers() & Qt::ControlModifier;
     switch (event->button()) {
-    case Qt::LeftButton: m_drag = alt ? Drag::Orbit : Drag::Pending; break;
-    case Qt::MiddleButton: m_drag = shift || alt ? Drag::Pan : ctrl ? Drag::Zoom : Drag::Orbit; break;
-    case Qt::RightButton: m_drag = alt ? Drag::Zoom : Drag::Pan; break;
-    default: m_drag = Drag::None; break;
+        case Qt::LeftButton: m_drag = alt ? Drag::Orbit : Drag::Pending; break;
+        case Qt::MiddleButton: m_drag = shift || alt ? Drag::Pan : ctrl ? Drag::Zoom : Drag::Orbit; break;
+        case Qt::RightButton: m_drag = alt ? Drag::Zoom : Drag::Pan; break;
+        default: m_drag = Drag::None; break;
     }
     event->accept();
 }
@@ -319,10 +317,12 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* event)
     const render::Viewport vp = viewport();
     const glm::vec2 from = devicePoint(m_lastPosition), to = devicePoint(position);
     switch (m_drag) {
-    case Drag::Orbit: m_camera.orbit(from, to, vp); break;
-    case Drag::Pan: m_camera.pan(from, to, vp); break;
-    case Drag::Zoom: m_camera.zoom((from.y - to.y) / (40.0f * vp.devicePixelRatio), devicePoint(m_pressPosition), vp); break;
-    default: break;
+        case Drag::Orbit: m_camera.orbit(from, to, vp); break;
+        case Drag::Pan: m_camera.pan(from, to, vp); break;
+        case Drag::Zoom:
+            m_camera.zoom((from.y - to.y) / (40.0f * vp.devicePixelRatio), devicePoint(m_pressPosition), vp);
+            break;
+        default: break;
     }
     m_lastPosition = position;
     update();
@@ -359,9 +359,6 @@ void ViewportWidget::wheelEvent(QWheelEvent* event)
     event->accept();
 }
 
-void ViewportWidget::leaveEvent(QEvent*)
-{
-    setHover({});
-}
+void ViewportWidget::leaveEvent(QEvent*) { setHover({}); }
 
 }  // namespace fdp

@@ -69,8 +69,7 @@ class Flattener {
 public:
     Flattener(const LoadOptions& options, const FileParser& parseInline, Diagnostics& diagnostics)
         : m_options(options), m_parseInline(parseInline), m_diagnostics(diagnostics)
-    {
-    }
+    {}
 
     bool run(const ParsedFile& file, Scene& out)
     {
@@ -108,10 +107,7 @@ private:
         std::size_t nodes = 0;  // visits the traversal would make, so empty-group bombs are caught too
     };
 
-    static std::size_t saturatingAdd(std::size_t a, std::size_t b)
-    {
-        return a > SIZE_MAX - b ? SIZE_MAX : a + b;
-    }
+    static std::size_t saturatingAdd(std::size_t a, std::size_t b) { return a > SIZE_MAX - b ? SIZE_MAX : a + b; }
 
     static std::string canonical(const std::string& path)
     {
@@ -267,7 +263,8 @@ private:
                 c.nodes = saturatingAdd(c.nodes, 1);
             }
         } else if (const std::vector<NodePtr>* children = childrenOf(node)) {
-            const std::size_t limit = node.type == "LOD" ? std::min<std::size_t>(1, children->size()) : children->size();
+            const std::size_t limit =
+                node.type == "LOD" ? std::min<std::size_t>(1, children->size()) : children->size();
             for (std::size_t i = 0; i < limit; ++i) {
                 const Count child = count(*(*children)[i]);
                 c.shapes = saturatingAdd(c.shapes, child.shapes);
@@ -314,10 +311,10 @@ private:
         if (node.type == "Transform") {
             if (const char* bad = nonFiniteTransformField(node)) {
                 const Field* field = node.find(bad);
-                m_diagnostics.push_back({Severity::Warning, node.file, field ? field->pos : node.pos,
-                                         std::string("'") + bad + "' of Transform is not a finite number; the Transform is ignored"});
-            }
-            else
+                m_diagnostics.push_back(
+                    {Severity::Warning, node.file, field ? field->pos : node.pos,
+                     std::string("'") + bad + "' of Transform is not a finite number; the Transform is ignored"});
+            } else
                 m = matrix * transformMatrix(node);
         }
         if (node.type == "LOD") {

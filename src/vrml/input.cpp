@@ -85,10 +85,7 @@ private:
 
 Input::~Input() = default;
 
-std::unique_ptr<Input> Input::fromText(std::string_view text)
-{
-    return std::make_unique<MemoryInput>(text);
-}
+std::unique_ptr<Input> Input::fromText(std::string_view text) { return std::make_unique<MemoryInput>(text); }
 
 std::unique_ptr<Input> Input::openFile(const std::string& path, std::string& error)
 {

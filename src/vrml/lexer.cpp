@@ -24,8 +24,8 @@ struct CharTable {
     constexpr CharTable() : idFirst(), idRest(), number()
     {
         for (int c = 0; c < 256; ++c) {
-            const bool excluded = c <= 0x20 || c == '"' || c == '#' || c == '\'' || c == ',' || c == '.' ||
-                                  c == '[' || c == '\\' || c == ']' || c == '{' || c == '}' || c == 0x7f;
+            const bool excluded = c <= 0x20 || c == '"' || c == '#' || c == '\'' || c == ',' || c == '.' || c == '[' ||
+                                  c == '\\' || c == ']' || c == '{' || c == '}' || c == 0x7f;
             idRest[c] = !excluded;
             idFirst[c] = !excluded && !(c >= '0' && c <= '9') && c != '+' && c != '-';
             number[c] = (c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.' || c == 'e' || c == 'E' ||
@@ -174,7 +174,8 @@ void Lexer::skipSpace()
         } else if (c == '#') {
             for (;;) {
                 const char* stop = static_cast<const char*>(std::memchr(m_p, '\n', std::size_t(m_input.end() - m_p)));
-                const char* cr = static_cast<const char*>(std::memchr(m_p, '\r', std::size_t((stop ? stop : m_input.end()) - m_p)));
+                const char* cr =
+                    static_cast<const char*>(std::memchr(m_p, '\r', std::size_t((stop ? stop : m_input.end()) - m_p)));
                 if (cr)
                     stop = cr;
                 if (stop) {
@@ -198,8 +199,9 @@ SourcePos Lexer::pos()
     skipSpace();
     const std::uint64_t offset = m_input.baseOffset() + std::uint64_t(m_p - m_input.begin());
     // Columns count characters, as editors show them: UTF-8 continuation bytes do not count.
-    return {int(std::min<std::uint64_t>(m_line, std::numeric_limits<int>::max())),
-            int(std::min<std::uint64_t>(offset - m_lineStart - m_lineContinuations + 1, std::numeric_limits<int>::max()))};
+    return {
+        int(std::min<std::uint64_t>(m_line, std::numeric_limits<int>::max())),
+        int(std::min<std::uint64_t>(offset - m_lineStart - m_lineContinuations + 1, std::numeric_limits<int>::max()))};
 }
 
 Lexer::Token Lexer::peek()
@@ -209,16 +211,16 @@ Lexer::Token Lexer::peek()
         return Token::End;
     const unsigned char c = static_cast<unsigned char>(*m_p);
     switch (c) {
-    case '{': return Token::OpenBrace;
-    case '}': return Token::CloseBrace;
-    case '[': return Token::OpenBracket;
-    case ']': return Token::CloseBracket;
-    case '"': return Token::String;
-    case '.':
-        if (ensure(2) && isDigit(m_p[1]))
-            return Token::Number;
-        return Token::Period;
-    default: break;
+        case '{': return Token::OpenBrace;
+        case '}': return Token::CloseBrace;
+        case '[': return Token::OpenBracket;
+        case ']': return Token::CloseBracket;
+        case '"': return Token::String;
+        case '.':
+            if (ensure(2) && isDigit(m_p[1]))
+                return Token::Number;
+            return Token::Period;
+        default: break;
     }
     if (isDigit(char(c)) || c == '+' || c == '-')
         return Token::Number;
@@ -230,31 +232,32 @@ Lexer::Token Lexer::peek()
 std::string Lexer::describeNext()
 {
     switch (peek()) {
-    case Token::End: return m_input.error().empty() ? "the end of the file" : "unreadable input (" + m_input.error() + ")";
-    case Token::String: return "a string";
-    case Token::Number: {
-        const std::size_t n = numberSpan();
-        return "the number " + std::string(m_p, std::min<std::size_t>(n, 40));
-    }
-    case Token::Identifier: {
-        ensure(64);
-        std::size_t n = 0;
-        while (m_p + n < m_input.end() && n < 60 && kChars.idRest[static_cast<unsigned char>(m_p[n])])
-            ++n;
-        return "'" + std::string(m_p, n) + "'";
-    }
-    case Token::Other: {
-        const unsigned char c = static_cast<unsigned char>(*m_p);
-        if (c == 0)
-            return "a NUL byte (is this a binary file?)";
-        if (c < 0x20 || c >= 0x7f) {
-            char hex[8];
-            std::snprintf(hex, sizeof hex, "0x%02X", c);
-            return std::string("the byte ") + hex;
+        case Token::End:
+            return m_input.error().empty() ? "the end of the file" : "unreadable input (" + m_input.error() + ")";
+        case Token::String: return "a string";
+        case Token::Number: {
+            const std::size_t n = numberSpan();
+            return "the number " + std::string(m_p, std::min<std::size_t>(n, 40));
         }
-        return std::string("'") + char(c) + "'";
-    }
-    default: return std::string("'") + *m_p + "'";
+        case Token::Identifier: {
+            ensure(64);
+            std::size_t n = 0;
+            while (m_p + n < m_input.end() && n < 60 && kChars.idRest[static_cast<unsigned char>(m_p[n])])
+                ++n;
+            return "'" + std::string(m_p, n) + "'";
+        }
+        case Token::Other: {
+            const unsigned char c = static_cast<unsigned char>(*m_p);
+            if (c == 0)
+                return "a NUL byte (is this a binary file?)";
+            if (c < 0x20 || c >= 0x7f) {
+                char hex[8];
+                std::snprintf(hex, sizeof hex, "0x%02X", c);
+                return std::string("the byte ") + hex;
+            }
+            return std::string("'") + char(c) + "'";
+        }
+        default: return std::string("'") + *m_p + "'";
     }
 }
 
@@ -355,8 +358,7 @@ std::size_t Lexer::numberSpan()
 std::string Lexer::badToken(std::size_t length) const
 {
     std::size_t n = length;
-    while (m_p + n < m_input.end() && n < 40 &&
-           (kChars.idRest[static_cast<unsigned char>(m_p[n])] || m_p[n] == '.'))
+    while (m_p + n < m_input.end() && n < 40 && (kChars.idRest[static_cast<unsigned char>(m_p[n])] || m_p[n] == '.'))
         ++n;
     return std::string(m_p, std::min<std::size_t>(n, 40));
 }
@@ -422,8 +424,10 @@ bool Lexer::readInt(std::int32_t& out)
         limit = 0xffffffffull;
         for (s += 2; s < end && ok; ++s) {
             const char c = *s;
-            unsigned d = isDigit(c) ? unsigned(c - '0') : (c >= 'a' && c <= 'f') ? unsigned(c - 'a' + 10)
-                         : (c >= 'A' && c <= 'F')       ? unsigned(c - 'A' + 10) : 99u;
+            unsigned d = isDigit(c)               ? unsigned(c - '0')
+                         : (c >= 'a' && c <= 'f') ? unsigned(c - 'a' + 10)
+                         : (c >= 'A' && c <= 'F') ? unsigned(c - 'A' + 10)
+                                                  : 99u;
             ok = d < 16;
             value = value * 16 + d;
             if (value > limit)
@@ -467,22 +471,18 @@ bool Lexer::skipToken()
 {
     std::string scratch;
     switch (peek()) {
-    case Token::End: return false;
-    case Token::Identifier:
-        if (!readIdentifier(scratch))
-            ++m_p;
-        return true;
-    case Token::String:
-        readString(scratch);
-        return true;
-    case Token::Number: {
-        const std::size_t n = numberSpan();
-        m_p += std::max<std::size_t>(n, 1);
-        return true;
-    }
-    default:
-        ++m_p;
-        return true;
+        case Token::End: return false;
+        case Token::Identifier:
+            if (!readIdentifier(scratch))
+                ++m_p;
+            return true;
+        case Token::String: readString(scratch); return true;
+        case Token::Number: {
+            const std::size_t n = numberSpan();
+            m_p += std::max<std::size_t>(n, 1);
+            return true;
+        }
+        default: ++m_p; return true;
     }
 }
 
@@ -580,7 +580,8 @@ bool parseRun(const char* p, const char* end, std::vector<T>& out, std::uint64_t
             if (!after)
                 return false;
         }
-        if (after < end && (kChars.number[static_cast<unsigned char>(*after)] || kChars.idRest[static_cast<unsigned char>(*after)]))
+        if (after < end &&
+            (kChars.number[static_cast<unsigned char>(*after)] || kChars.idRest[static_cast<unsigned char>(*after)]))
             return false;
         out.push_back(value);
         p = after;

@@ -18,7 +18,18 @@ namespace fdp::vrml {
 // token is not of the kind asked for; the parser then reports what it expected.
 class Lexer {
 public:
-    enum class Token { End, Identifier, String, Number, OpenBrace, CloseBrace, OpenBracket, CloseBracket, Period, Other };
+    enum class Token {
+        End,
+        Identifier,
+        String,
+        Number,
+        OpenBrace,
+        CloseBrace,
+        OpenBracket,
+        CloseBracket,
+        Period,
+        Other
+    };
 
     // Starts `skip` bytes into the input's window (past a byte order mark).
     explicit Lexer(Input& input, std::size_t skip = 0);
@@ -78,7 +89,7 @@ private:
     Input& m_input;
     const char* m_p;
     std::uint64_t m_line = 1;
-    std::uint64_t m_lineStart = 0;  // stream offset of the first character of the current line
+    std::uint64_t m_lineStart = 0;          // stream offset of the first character of the current line
     std::uint64_t m_lineContinuations = 0;  // UTF-8 continuation bytes consumed on the current line
     std::string m_problem;
     std::string m_found;

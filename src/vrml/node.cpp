@@ -52,7 +52,7 @@ const std::vector<std::string>* Node::getStrings(std::string_view name) const
 {
     const Field* f = find(name);
     return f && (f->value.type == FieldType::MFString || f->value.type == FieldType::SFString) ? &f->value.strings
-                                                                                                 : nullptr;
+                                                                                               : nullptr;
 }
 
 NodePtr Node::getNode(std::string_view name) const

@@ -58,14 +58,10 @@ constexpr FieldSpec kBoxFields[] = {
     {"size", FieldType::SFVec3f, FieldKind::Field},
 };
 constexpr FieldSpec kCollisionFields[] = {
-    {"addChildren", FieldType::MFNode, FieldKind::EventIn},
-    {"removeChildren", FieldType::MFNode, FieldKind::EventIn},
-    {"children", FieldType::MFNode, FieldKind::ExposedField},
-    {"collide", FieldType::SFBool, FieldKind::ExposedField},
-    {"bboxCenter", FieldType::SFVec3f, FieldKind::Field},
-    {"bboxSize", FieldType::SFVec3f, FieldKind::Field},
-    {"proxy", FieldType::SFNode, FieldKind::Field},
-    {"collideTime", FieldType::SFTime, FieldKind::EventOut},
+    {"addChildren", FieldType::MFNode, FieldKind::EventIn},   {"removeChildren", FieldType::MFNode, FieldKind::EventIn},
+    {"children", FieldType::MFNode, FieldKind::ExposedField}, {"collide", FieldType::SFBool, FieldKind::ExposedField},
+    {"bboxCenter", FieldType::SFVec3f, FieldKind::Field},     {"bboxSize", FieldType::SFVec3f, FieldKind::Field},
+    {"proxy", FieldType::SFNode, FieldKind::Field},           {"collideTime", FieldType::SFTime, FieldKind::EventOut},
 };
 constexpr FieldSpec kColorFields[] = {
     {"color", FieldType::MFColor, FieldKind::ExposedField},
@@ -92,10 +88,8 @@ constexpr FieldSpec kCoordinateInterpolatorFields[] = {
     {"value_changed", FieldType::MFVec3f, FieldKind::EventOut},
 };
 constexpr FieldSpec kCylinderFields[] = {
-    {"bottom", FieldType::SFBool, FieldKind::Field},
-    {"height", FieldType::SFFloat, FieldKind::Field},
-    {"radius", FieldType::SFFloat, FieldKind::Field},
-    {"side", FieldType::SFBool, FieldKind::Field},
+    {"bottom", FieldType::SFBool, FieldKind::Field},  {"height", FieldType::SFFloat, FieldKind::Field},
+    {"radius", FieldType::SFFloat, FieldKind::Field}, {"side", FieldType::SFBool, FieldKind::Field},
     {"top", FieldType::SFBool, FieldKind::Field},
 };
 constexpr FieldSpec kCylinderSensorFields[] = {
@@ -117,20 +111,13 @@ constexpr FieldSpec kDirectionalLightFields[] = {
     {"on", FieldType::SFBool, FieldKind::ExposedField},
 };
 constexpr FieldSpec kElevationGridFields[] = {
-    {"set_height", FieldType::MFFloat, FieldKind::EventIn},
-    {"color", FieldType::SFNode, FieldKind::ExposedField},
-    {"normal", FieldType::SFNode, FieldKind::ExposedField},
-    {"texCoord", FieldType::SFNode, FieldKind::ExposedField},
-    {"height", FieldType::MFFloat, FieldKind::Field},
-    {"ccw", FieldType::SFBool, FieldKind::Field},
-    {"colorPerVertex", FieldType::SFBool, FieldKind::Field},
-    {"creaseAngle", FieldType::SFFloat, FieldKind::Field},
-    {"normalPerVertex", FieldType::SFBool, FieldKind::Field},
-    {"solid", FieldType::SFBool, FieldKind::Field},
-    {"xDimension", FieldType::SFInt32, FieldKind::Field},
-    {"xSpacing", FieldType::SFFloat, FieldKind::Field},
-    {"zDimension", FieldType::SFInt32, FieldKind::Field},
-    {"zSpacing", FieldType::SFFloat, FieldKind::Field},
+    {"set_height", FieldType::MFFloat, FieldKind::EventIn},   {"color", FieldType::SFNode, FieldKind::ExposedField},
+    {"normal", FieldType::SFNode, FieldKind::ExposedField},   {"texCoord", FieldType::SFNode, FieldKind::ExposedField},
+    {"height", FieldType::MFFloat, FieldKind::Field},         {"ccw", FieldType::SFBool, FieldKind::Field},
+    {"colorPerVertex", FieldType::SFBool, FieldKind::Field},  {"creaseAngle", FieldType::SFFloat, FieldKind::Field},
+    {"normalPerVertex", FieldType::SFBool, FieldKind::Field}, {"solid", FieldType::SFBool, FieldKind::Field},
+    {"xDimension", FieldType::SFInt32, FieldKind::Field},     {"xSpacing", FieldType::SFFloat, FieldKind::Field},
+    {"zDimension", FieldType::SFInt32, FieldKind::Field},     {"zSpacing", FieldType::SFFloat, FieldKind::Field},
 };
 constexpr FieldSpec kExtrusionFields[] = {
     {"set_crossSection", FieldType::MFVec2f, FieldKind::EventIn},
@@ -156,21 +143,15 @@ constexpr FieldSpec kFogFields[] = {
     {"isBound", FieldType::SFBool, FieldKind::EventOut},
 };
 constexpr FieldSpec kFontStyleFields[] = {
-    {"family", FieldType::MFString, FieldKind::Field},
-    {"horizontal", FieldType::SFBool, FieldKind::Field},
-    {"justify", FieldType::MFString, FieldKind::Field},
-    {"language", FieldType::SFString, FieldKind::Field},
-    {"leftToRight", FieldType::SFBool, FieldKind::Field},
-    {"size", FieldType::SFFloat, FieldKind::Field},
-    {"spacing", FieldType::SFFloat, FieldKind::Field},
-    {"style", FieldType::SFString, FieldKind::Field},
+    {"family", FieldType::MFString, FieldKind::Field},    {"horizontal", FieldType::SFBool, FieldKind::Field},
+    {"justify", FieldType::MFString, FieldKind::Field},   {"language", FieldType::SFString, FieldKind::Field},
+    {"leftToRight", FieldType::SFBool, FieldKind::Field}, {"size", FieldType::SFFloat, FieldKind::Field},
+    {"spacing", FieldType::SFFloat, FieldKind::Field},    {"style", FieldType::SFString, FieldKind::Field},
     {"topToBottom", FieldType::SFBool, FieldKind::Field},
 };
 constexpr FieldSpec kGroupFields[] = {
-    {"addChildren", FieldType::MFNode, FieldKind::EventIn},
-    {"removeChildren", FieldType::MFNode, FieldKind::EventIn},
-    {"children", FieldType::MFNode, FieldKind::ExposedField},
-    {"bboxCenter", FieldType::SFVec3f, FieldKind::Field},
+    {"addChildren", FieldType::MFNode, FieldKind::EventIn},   {"removeChildren", FieldType::MFNode, FieldKind::EventIn},
+    {"children", FieldType::MFNode, FieldKind::ExposedField}, {"bboxCenter", FieldType::SFVec3f, FieldKind::Field},
     {"bboxSize", FieldType::SFVec3f, FieldKind::Field},
 };
 constexpr FieldSpec kImageTextureFields[] = {
@@ -416,12 +397,9 @@ constexpr FieldSpec kViewpointFields[] = {
     {"isBound", FieldType::SFBool, FieldKind::EventOut},
 };
 constexpr FieldSpec kVisibilitySensorFields[] = {
-    {"center", FieldType::SFVec3f, FieldKind::ExposedField},
-    {"enabled", FieldType::SFBool, FieldKind::ExposedField},
-    {"size", FieldType::SFVec3f, FieldKind::ExposedField},
-    {"enterTime", FieldType::SFTime, FieldKind::EventOut},
-    {"exitTime", FieldType::SFTime, FieldKind::EventOut},
-    {"isActive", FieldType::SFBool, FieldKind::EventOut},
+    {"center", FieldType::SFVec3f, FieldKind::ExposedField}, {"enabled", FieldType::SFBool, FieldKind::ExposedField},
+    {"size", FieldType::SFVec3f, FieldKind::ExposedField},   {"enterTime", FieldType::SFTime, FieldKind::EventOut},
+    {"exitTime", FieldType::SFTime, FieldKind::EventOut},    {"isActive", FieldType::SFBool, FieldKind::EventOut},
 };
 constexpr FieldSpec kWorldInfoFields[] = {
     {"info", FieldType::MFString, FieldKind::Field},
@@ -486,8 +464,8 @@ constexpr NodeSpec kNodes[] = {
 };
 
 constexpr std::string_view kTypeNames[] = {
-    "SFBool", "SFColor", "SFFloat", "SFImage", "SFInt32", "SFNode", "SFRotation", "SFString", "SFTime", "SFVec2f",
-    "SFVec3f", "MFColor", "MFFloat", "MFInt32", "MFNode", "MFRotation", "MFString", "MFTime", "MFVec2f", "MFVec3f",
+    "SFBool",  "SFColor", "SFFloat", "SFImage", "SFInt32", "SFNode",     "SFRotation", "SFString", "SFTime",  "SFVec2f",
+    "SFVec3f", "MFColor", "MFFloat", "MFInt32", "MFNode",  "MFRotation", "MFString",   "MFTime",   "MFVec2f", "MFVec3f",
 };
 
 }  // namespace
@@ -518,10 +496,7 @@ const NodeSpec* findNodeSpec(std::string_view name)
     return it != std::end(kNodes) && it->name == name ? it : nullptr;
 }
 
-std::string_view fieldTypeName(FieldType type)
-{
-    return kTypeNames[static_cast<int>(type)];
-}
+std::string_view fieldTypeName(FieldType type) { return kTypeNames[static_cast<int>(type)]; }
 
 bool fieldTypeFromName(std::string_view name, FieldType& out)
 {
@@ -533,19 +508,22 @@ bool fieldTypeFromName(std::string_view name, FieldType& out)
     return false;
 }
 
-bool isMultiple(FieldType type)
-{
-    return type >= FieldType::MFColor;
-}
+bool isMultiple(FieldType type) { return type >= FieldType::MFColor; }
 
 int floatsPerElement(FieldType type)
 {
     switch (type) {
-    case FieldType::SFFloat: case FieldType::MFFloat: return 1;
-    case FieldType::SFVec2f: case FieldType::MFVec2f: return 2;
-    case FieldType::SFVec3f: case FieldType::MFVec3f: case FieldType::SFColor: case FieldType::MFColor: return 3;
-    case FieldType::SFRotation: case FieldType::MFRotation: return 4;
-    default: return 0;
+        case FieldType::SFFloat:
+        case FieldType::MFFloat: return 1;
+        case FieldType::SFVec2f:
+        case FieldType::MFVec2f: return 2;
+        case FieldType::SFVec3f:
+        case FieldType::MFVec3f:
+        case FieldType::SFColor:
+        case FieldType::MFColor: return 3;
+        case FieldType::SFRotation:
+        case FieldType::MFRotation: return 4;
+        default: return 0;
     }
 }
 

@@ -7,8 +7,26 @@
 namespace fdp::vrml {
 
 enum class FieldType : std::uint8_t {
-    SFBool, SFColor, SFFloat, SFImage, SFInt32, SFNode, SFRotation, SFString, SFTime, SFVec2f, SFVec3f,
-    MFColor, MFFloat, MFInt32, MFNode, MFRotation, MFString, MFTime, MFVec2f, MFVec3f,
+    SFBool,
+    SFColor,
+    SFFloat,
+    SFImage,
+    SFInt32,
+    SFNode,
+    SFRotation,
+    SFString,
+    SFTime,
+    SFVec2f,
+    SFVec3f,
+    MFColor,
+    MFFloat,
+    MFInt32,
+    MFNode,
+    MFRotation,
+    MFString,
+    MFTime,
+    MFVec2f,
+    MFVec3f,
 };
 
 enum class FieldKind : std::uint8_t { Field, ExposedField, EventIn, EventOut };

@@ -44,8 +44,7 @@ public:
     Parser(Input& input, const std::string& path, const ParseOptions& options, Diagnostics& diagnostics)
         : m_bomLength(prime(input)), m_lex(input, m_bomLength), m_input(input), m_path(path), m_options(options),
           m_diagnostics(diagnostics)
-    {
-    }
+    {}
 
     bool run(ParsedFile& out)
     {
@@ -110,11 +109,13 @@ private:
             return true;
         }
         if (line.starts_with("#VRML V1.0"))
-            return error({1, 1}, "this is a VRML 1.0 file; fdpedit reads VRML97 ('#VRML V2.0 utf8'): export the "
-                                 "model again as VRML97 / VRML 2.0");
+            return error({1, 1},
+                         "this is a VRML 1.0 file; fdpedit reads VRML97 ('#VRML V2.0 utf8'): export the "
+                         "model again as VRML97 / VRML 2.0");
         if (line.starts_with("#X3D") || line.starts_with("<?xml") || line.starts_with("<X3D"))
-            return error({1, 1}, "this is an X3D file; fdpedit reads VRML97 ('#VRML V2.0 utf8'): export the model "
-                                 "as VRML97 (.wrl)");
+            return error({1, 1},
+                         "this is an X3D file; fdpedit reads VRML97 ('#VRML V2.0 utf8'): export the model "
+                         "as VRML97 (.wrl)");
         std::string shown;
         for (char c : line.substr(0, 40))
             shown += (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) ? '?' : c;
@@ -295,8 +296,8 @@ private:
     }
 
     // After a field name: `IS interfaceField` inside a PROTO body, or the value.
-    bool parseFieldBody(Scope& scope, Node& node, std::string_view name, FieldType type, FieldKind kind,
-                        SourcePos pos, int depth)
+    bool parseFieldBody(Scope& scope, Node& node, std::string_view name, FieldType type, FieldKind kind, SourcePos pos,
+                        int depth)
     {
         Field f;
         f.name = std::string(name);
@@ -332,9 +333,9 @@ private:
 
     bool isInterfaceKeyword()
     {
-        return m_lex.acceptKeyword("field") ? (m_pendingKind = FieldKind::Field, true)
-               : m_lex.acceptKeyword("eventIn") ? (m_pendingKind = FieldKind::EventIn, true)
-               : m_lex.acceptKeyword("eventOut") ? (m_pendingKind = FieldKind::EventOut, true)
+        return m_lex.acceptKeyword("field")          ? (m_pendingKind = FieldKind::Field, true)
+               : m_lex.acceptKeyword("eventIn")      ? (m_pendingKind = FieldKind::EventIn, true)
+               : m_lex.acceptKeyword("eventOut")     ? (m_pendingKind = FieldKind::EventOut, true)
                : m_lex.acceptKeyword("exposedField") ? (m_pendingKind = FieldKind::ExposedField, true)
                                                      : false;
     }
@@ -460,8 +461,9 @@ private:
         out = nullptr;
         if (proto.external) {
             if (m_warnedProtos.insert(proto.name).second)
-                warning(pos, "instances of EXTERNPROTO " + proto.name + " are skipped: external prototypes are not "
-                                                                         "loaded");
+                warning(pos, "instances of EXTERNPROTO " + proto.name +
+                                 " are skipped: external prototypes are not "
+                                 "loaded");
             return true;
         }
         if (proto.body.empty() || !proto.body.front() || !proto.body.front()->spec) {
@@ -477,12 +479,12 @@ private:
         m_expandedValues += size.values;
         if (m_expandedNodes > m_options.maxProtoNodes || m_expandedValues > m_options.maxProtoValues)
             return error(pos, "PROTO instances expand to more than " + std::to_string(m_options.maxProtoNodes) +
-                                  " nodes or " + std::to_string(m_options.maxProtoValues) + " values; the file is refused");
+                                  " nodes or " + std::to_string(m_options.maxProtoValues) +
+                                  " values; the file is refused");
         out = instantiateProto(proto, given);
         out->pos = pos;
         return true;
     }
-
 
     // ---- values ----------------------------------------------------------------------------------------------
     bool parseValue(Scope& scope, FieldType type, FieldValue& v, const std::string& name, int depth)
@@ -516,8 +518,7 @@ private:
     }
 
     // One element when !bracketed, else elements up to ']'.
-    bool parseElements(Scope& scope, FieldType type, FieldValue& v, const std::string& name, int depth,
-                       bool bracketed)
+    bool parseElements(Scope& scope, FieldType type, FieldValue& v, const std::string& name, int depth, bool bracketed)
     {
         const int perElement = floatsPerElement(type);
         if (perElement > 0 && bracketed) {
@@ -548,74 +549,75 @@ private:
             return true;
         }
         switch (type) {
-        case FieldType::SFInt32:
-        case FieldType::MFInt32: {
-            std::vector<std::int32_t>& out = m_intScratch;
-            out.clear();
-            for (;;) {
-                if (bracketed && m_lex.accept(']'))
-                    break;
-                std::int32_t x;
-                if (!m_lex.readInt(x))
-                    return expected(std::string(bracketed ? "an integer or ']'" : "an integer") + " for " +
-                                    quoted(name));
-                out.push_back(x);
-                if (!bracketed)
-                    break;
-            }
-            v.ints.assign(out.begin(), out.end());
-            return true;
-        }
-        case FieldType::SFTime:
-        case FieldType::MFTime:
-            for (;;) {
-                if (bracketed && m_lex.accept(']'))
-                    return true;
-                double t;
-                if (!m_lex.readDouble(t))
-                    return expected(std::string(bracketed ? "a time or ']'" : "a time") + " for " + quoted(name));
-                v.times.push_back(t);
-                if (!bracketed)
-                    return true;
-            }
-        case FieldType::SFBool:
-            if (!m_lex.readBool(v.boolean))
-                return expected("TRUE or FALSE for " + quoted(name));
-            return true;
-        case FieldType::SFString:
-        case FieldType::MFString:
-            for (;;) {
-                if (bracketed && m_lex.accept(']'))
-                    return true;
-                std::string s;
-                if (!m_lex.readString(s))
-                    return expected(std::string(bracketed ? "a string or ']'" : "a string") + " for " + quoted(name));
-                v.strings.push_back(std::move(s));
-                if (!bracketed)
-                    return true;
-            }
-        case FieldType::SFImage: return parseImage(v, name);
-        case FieldType::SFNode:
-            if (m_lex.acceptKeyword("NULL"))
+            case FieldType::SFInt32:
+            case FieldType::MFInt32: {
+                std::vector<std::int32_t>& out = m_intScratch;
+                out.clear();
+                for (;;) {
+                    if (bracketed && m_lex.accept(']'))
+                        break;
+                    std::int32_t x;
+                    if (!m_lex.readInt(x))
+                        return expected(std::string(bracketed ? "an integer or ']'" : "an integer") + " for " +
+                                        quoted(name));
+                    out.push_back(x);
+                    if (!bracketed)
+                        break;
+                }
+                v.ints.assign(out.begin(), out.end());
                 return true;
-            [[fallthrough]];
-        case FieldType::MFNode:
-            for (;;) {
-                if (bracketed && m_lex.accept(']'))
-                    return true;
-                if (m_lex.peek() != Lexer::Token::Identifier)
-                    return expected(std::string(bracketed ? "a node or ']'" : "a node") + " for " + quoted(name));
-                if (bracketed && m_lex.acceptKeyword("NULL"))
-                    continue;
-                NodePtr child;
-                if (!parseNodeStatement(scope, child, depth + 1))
-                    return false;
-                if (child)
-                    v.nodes.push_back(std::move(child));
-                if (!bracketed)
-                    return true;
             }
-        default: return failValue(type, name);
+            case FieldType::SFTime:
+            case FieldType::MFTime:
+                for (;;) {
+                    if (bracketed && m_lex.accept(']'))
+                        return true;
+                    double t;
+                    if (!m_lex.readDouble(t))
+                        return expected(std::string(bracketed ? "a time or ']'" : "a time") + " for " + quoted(name));
+                    v.times.push_back(t);
+                    if (!bracketed)
+                        return true;
+                }
+            case FieldType::SFBool:
+                if (!m_lex.readBool(v.boolean))
+                    return expected("TRUE or FALSE for " + quoted(name));
+                return true;
+            case FieldType::SFString:
+            case FieldType::MFString:
+                for (;;) {
+                    if (bracketed && m_lex.accept(']'))
+                        return true;
+                    std::string s;
+                    if (!m_lex.readString(s))
+                        return expected(std::string(bracketed ? "a string or ']'" : "a string") + " for " +
+                                        quoted(name));
+                    v.strings.push_back(std::move(s));
+                    if (!bracketed)
+                        return true;
+                }
+            case FieldType::SFImage: return parseImage(v, name);
+            case FieldType::SFNode:
+                if (m_lex.acceptKeyword("NULL"))
+                    return true;
+                [[fallthrough]];
+            case FieldType::MFNode:
+                for (;;) {
+                    if (bracketed && m_lex.accept(']'))
+                        return true;
+                    if (m_lex.peek() != Lexer::Token::Identifier)
+                        return expected(std::string(bracketed ? "a node or ']'" : "a node") + " for " + quoted(name));
+                    if (bracketed && m_lex.acceptKeyword("NULL"))
+                        continue;
+                    NodePtr child;
+                    if (!parseNodeStatement(scope, child, depth + 1))
+                        return false;
+                    if (child)
+                        v.nodes.push_back(std::move(child));
+                    if (!bracketed)
+                        return true;
+                }
+            default: return failValue(type, name);
         }
     }
 
@@ -630,7 +632,8 @@ private:
                                   std::to_string(height) + " x " + std::to_string(components));
         const std::int64_t pixels = std::int64_t(width) * height;
         if (pixels > (std::int64_t(1) << 24))
-            return error(pos, "SFImage " + quoted(name) + " (" + std::to_string(width) + " x " + std::to_string(height) +
+            return error(pos, "SFImage " + quoted(name) + " (" + std::to_string(width) + " x " +
+                                  std::to_string(height) +
                                   " pixels) is larger than 16 megapixels; the file is refused");
         v.ints = {width, height, components};
         v.ints.reserve(std::size_t(std::min<std::int64_t>(pixels, 1 << 20)) + 3);  // the pixels may not be there
@@ -652,29 +655,34 @@ private:
         const SourcePos start = m_lex.pos();
         while (!stack.empty()) {
             switch (m_lex.peek()) {
-            case Lexer::Token::End:
-                return error(m_lex.pos(), std::string("expected '") + stack.back() + "' to close the block opened near line " +
-                                              std::to_string(start.line) + " but found the end of the file");
-            case Lexer::Token::OpenBrace: m_lex.accept('{'); stack.push_back('}'); break;
-            case Lexer::Token::OpenBracket: m_lex.accept('['); stack.push_back(']'); break;
-            case Lexer::Token::CloseBrace:
-            case Lexer::Token::CloseBracket: {
-                const char c = m_lex.peek() == Lexer::Token::CloseBrace ? '}' : ']';
-                if (c != stack.back())
-                    return expected(std::string("'") + stack.back() + "'");
-                m_lex.accept(c);
-                stack.pop_back();
-                break;
-            }
-            case Lexer::Token::String: {
-                std::string s;
-                if (!m_lex.readString(s))
-                    return expected("a closing '\"'");
-                break;
-            }
-            default:
-                m_lex.skipToken();
-                break;
+                case Lexer::Token::End:
+                    return error(m_lex.pos(), std::string("expected '") + stack.back() +
+                                                  "' to close the block opened near line " +
+                                                  std::to_string(start.line) + " but found the end of the file");
+                case Lexer::Token::OpenBrace:
+                    m_lex.accept('{');
+                    stack.push_back('}');
+                    break;
+                case Lexer::Token::OpenBracket:
+                    m_lex.accept('[');
+                    stack.push_back(']');
+                    break;
+                case Lexer::Token::CloseBrace:
+                case Lexer::Token::CloseBracket: {
+                    const char c = m_lex.peek() == Lexer::Token::CloseBrace ? '}' : ']';
+                    if (c != stack.back())
+                        return expected(std::string("'") + stack.back() + "'");
+                    m_lex.accept(c);
+                    stack.pop_back();
+                    break;
+                }
+                case Lexer::Token::String: {
+                    std::string s;
+                    if (!m_lex.readString(s))
+                        return expected("a closing '\"'");
+                    break;
+                }
+                default: m_lex.skipToken(); break;
             }
         }
         return true;
@@ -686,27 +694,27 @@ private:
         if (m_lex.accept('['))
             return skipBalanced('[');
         switch (m_lex.peek()) {
-        case Lexer::Token::String: {
-            std::string s;
-            return m_lex.readString(s) || expected("a closing '\"'");
-        }
-        case Lexer::Token::Number:
-            while (m_lex.peek() == Lexer::Token::Number)
-                m_lex.skipToken();
-            return true;
-        case Lexer::Token::Identifier: {
-            if (m_lex.acceptKeyword("TRUE") || m_lex.acceptKeyword("FALSE") || m_lex.acceptKeyword("NULL"))
+            case Lexer::Token::String: {
+                std::string s;
+                return m_lex.readString(s) || expected("a closing '\"'");
+            }
+            case Lexer::Token::Number:
+                while (m_lex.peek() == Lexer::Token::Number)
+                    m_lex.skipToken();
                 return true;
-            std::string word;
-            if (m_lex.acceptKeyword("USE"))
-                return m_lex.readIdentifier(word) || expected("a name after USE");
-            if (m_lex.acceptKeyword("DEF") && !m_lex.readIdentifier(word))
-                return expected("a name after DEF");
-            if (!m_lex.readIdentifier(word) || !m_lex.accept('{'))
-                return expected("a value");
-            return skipBalanced('{');
-        }
-        default: return expected("a value");
+            case Lexer::Token::Identifier: {
+                if (m_lex.acceptKeyword("TRUE") || m_lex.acceptKeyword("FALSE") || m_lex.acceptKeyword("NULL"))
+                    return true;
+                std::string word;
+                if (m_lex.acceptKeyword("USE"))
+                    return m_lex.readIdentifier(word) || expected("a name after USE");
+                if (m_lex.acceptKeyword("DEF") && !m_lex.readIdentifier(word))
+                    return expected("a name after DEF");
+                if (!m_lex.readIdentifier(word) || !m_lex.accept('{'))
+                    return expected("a value");
+                return skipBalanced('{');
+            }
+            default: return expected("a value");
         }
     }
 

@@ -11,8 +11,8 @@ namespace fdp::vrml {
 
 struct ParseOptions {
     int maxNodeDepth = 256;
-    std::size_t maxProtoNodes = 500'000;      // nodes PROTO instances may copy in all
-    std::size_t maxProtoValues = 100'000'000; // and field values
+    std::size_t maxProtoNodes = 500'000;       // nodes PROTO instances may copy in all
+    std::size_t maxProtoValues = 100'000'000;  // and field values
 };
 
 // Parses a VRML97 classic-encoding file from `input` into `out`. `path` names the file in diagnostics.

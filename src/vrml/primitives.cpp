@@ -15,27 +15,31 @@ constexpr int kMaxDivisions = 1024;
 
 std::uint32_t nextIndex(const PrimitiveMesh& m) { return static_cast<std::uint32_t>(m.positions.size()); }
 
-void addVertex(PrimitiveMesh& m, const glm::vec3& p, const glm::vec3& n, const glm::vec2& st) {
+void addVertex(PrimitiveMesh& m, const glm::vec3& p, const glm::vec3& n, const glm::vec2& st)
+{
     m.positions.push_back(p);
     m.normals.push_back(n);
     m.texCoords.push_back(st);
 }
 
-void addTriangle(PrimitiveMesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+void addTriangle(PrimitiveMesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c)
+{
     m.indices.insert(m.indices.end(), {a, b, c});
 }
 
 // Horizontal unit direction for texture coordinate s on the curved primitives. VRML97 starts s at the back
 // (-Z) and runs counter-clockwise seen from above: -Z, -X, +Z, +X. `j % slices` makes the seam column
 // bit-identical to column 0, so welding by position closes the surface.
-glm::vec3 around(int j, int slices) {
+glm::vec3 around(int j, int slices)
+{
     const double theta = 2.0 * kPi * static_cast<double>(j % slices) / slices;
     return glm::vec3(static_cast<float>(-std::sin(theta)), 0.0f, static_cast<float>(-std::cos(theta)));
 }
 
 // A flat disc at height y facing up or down. VRML97 cuts the cap texture out of the unit square: the top reads
 // upright with -Z as "up" (the top tilted towards the viewer at +Z), the bottom with +Z as "up".
-void addCap(PrimitiveMesh& m, float radius, float y, bool up, int slices) {
+void addCap(PrimitiveMesh& m, float radius, float y, bool up, int slices)
+{
     const glm::vec3 normal(0.0f, up ? 1.0f : -1.0f, 0.0f);
     const float tSign = up ? -1.0f : 1.0f;
     const std::uint32_t center = nextIndex(m);
@@ -61,7 +65,8 @@ int clampDivisions(int n, int lowest) { return std::clamp(n, lowest, kMaxDivisio
 
 }  // namespace
 
-PrimitiveMesh makeBox(const glm::vec3& size) {
+PrimitiveMesh makeBox(const glm::vec3& size)
+{
     struct Face {
         glm::vec3 normal;
         glm::vec3 sAxis;  // texture s grows along this axis
@@ -98,7 +103,8 @@ PrimitiveMesh makeBox(const glm::vec3& size) {
     return m;
 }
 
-PrimitiveMesh makeSphere(float radius, int slices, int stacks) {
+PrimitiveMesh makeSphere(float radius, int slices, int stacks)
+{
     slices = clampDivisions(slices, 3);
     stacks = clampDivisions(stacks, 2);
     PrimitiveMesh m;
@@ -136,7 +142,9 @@ PrimitiveMesh makeSphere(float radius, int slices, int stacks) {
     }
 
     // (s, t) grow east and north, and east x north points outward, so (s0,t0) (s1,t0) (s1,t1) is CCW outside.
-    auto ring = [&](int i, int j) { return rings + static_cast<std::uint32_t>(i - 1) * rowLength + static_cast<std::uint32_t>(j); };
+    auto ring = [&](int i, int j) {
+        return rings + static_cast<std::uint32_t>(i - 1) * rowLength + static_cast<std::uint32_t>(j);
+    };
     for (int j = 0; j < slices; ++j) {
         const std::uint32_t uj = static_cast<std::uint32_t>(j);
         addTriangle(m, bottom + uj, ring(1, j + 1), ring(1, j));
@@ -149,7 +157,8 @@ PrimitiveMesh makeSphere(float radius, int slices, int stacks) {
     return m;
 }
 
-PrimitiveMesh makeCylinder(float radius, float height, bool side, bool top, bool bottom, int slices) {
+PrimitiveMesh makeCylinder(float radius, float height, bool side, bool top, bool bottom, int slices)
+{
     slices = clampDivisions(slices, 3);
     const float y0 = -0.5f * height;
     const float y1 = 0.5f * height;
@@ -169,12 +178,15 @@ PrimitiveMesh makeCylinder(float radius, float height, bool side, bool top, bool
             addTriangle(m, base + j, row1 + j + 1, row1 + j);
         }
     }
-    if (top) addCap(m, radius, y1, true, slices);
-    if (bottom) addCap(m, radius, y0, false, slices);
+    if (top)
+        addCap(m, radius, y1, true, slices);
+    if (bottom)
+        addCap(m, radius, y0, false, slices);
     return m;
 }
 
-PrimitiveMesh makeCone(float bottomRadius, float height, bool side, bool bottom, int slices) {
+PrimitiveMesh makeCone(float bottomRadius, float height, bool side, bool bottom, int slices)
+{
     slices = clampDivisions(slices, 3);
     const float y0 = -0.5f * height;
     const float y1 = 0.5f * height;
@@ -205,7 +217,8 @@ PrimitiveMesh makeCone(float bottomRadius, float height, bool side, bool bottom,
             addTriangle(m, base + j, base + j + 1, apex + j);
         }
     }
-    if (bottom) addCap(m, bottomRadius, y0, false, slices);
+    if (bottom)
+        addCap(m, bottomRadius, y0, false, slices);
     return m;
 }
 

@@ -72,9 +72,9 @@ struct Decoration {
     DecorationKind kind = DecorationKind::Triangles;
     std::string name;
     std::string nodeType;
-    std::vector<glm::vec3> positions;  // world space
-    std::vector<glm::vec3> normals;    // per position (Triangles only)
-    std::vector<glm::vec4> colors;     // per position, may be empty
+    std::vector<glm::vec3> positions;    // world space
+    std::vector<glm::vec3> normals;      // per position (Triangles only)
+    std::vector<glm::vec4> colors;       // per position, may be empty
     std::vector<std::uint32_t> indices;  // pairs for Lines, triples for Triangles, empty for Points
     Material material;
     bool hasMaterial = false;

@@ -148,8 +148,9 @@ void readAppearance(const Node* appearance, const std::string& modelFile, Materi
             const ResolvedUrl r = resolveUrl(url, modelFile);
             anyLocal |= !r.remote;
             if (r.remote) {
-                diagnostics.push_back({Severity::Warning, t->file, fieldPos(*t, "url"),
-                                       "texture url '" + url + "' is not fetched: fdpedit never reads from the network"});
+                diagnostics.push_back(
+                    {Severity::Warning, t->file, fieldPos(*t, "url"),
+                     "texture url '" + url + "' is not fetched: fdpedit never reads from the network"});
                 continue;
             }
             if (!r.path.empty()) {
@@ -179,10 +180,26 @@ void readAppearance(const Node* appearance, const std::string& modelFile, Materi
             const std::uint32_t p = std::uint32_t((*image)[3 + i]);
             std::uint8_t* out = &texture.pixels[4 * i];
             switch (comps) {
-            case 1: out[0] = out[1] = out[2] = std::uint8_t(p); out[3] = 255; break;
-            case 2: out[0] = out[1] = out[2] = std::uint8_t(p >> 8); out[3] = std::uint8_t(p); break;
-            case 3: out[0] = std::uint8_t(p >> 16); out[1] = std::uint8_t(p >> 8); out[2] = std::uint8_t(p); out[3] = 255; break;
-            default: out[0] = std::uint8_t(p >> 24); out[1] = std::uint8_t(p >> 16); out[2] = std::uint8_t(p >> 8); out[3] = std::uint8_t(p); break;
+                case 1:
+                    out[0] = out[1] = out[2] = std::uint8_t(p);
+                    out[3] = 255;
+                    break;
+                case 2:
+                    out[0] = out[1] = out[2] = std::uint8_t(p >> 8);
+                    out[3] = std::uint8_t(p);
+                    break;
+                case 3:
+                    out[0] = std::uint8_t(p >> 16);
+                    out[1] = std::uint8_t(p >> 8);
+                    out[2] = std::uint8_t(p);
+                    out[3] = 255;
+                    break;
+                default:
+                    out[0] = std::uint8_t(p >> 24);
+                    out[1] = std::uint8_t(p >> 16);
+                    out[2] = std::uint8_t(p >> 8);
+                    out[3] = std::uint8_t(p);
+                    break;
             }
         }
     } else {
@@ -220,8 +237,8 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
         const glm::vec3 p = vec3At(points, i);
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
             finite[i] = false;
-            warn.add(fieldPos(*coordNode, "point"), "coordinate point " + std::to_string(i) +
-                                                        " is not a finite number; faces using it are skipped");
+            warn.add(fieldPos(*coordNode, "point"),
+                     "coordinate point " + std::to_string(i) + " is not a finite number; faces using it are skipped");
         }
         surface.positions[i] = glm::vec3(m * glm::vec4(p, 1.0f));
     }
@@ -257,7 +274,8 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
             const std::int32_t v = coordIndex[s];
             if (std::size_t(v) >= n) {
                 warn.add(coordIndexPos, "face " + std::to_string(face) + " uses vertex " + std::to_string(v) +
-                                            " but the Coordinate has " + std::to_string(n) + " points; the face is skipped");
+                                            " but the Coordinate has " + std::to_string(n) +
+                                            " points; the face is skipped");
                 bad = true;
                 break;
             }
@@ -319,7 +337,8 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
     const std::vector<float>* givenNormals = nullptr;
     const std::vector<std::int32_t>* normalIndex = &kNoInts;
     bool normalPerVertex = true;
-    if (NodePtr normalNode = typedNode(ifs, "normal", "Normal", diagnostics); normalNode && normalNode->getFloats("vector")) {
+    if (NodePtr normalNode = typedNode(ifs, "normal", "Normal", diagnostics);
+        normalNode && normalNode->getFloats("vector")) {
         givenNormals = normalNode->getFloats("vector");
         normalIndex = ifs.getInts("normalIndex") ? ifs.getInts("normalIndex") : &kNoInts;
         normalPerVertex = ifs.getBool("normalPerVertex", true);
@@ -333,7 +352,8 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
     }
     std::vector<glm::vec3> cornerNormal;
     if (!givenNormals)
-        cornerNormal = computeCornerNormals(surface.positions, surface.triangles, ifs.getFloat("creaseAngle", 0.0f), faceOf);
+        cornerNormal =
+            computeCornerNormals(surface.positions, surface.triangles, ifs.getFloat("creaseAngle", 0.0f), faceOf);
     const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(m));
     auto givenNormal = [&](std::int64_t idx) {
         const glm::vec3 nrm = normalMatrix * vec3At(*givenNormals, std::size_t(idx));
@@ -381,13 +401,15 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
         hasColor = !bad;
         if (bad)
             warn.add(fieldPos(ifs, "colorIndex"), "color index " + std::to_string(*bad) + " is out of range (" +
-                                                      std::to_string(colorTable.size()) + " colors); colors are ignored");
+                                                      std::to_string(colorTable.size()) +
+                                                      " colors); colors are ignored");
     }
 
     RenderMesh& r = surface.render;
     // The common export: every attribute indexed like the points. Then render vertex i is point i.
     const bool identity = givenNormals && normalPerVertex && sameAsCoordIndex(*normalIndex) &&
-                          givenNormals->size() / 3 >= n && (!hasUv || (sameAsCoordIndex(*texIndex) && uvTable.size() >= n)) &&
+                          givenNormals->size() / 3 >= n &&
+                          (!hasUv || (sameAsCoordIndex(*texIndex) && uvTable.size() >= n)) &&
                           (!hasColor || (colorPerVertex && sameAsCoordIndex(*colorIndex) && colorTable.size() >= n));
     if (identity) {
         r.positionOf.resize(n);
@@ -415,12 +437,14 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
     for (std::size_t c = 0; c < corners; ++c) {
         const std::uint32_t pos = surface.triangles[c / 3].v[c % 3];
         // Given normals compare by index; computed ones by value (the first corner of the vertex holds it).
-        const std::uint32_t nrm = givenNormals ? std::uint32_t(indexAt(*normalIndex, normalPerVertex, c)) : std::uint32_t(c);
+        const std::uint32_t nrm =
+            givenNormals ? std::uint32_t(indexAt(*normalIndex, normalPerVertex, c)) : std::uint32_t(c);
         const std::uint32_t uv = hasUv ? std::uint32_t(indexAt(*texIndex, true, c)) : kNone;
         const std::uint32_t col = hasColor ? std::uint32_t(indexAt(*colorIndex, colorPerVertex, c)) : kNone;
         std::uint32_t found = kNone;
         for (std::uint32_t rv = head[pos]; rv != kNone; rv = next[rv]) {
-            const bool sameNormal = givenNormals ? renderNormal[rv] == nrm : cornerNormal[renderNormal[rv]] == cornerNormal[c];
+            const bool sameNormal =
+                givenNormals ? renderNormal[rv] == nrm : cornerNormal[renderNormal[rv]] == cornerNormal[c];
             if (sameNormal && (!hasUv || renderUv[rv] == uv) && (!hasColor || renderColor[rv] == col)) {
                 found = rv;
                 break;

@@ -22,7 +22,8 @@ struct Point2 {
 };
 
 // Twice the signed area of (a, b, c); positive when counter-clockwise.
-double orient(const Point2& a, const Point2& b, const Point2& c) {
+double orient(const Point2& a, const Point2& b, const Point2& c)
+{
     return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
 
@@ -36,7 +37,8 @@ enum class Corner : std::uint8_t { Convex, Reflex, Flat };
 class EarClipper {
 public:
     EarClipper(std::vector<Point2> points, std::vector<std::array<std::uint32_t, 3>>& out)
-        : p_(std::move(points)), out_(out) {
+        : p_(std::move(points)), out_(out)
+    {
         const std::size_t n = p_.size();
         prev_.resize(n);
         next_.resize(n);
@@ -54,7 +56,8 @@ public:
         budget_ = 4 * static_cast<std::uint64_t>(n) * n + 64;
     }
 
-    void run() {
+    void run()
+    {
         for (std::uint32_t i = 0; i < p_.size(); ++i) {
             kind_[i] = classify(i);
             noteKind(i);
@@ -63,12 +66,14 @@ public:
         // still exist could be wrong in both directions.
         drainFlats();
         for (std::uint32_t i = 0; i < p_.size(); ++i) {
-            if (alive_[i]) ear_[i] = kind_[i] == Corner::Convex && isEar(i, true);
+            if (alive_[i])
+                ear_[i] = kind_[i] == Corner::Convex && isEar(i, true);
         }
         stale_ = false;
 
         while (remaining_ > 3) {
-            if (drainOneFlat()) continue;
+            if (drainOneFlat())
+                continue;
             if (auto v = findEar(); v != kNone) {
                 clip(v);
                 continue;
@@ -94,7 +99,8 @@ public:
 private:
     static constexpr std::uint32_t kNone = UINT32_MAX;
 
-    Corner classify(std::uint32_t i) const {
+    Corner classify(std::uint32_t i) const
+    {
         const Point2& a = p_[prev_[i]];
         const Point2& b = p_[i];
         const Point2& c = p_[next_[i]];
@@ -102,11 +108,13 @@ private:
         const double e2x = c.x - b.x, e2y = c.y - b.y;
         const double cr = e1x * e2y - e1y * e2x;
         const double scale = std::sqrt((e1x * e1x + e1y * e1y) * (e2x * e2x + e2y * e2y));
-        if (std::abs(cr) <= kFlatSine * scale) return Corner::Flat;
+        if (std::abs(cr) <= kFlatSine * scale)
+            return Corner::Flat;
         return cr > 0 ? Corner::Convex : Corner::Reflex;
     }
 
-    void noteKind(std::uint32_t i) {
+    void noteKind(std::uint32_t i)
+    {
         if (kind_[i] == Corner::Reflex && !inReflexList_[i]) {
             inReflexList_[i] = 1;
             reflexList_.push_back(i);
@@ -116,7 +124,8 @@ private:
     }
 
     // `closed` counts reflex corners on the triangle's boundary as blockers (safe); open ignores them.
-    bool isEar(std::uint32_t i, bool closed) {
+    bool isEar(std::uint32_t i, bool closed)
+    {
         const std::uint32_t ia = prev_[i], ic = next_[i];
         const Point2& a = p_[ia];
         const Point2& b = p_[i];
@@ -133,22 +142,26 @@ private:
                 continue;
             }
             reflexList_[write++] = r;
-            if (!ear || r == ia || r == i || r == ic) continue;
+            if (!ear || r == ia || r == i || r == ic)
+                continue;
             const Point2& q = p_[r];
             const double d0 = orient(a, b, q), d1 = orient(b, c, q), d2 = orient(c, a, q);
-            if (closed ? (d0 >= 0 && d1 >= 0 && d2 >= 0) : (d0 > 0 && d1 > 0 && d2 > 0)) ear = false;
+            if (closed ? (d0 >= 0 && d1 >= 0 && d2 >= 0) : (d0 > 0 && d1 > 0 && d2 > 0))
+                ear = false;
         }
         reflexList_.resize(write);
         return ear;
     }
 
-    void clip(std::uint32_t i) {
+    void clip(std::uint32_t i)
+    {
         const std::uint32_t a = prev_[i], c = next_[i];
         out_.push_back({a, i, c});
         next_[a] = c;
         prev_[c] = a;
         alive_[i] = 0;
-        if (kind_[i] == Corner::Reflex) stale_ = true;
+        if (kind_[i] == Corner::Reflex)
+            stale_ = true;
         --remaining_;
         cursor_ = a;
         if (remaining_ > 3) {
@@ -157,15 +170,18 @@ private:
         }
     }
 
-    void refresh(std::uint32_t v) {
+    void refresh(std::uint32_t v)
+    {
         const Corner old = kind_[v];
         kind_[v] = classify(v);
-        if (old == Corner::Reflex && kind_[v] != Corner::Reflex) stale_ = true;
+        if (old == Corner::Reflex && kind_[v] != Corner::Reflex)
+            stale_ = true;
         noteKind(v);
         ear_[v] = kind_[v] == Corner::Convex && isEar(v, true);
     }
 
-    bool drainOneFlat() {
+    bool drainOneFlat()
+    {
         while (!flats_.empty() && remaining_ > 3) {
             const std::uint32_t v = flats_.back();
             flats_.pop_back();
@@ -177,22 +193,25 @@ private:
         return false;
     }
 
-    void drainFlats() {
-        while (drainOneFlat()) {
-        }
+    void drainFlats()
+    {
+        while (drainOneFlat()) {}
     }
 
-    std::uint32_t findEar() const {
+    std::uint32_t findEar() const
+    {
         std::uint32_t v = cursor_;
         for (std::size_t k = 0; k < remaining_; ++k, v = next_[v]) {
-            if (ear_[v]) return v;
+            if (ear_[v])
+                return v;
         }
         return kNone;
     }
 
     bool affordRescan() const { return work_ + remaining_ * reflexList_.size() <= budget_; }
 
-    void recomputeEars() {
+    void recomputeEars()
+    {
         std::uint32_t v = cursor_;
         for (std::size_t k = 0; k < remaining_; ++k, v = next_[v]) {
             ear_[v] = kind_[v] == Corner::Convex && isEar(v, true);
@@ -200,19 +219,24 @@ private:
         stale_ = false;
     }
 
-    std::uint32_t findRelaxedEar() {
+    std::uint32_t findRelaxedEar()
+    {
         std::uint32_t v = cursor_;
         for (std::size_t k = 0; k < remaining_; ++k, v = next_[v]) {
-            if (!affordRescan()) return kNone;
-            if (kind_[v] == Corner::Convex && isEar(v, false)) return v;
+            if (!affordRescan())
+                return kNone;
+            if (kind_[v] == Corner::Convex && isEar(v, false))
+                return v;
         }
         return kNone;
     }
 
-    std::uint32_t findAnyConvex() const {
+    std::uint32_t findAnyConvex() const
+    {
         std::uint32_t v = cursor_;
         for (std::size_t k = 0; k < remaining_; ++k, v = next_[v]) {
-            if (kind_[v] == Corner::Convex) return v;
+            if (kind_[v] == Corner::Convex)
+                return v;
         }
         return cursor_;
     }
@@ -229,7 +253,8 @@ private:
     bool stale_ = false;
 };
 
-void appendFan(std::size_t n, std::vector<std::array<std::uint32_t, 3>>& out) {
+void appendFan(std::size_t n, std::vector<std::array<std::uint32_t, 3>>& out)
+{
     for (std::size_t i = 1; i + 1 < n; ++i) {
         out.push_back({0u, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(i + 1)});
     }
@@ -237,9 +262,11 @@ void appendFan(std::size_t n, std::vector<std::array<std::uint32_t, 3>>& out) {
 
 }  // namespace
 
-glm::vec3 newellNormal(std::span<const glm::vec3> points) {
+glm::vec3 newellNormal(std::span<const glm::vec3> points)
+{
     const std::size_t n = points.size();
-    if (n < 3) return glm::vec3(0.0f);
+    if (n < 3)
+        return glm::vec3(0.0f);
     // Relative to the first corner and in double: world coordinates far from the origin would otherwise
     // cancel away most of the float precision of the cross products.
     const glm::dvec3 origin(points[0]);
@@ -256,9 +283,11 @@ glm::vec3 newellNormal(std::span<const glm::vec3> points) {
 }
 
 std::size_t triangulatePolygon(std::span<const glm::vec3> points, bool convex,
-                               std::vector<std::array<std::uint32_t, 3>>& out) {
+                               std::vector<std::array<std::uint32_t, 3>>& out)
+{
     const std::size_t n = points.size();
-    if (n < 3) return 0;
+    if (n < 3)
+        return 0;
     if (n == 3) {
         out.push_back({0u, 1u, 2u});
         return 1;
@@ -278,7 +307,8 @@ std::size_t triangulatePolygon(std::span<const glm::vec3> points, bool convex,
     const int k = (an.x >= an.y && an.x >= an.z) ? 0 : (an.y >= an.z ? 1 : 2);
     int u = (k + 1) % 3;
     int v = (k + 2) % 3;
-    if (normal[k] < 0) std::swap(u, v);
+    if (normal[k] < 0)
+        std::swap(u, v);
     std::vector<Point2> flat(n);
     const glm::dvec3 origin(points[0]);
     for (std::size_t i = 0; i < n; ++i) {

@@ -17,7 +17,8 @@ struct ToolRun {
 // Runs a shell command line; standard error is folded into the output when `withStderr`.
 ToolRun run(const std::string& arguments, bool withStderr = false)
 {
-    const std::string command = std::string("'") + FDPTOOL_PATH + "' " + arguments + (withStderr ? " 2>&1" : " 2>/dev/null");
+    const std::string command =
+        std::string("'") + FDPTOOL_PATH + "' " + arguments + (withStderr ? " 2>&1" : " 2>/dev/null");
     ToolRun r;
     FILE* pipe = popen(command.c_str(), "r");
     if (!pipe)
@@ -49,20 +50,22 @@ TEST(FdptoolInfo, PrintsSurfacesBoundsAndWarnings)
 
 TEST(FdptoolInfo, JsonFollowsTheDocumentedSchema)
 {
-    const ToolRun r = run("info --json '" + kData + "two-shapes.wrl' | python3 -c '"
-                      "import json, sys\n"
-                      "d = json.load(sys.stdin)\n"
-                      "s = d[\"surfaces\"]\n"
-                      "assert [x[\"index\"] for x in s] == [0, 1]\n"
-                      "assert s[0][\"name\"] == \"Skin\" and s[1][\"name\"] == \"Head\"\n"
-                      "assert s[0][\"vertices\"] == 4 and s[0][\"triangles\"] == 2\n"
-                      "assert s[0][\"material\"][\"transparency\"] == 0.25 and s[0][\"texture\"] is None\n"
-                      "assert s[1][\"material\"] is None and s[1][\"texture\"][\"path\"].endswith(\"eye.png\")\n"
-                      "assert d[\"bounds\"] == {\"min\": [-1, 0, 0], \"max\": [1, 2, 0.25]}\n"
-                      "w = d[\"warnings\"]\n"
-                      "assert len(w) == 1 and w[0][\"line\"] == 10 and w[0][\"column\"] == 9, w\n"
-                      "print(\"schema ok\")'",
-                      true);
+    const ToolRun r =
+        run("info --json '" + kData +
+                "two-shapes.wrl' | python3 -c '"
+                "import json, sys\n"
+                "d = json.load(sys.stdin)\n"
+                "s = d[\"surfaces\"]\n"
+                "assert [x[\"index\"] for x in s] == [0, 1]\n"
+                "assert s[0][\"name\"] == \"Skin\" and s[1][\"name\"] == \"Head\"\n"
+                "assert s[0][\"vertices\"] == 4 and s[0][\"triangles\"] == 2\n"
+                "assert s[0][\"material\"][\"transparency\"] == 0.25 and s[0][\"texture\"] is None\n"
+                "assert s[1][\"material\"] is None and s[1][\"texture\"][\"path\"].endswith(\"eye.png\")\n"
+                "assert d[\"bounds\"] == {\"min\": [-1, 0, 0], \"max\": [1, 2, 0.25]}\n"
+                "w = d[\"warnings\"]\n"
+                "assert len(w) == 1 and w[0][\"line\"] == 10 and w[0][\"column\"] == 9, w\n"
+                "print(\"schema ok\")'",
+            true);
     EXPECT_EQ(r.exitCode, 0) << r.out;
     EXPECT_NE(r.out.find("schema ok"), std::string::npos) << r.out;
 }
@@ -71,7 +74,8 @@ TEST(FdptoolInfo, VerticesAreListedInWorldSpaceSurfaceByDot)
 {
     const ToolRun r = run("info --vertices '" + kData + "two-shapes.wrl'");
     ASSERT_EQ(r.exitCode, 0);
-    EXPECT_EQ(r.out, "0.0 -1 0 0\n0.1 1 0 0\n0.2 1 2 0\n0.3 -1 2 0\n1.0 0.5 1 0.25\n1.1 0.6 1 0.25\n1.2 0.5 1.1 0.25\n");
+    EXPECT_EQ(r.out,
+              "0.0 -1 0 0\n0.1 1 0 0\n0.2 1 2 0\n0.3 -1 2 0\n1.0 0.5 1 0.25\n1.1 0.6 1 0.25\n1.2 0.5 1.1 0.25\n");
 }
 
 TEST(FdptoolInfo, BrokenModelGivesPositionAndNonZeroExit)

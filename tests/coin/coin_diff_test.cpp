@@ -133,10 +133,7 @@ SoCallbackAction::Response onFaceSet(void* data, SoCallbackAction* action, const
 
 // Only geometry is compared, and an ImageTexture reached by the action makes Coin read its image (and keep
 // memory a leak checker reports), so textures are not traversed.
-SoCallbackAction::Response skipTexture(void*, SoCallbackAction*, const SoNode*)
-{
-    return SoCallbackAction::PRUNE;
-}
+SoCallbackAction::Response skipTexture(void*, SoCallbackAction*, const SoNode*) { return SoCallbackAction::PRUNE; }
 
 void onTriangle(void* data, SoCallbackAction*, const SoPrimitiveVertex*, const SoPrimitiveVertex*,
                 const SoPrimitiveVertex*)
@@ -250,8 +247,8 @@ void compareWithCoin(const std::string& path)
         const FaceSet& set = coin.faceSets[s];
         const std::string where = path + ": surface " + std::to_string(s) + " '" + surface.name + "'";
         if (surface.positions.size() != set.pointCount) {
-            ADD_FAILURE() << where << ": fdpedit has " << surface.positions.size() << " points, Coin "
-                          << set.pointCount << "\n"
+            ADD_FAILURE() << where << ": fdpedit has " << surface.positions.size() << " points, Coin " << set.pointCount
+                          << "\n"
                           << counts(scene, coin);
             continue;
         }
@@ -307,10 +304,7 @@ std::vector<std::string> dataFiles()
 
 class CoinDiff : public testing::TestWithParam<std::string> {};
 
-TEST_P(CoinDiff, SameSurfacesAsCoin)
-{
-    compareWithCoin(std::string(FDP_TEST_DATA_DIR) + "/" + GetParam());
-}
+TEST_P(CoinDiff, SameSurfacesAsCoin) { compareWithCoin(std::string(FDP_TEST_DATA_DIR) + "/" + GetParam()); }
 
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(CoinDiff);
 

@@ -278,10 +278,10 @@ TEST(FaceGenerator, LandmarksAreMirrorSymmetricAndInAnatomicalOrder)
     const FaceModel& m = referenceFace();
     const float tolerance = 1e-4f;
     const std::pair<const char*, const char*> pairs[] = {
-        {"2.4", "2.5"}, {"2.6", "2.7"}, {"2.8", "2.9"}, {"2.11", "2.12"}, {"2.13", "2.14"}, {"3.1", "3.2"},
-        {"3.3", "3.4"}, {"3.5", "3.6"}, {"3.7", "3.12"}, {"3.11", "3.8"}, {"3.9", "3.10"}, {"3.13", "3.14"},
-        {"4.1", "4.2"}, {"4.3", "4.4"}, {"4.5", "4.6"}, {"5.1", "5.2"}, {"5.3", "5.4"}, {"6.3", "6.4"},
-        {"8.3", "8.4"}, {"8.5", "8.6"}, {"8.7", "8.8"}, {"8.10", "8.9"}, {"9.1", "9.2"}, {"9.5", "9.4"},
+        {"2.4", "2.5"}, {"2.6", "2.7"},   {"2.8", "2.9"},  {"2.11", "2.12"}, {"2.13", "2.14"}, {"3.1", "3.2"},
+        {"3.3", "3.4"}, {"3.5", "3.6"},   {"3.7", "3.12"}, {"3.11", "3.8"},  {"3.9", "3.10"},  {"3.13", "3.14"},
+        {"4.1", "4.2"}, {"4.3", "4.4"},   {"4.5", "4.6"},  {"5.1", "5.2"},   {"5.3", "5.4"},   {"6.3", "6.4"},
+        {"8.3", "8.4"}, {"8.5", "8.6"},   {"8.7", "8.8"},  {"8.10", "8.9"},  {"9.1", "9.2"},   {"9.5", "9.4"},
         {"9.7", "9.6"}, {"9.13", "9.14"}, {"11.3", "11.2"}};
     for (const auto& [left, right] : pairs) {
         SCOPED_TRACE(std::string(left) + " / " + right);
@@ -292,8 +292,8 @@ TEST(FaceGenerator, LandmarksAreMirrorSymmetricAndInAnatomicalOrder)
         EXPECT_NEAR(l.y, r.y, tolerance);
         EXPECT_NEAR(l.z, r.z, tolerance);
     }
-    for (const char* id : {"2.1", "2.2", "2.3", "2.10", "6.1", "6.2", "8.1", "8.2", "9.3", "9.8", "9.9", "9.10",
-                           "9.11", "9.12", "9.15", "11.1", "11.4", "11.6"})
+    for (const char* id : {"2.1", "2.2", "2.3", "2.10", "6.1", "6.2", "8.1", "8.2", "9.3", "9.8", "9.9", "9.10", "9.11",
+                           "9.12", "9.15", "11.1", "11.4", "11.6"})
         EXPECT_NEAR(landmarkOf(m, id).position.x, 0.0f, tolerance) << id;
 
     const auto y = [&](const char* id) { return landmarkOf(m, id).position.y; };
@@ -446,8 +446,8 @@ TEST(VrmlWriter, WritesAnExporterStyleFile)
         EXPECT_NE(text.find("DEF " + s.name + " Transform {"), std::string::npos) << s.name;
         EXPECT_NE(text.find("geometry DEF " + s.name + "-FACES IndexedFaceSet {"), std::string::npos) << s.name;
     }
-    for (const char* field : {"coordIndex [", "normalIndex [", "texCoordIndex [", "creaseAngle", "diffuseColor",
-                              "normalPerVertex TRUE"})
+    for (const char* field :
+         {"coordIndex [", "normalIndex [", "texCoordIndex [", "creaseAngle", "diffuseColor", "normalPerVertex TRUE"})
         EXPECT_NE(text.find(field), std::string::npos) << field;
 
     // The skin's points read back within 6 significant digits.

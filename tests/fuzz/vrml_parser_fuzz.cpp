@@ -15,8 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     options.limits.maxWorldVertices = 2'000'000;
     options.limits.maxNodeInstances = 200'000;
     options.limits.maxProtoNodes = 20'000;  // the corpus' PROTO bomb must stay fast under the sanitizers
-    const auto result = fdp::vrml::loadText(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.wrl",
-                                            options);
+    const auto result =
+        fdp::vrml::loadText(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.wrl", options);
     if (result.ok() != result.errorMessage().empty())
         __builtin_trap();  // the result must say consistently whether it failed
     return 0;

@@ -27,26 +27,30 @@ glm::vec3 forwardOf(const Camera& c) { return c.orientation() * glm::vec3(0.0f, 
 glm::vec3 rightOf(const Camera& c) { return c.orientation() * glm::vec3(1.0f, 0.0f, 0.0f); }
 glm::vec3 upOf(const Camera& c) { return c.orientation() * glm::vec3(0.0f, 1.0f, 0.0f); }
 
-glm::vec2 screen(const Camera& c, const glm::vec3& p, const Viewport& v = kView) {
+glm::vec2 screen(const Camera& c, const glm::vec3& p, const Viewport& v = kView)
+{
     return glm::vec2(c.worldToScreen(p, v));
 }
 
 // Where the ray through `pixel` meets the plane through the target facing the camera: the point "under the
 // cursor at the target's depth".
-glm::vec3 underCursorAtTargetDepth(const Camera& c, const glm::vec2& pixel, const Viewport& v = kView) {
+glm::vec3 underCursorAtTargetDepth(const Camera& c, const glm::vec2& pixel, const Viewport& v = kView)
+{
     const Ray ray = c.screenRay(pixel, v);
     const glm::vec3 n = forwardOf(c);
     const float t = glm::dot(c.target() - ray.origin, n) / glm::dot(ray.direction, n);
     return ray.origin + t * ray.direction;
 }
 
-float distanceToRay(const glm::vec3& p, const Ray& ray) {
+float distanceToRay(const glm::vec3& p, const Ray& ray)
+{
     const glm::vec3 d = p - ray.origin;
     return glm::length(d - glm::dot(d, ray.direction) * ray.direction);
 }
 
 // A head-sized box (2 cm or 2 m across, off the origin) framed from an oblique direction.
-Camera obliqueCamera(Projection projection, float scale = 0.2f) {
+Camera obliqueCamera(Projection projection, float scale = 0.2f)
+{
     Camera c;
     c.setProjection(projection);
     c.frame(glm::vec3(-0.4f, -0.5f, -0.45f) * scale + glm::vec3(0.1f, 1.6f, 0.0f) * scale,
@@ -63,7 +67,8 @@ INSTANTIATE_TEST_SUITE_P(Both, CameraProjection, ::testing::Values(Projection::P
 // ---------------------------------------------------------------------------------------------------------------
 // World <-> screen
 
-TEST_P(CameraProjection, WorldToScreenAndScreenRayAreInverse) {
+TEST_P(CameraProjection, WorldToScreenAndScreenRayAreInverse)
+{
     const Camera c = obliqueCamera(GetParam());
     const float size = c.sceneSize();
     std::mt19937 rng(7);
@@ -92,7 +97,8 @@ TEST_P(CameraProjection, WorldToScreenAndScreenRayAreInverse) {
     }
 }
 
-TEST_P(CameraProjection, TargetProjectsToTheViewportCentre) {
+TEST_P(CameraProjection, TargetProjectsToTheViewportCentre)
+{
     Camera c = obliqueCamera(GetParam());
     for (int step = 0; step < 3; ++step) {
         const glm::vec2 s = screen(c, c.target());
@@ -109,7 +115,8 @@ TEST_P(CameraProjection, TargetProjectsToTheViewportCentre) {
     EXPECT_NEAR(s.y, 99.5f, 1e-3f);
 }
 
-TEST_P(CameraProjection, ScreenYGrowsDownwards) {
+TEST_P(CameraProjection, ScreenYGrowsDownwards)
+{
     Camera c;
     c.setProjection(GetParam());
     c.setPreset(ViewPreset::Front);
@@ -119,7 +126,8 @@ TEST_P(CameraProjection, ScreenYGrowsDownwards) {
     EXPECT_NEAR(above.x, centre.x, 1e-3f);
 }
 
-TEST_P(CameraProjection, VisibilityFollowsTheClipVolume) {
+TEST_P(CameraProjection, VisibilityFollowsTheClipVolume)
+{
     const Camera c = obliqueCamera(GetParam());
     const glm::vec3 f = forwardOf(c);
     bool visible = false;
@@ -133,7 +141,8 @@ TEST_P(CameraProjection, VisibilityFollowsTheClipVolume) {
     EXPECT_FALSE(visible) << "far behind the camera";
 }
 
-TEST_P(CameraProjection, PixelSizeAtTargetIsOnePixel) {
+TEST_P(CameraProjection, PixelSizeAtTargetIsOnePixel)
+{
     const Camera c = obliqueCamera(GetParam());
     const float size = c.pixelSizeAtTarget(kView);
     const glm::vec2 a = screen(c, c.target());
@@ -144,7 +153,8 @@ TEST_P(CameraProjection, PixelSizeAtTargetIsOnePixel) {
     EXPECT_NEAR(d.y - a.y, -50.0f, 1e-2f);
 }
 
-TEST(Camera, OrthographicKeepsTheApparentSizeAtTheTarget) {
+TEST(Camera, OrthographicKeepsTheApparentSizeAtTheTarget)
+{
     Camera c = obliqueCamera(Projection::Perspective);
     const glm::vec3 p = c.target() + 0.3f * c.sceneSize() * (rightOf(c) - upOf(c));
     const glm::vec2 perspective = screen(c, p);
@@ -154,7 +164,8 @@ TEST(Camera, OrthographicKeepsTheApparentSizeAtTheTarget) {
     EXPECT_NEAR(perspective.y, orthographic.y, 1e-2f);
 }
 
-TEST(Camera, OrthographicRaysAreParallelAndPerspectiveRaysStartAtTheEye) {
+TEST(Camera, OrthographicRaysAreParallelAndPerspectiveRaysStartAtTheEye)
+{
     Camera c = obliqueCamera(Projection::Orthographic);
     const Ray a = c.screenRay({10.0f, 20.0f}, kView), b = c.screenRay({700.0f, 500.0f}, kView);
     EXPECT_NEAR(glm::dot(a.direction, b.direction), 1.0f, 1e-6f);
@@ -178,17 +189,17 @@ struct PresetCase {
 
 class CameraPreset : public ::testing::TestWithParam<PresetCase> {};
 
-INSTANTIATE_TEST_SUITE_P(
-    All, CameraPreset,
-    ::testing::Values(PresetCase{"Front", ViewPreset::Front, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}},
-                      PresetCase{"Back", ViewPreset::Back, {0, 0, -1}, {-1, 0, 0}, {0, 1, 0}},
-                      PresetCase{"Left", ViewPreset::Left, {1, 0, 0}, {0, 0, -1}, {0, 1, 0}},
-                      PresetCase{"Right", ViewPreset::Right, {-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
-                      PresetCase{"Top", ViewPreset::Top, {0, 1, 0}, {1, 0, 0}, {0, 0, -1}},
-                      PresetCase{"Bottom", ViewPreset::Bottom, {0, -1, 0}, {1, 0, 0}, {0, 0, 1}}),
-    [](const auto& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(All, CameraPreset,
+                         ::testing::Values(PresetCase{"Front", ViewPreset::Front, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}},
+                                           PresetCase{"Back", ViewPreset::Back, {0, 0, -1}, {-1, 0, 0}, {0, 1, 0}},
+                                           PresetCase{"Left", ViewPreset::Left, {1, 0, 0}, {0, 0, -1}, {0, 1, 0}},
+                                           PresetCase{"Right", ViewPreset::Right, {-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+                                           PresetCase{"Top", ViewPreset::Top, {0, 1, 0}, {1, 0, 0}, {0, 0, -1}},
+                                           PresetCase{"Bottom", ViewPreset::Bottom, {0, -1, 0}, {1, 0, 0}, {0, 0, 1}}),
+                         [](const auto& info) { return info.param.name; });
 
-TEST_P(CameraPreset, LooksFromTheDocumentedSide) {
+TEST_P(CameraPreset, LooksFromTheDocumentedSide)
+{
     const PresetCase& row = GetParam();
     Camera c;
     c.frame(glm::vec3(-0.08f, -0.1f, -0.09f), glm::vec3(0.08f, 0.12f, 0.1f));
@@ -208,7 +219,8 @@ TEST_P(CameraPreset, LooksFromTheDocumentedSide) {
     EXPECT_NEAR(up.x, 0.0f, 1e-3f);
 }
 
-TEST(Camera, FrontViewShowsTheFacesLeftEyeOnTheImagesRight) {
+TEST(Camera, FrontViewShowsTheFacesLeftEyeOnTheImagesRight)
+{
     // MPEG-4 neutral face: looking along +z, its left eye at +x. Like a photograph of a person facing you.
     Camera c;
     c.frame(glm::vec3(-0.08f, -0.12f, -0.1f), glm::vec3(0.08f, 0.12f, 0.1f));
@@ -228,7 +240,8 @@ TEST(Camera, FrontViewShowsTheFacesLeftEyeOnTheImagesRight) {
     EXPECT_GT(screen(c, glm::vec3(0.0f, 0.0f, 0.1f)).y, 300.0f);
 }
 
-TEST(Camera, PresetsKeepTargetAndDistance) {
+TEST(Camera, PresetsKeepTargetAndDistance)
+{
     Camera c = obliqueCamera(Projection::Perspective);
     c.pan({10.0f, 10.0f}, {50.0f, 30.0f}, kView);
     const glm::vec3 target = c.target();
@@ -241,7 +254,8 @@ TEST(Camera, PresetsKeepTargetAndDistance) {
 // ---------------------------------------------------------------------------------------------------------------
 // Navigation
 
-TEST_P(CameraProjection, PanKeepsTheGrabbedPointUnderTheCursor) {
+TEST_P(CameraProjection, PanKeepsTheGrabbedPointUnderTheCursor)
+{
     for (const float scale : {0.02f, 2.0f}) {
         Camera c = obliqueCamera(GetParam(), scale);
         const glm::quat orientation = c.orientation();
@@ -260,7 +274,8 @@ TEST_P(CameraProjection, PanKeepsTheGrabbedPointUnderTheCursor) {
     }
 }
 
-TEST_P(CameraProjection, ZoomKeepsThePointUnderTheCursor) {
+TEST_P(CameraProjection, ZoomKeepsThePointUnderTheCursor)
+{
     for (const float scale : {0.02f, 2.0f}) {
         Camera c = obliqueCamera(GetParam(), scale);
         for (const auto& [steps, cursor] : std::vector<std::pair<float, glm::vec2>>{
@@ -276,13 +291,15 @@ TEST_P(CameraProjection, ZoomKeepsThePointUnderTheCursor) {
     }
 }
 
-TEST_P(CameraProjection, ZoomComesVeryCloseButNeverThroughTheTarget) {
+TEST_P(CameraProjection, ZoomComesVeryCloseButNeverThroughTheTarget)
+{
     for (const float scale : {0.02f, 2.0f}) {
         Camera c = obliqueCamera(GetParam(), scale);
         // A "lip vertex" on the box's front, under the cursor; zoom at it until the zoom stops.
         const glm::vec2 cursor(430.0f, 330.0f);
         const glm::vec3 lip = underCursorAtTargetDepth(c, cursor);
-        for (int i = 0; i < 200; ++i) c.zoom(1.0f, cursor, kView);
+        for (int i = 0; i < 200; ++i)
+            c.zoom(1.0f, cursor, kView);
         EXPECT_FLOAT_EQ(c.distance(), c.minimumDistance());
         EXPECT_GT(c.minimumDistance(), 0.0f);
         EXPECT_LE(c.minimumDistance(), 0.01f * c.sceneSize());
@@ -305,7 +322,8 @@ TEST_P(CameraProjection, ZoomComesVeryCloseButNeverThroughTheTarget) {
     }
 }
 
-TEST(Camera, TurntableKeepsWorldUpUprightOnTheScreen) {
+TEST(Camera, TurntableKeepsWorldUpUprightOnTheScreen)
+{
     Camera c = obliqueCamera(Projection::Perspective);
     c.setNavigationStyle(NavigationStyle::Turntable);
     std::mt19937 rng(3);
@@ -322,7 +340,8 @@ TEST(Camera, TurntableKeepsWorldUpUprightOnTheScreen) {
     }
 }
 
-TEST(Camera, TurntableDirections) {
+TEST(Camera, TurntableDirections)
+{
     Camera c;
     c.setPreset(ViewPreset::Front);
     // Dragging right turns the model's front to the right: the eye moves towards -x.
@@ -338,7 +357,8 @@ TEST(Camera, TurntableDirections) {
     EXPECT_NEAR(glm::dot(glm::normalize(c.eye() - c.target()), glm::vec3(1.0f, 0.0f, 0.0f)), 1.0f, 1e-5f);
 }
 
-TEST(Camera, TurntableStopsShortOfThePoles) {
+TEST(Camera, TurntableStopsShortOfThePoles)
+{
     Camera c;
     c.setPreset(ViewPreset::Front);
     c.orbit({400.0f, 0.0f}, {400.0f, 6000.0f}, kView);  // ten half turns down
@@ -356,7 +376,8 @@ TEST(Camera, TurntableStopsShortOfThePoles) {
     EXPECT_NEAR(glm::normalize(c.eye() - c.target()).y, 1.0f, 1e-6f);
 }
 
-TEST(Camera, TurntableRemovesTrackballRoll) {
+TEST(Camera, TurntableRemovesTrackballRoll)
+{
     Camera c;
     c.setNavigationStyle(NavigationStyle::Trackball);
     c.orbit({700.0f, 300.0f}, {700.0f, 500.0f}, kView);  // at the side of the ball: mostly roll
@@ -366,7 +387,8 @@ TEST(Camera, TurntableRemovesTrackballRoll) {
     EXPECT_NEAR(rightOf(c).y, 0.0f, 1e-5f);
 }
 
-TEST(Camera, TrackballIsAVirtualSphere) {
+TEST(Camera, TrackballIsAVirtualSphere)
+{
     Camera c = obliqueCamera(Projection::Perspective);
     c.setNavigationStyle(NavigationStyle::Trackball);
     const glm::quat start = c.orientation();
@@ -395,7 +417,8 @@ TEST(Camera, TrackballIsAVirtualSphere) {
 
     // Not clamped: a long vertical drag carries the eye over the pole.
     c.setPreset(ViewPreset::Front);
-    for (int i = 0; i < 6; ++i) c.orbit({400.0f, 250.0f}, {400.0f, 350.0f}, kView);
+    for (int i = 0; i < 6; ++i)
+        c.orbit({400.0f, 250.0f}, {400.0f, 350.0f}, kView);
     EXPECT_LT(upOf(c).y, 0.0f);
     EXPECT_NEAR(glm::length(c.eye() - c.target()), c.distance(), 1e-4f * c.distance());
 }
@@ -404,7 +427,8 @@ TEST(Camera, TrackballIsAVirtualSphere) {
 // Framing and clip planes
 
 // The fraction of the view's height the box's projected corners span, and whether all of them are visible.
-float heightFraction(const Camera& c, const glm::vec3& lo, const glm::vec3& hi, bool* allVisible) {
+float heightFraction(const Camera& c, const glm::vec3& lo, const glm::vec3& hi, bool* allVisible)
+{
     float top = 1e30f, bottom = -1e30f;
     *allVisible = true;
     for (int corner = 0; corner < 8; ++corner) {
@@ -418,7 +442,8 @@ float heightFraction(const Camera& c, const glm::vec3& lo, const glm::vec3& hi, 
     return (bottom - top) / 600.0f;
 }
 
-TEST_P(CameraProjection, FrameFillsTheSameFractionOfTheViewAtAnyScale) {
+TEST_P(CameraProjection, FrameFillsTheSameFractionOfTheViewAtAnyScale)
+{
     const glm::vec3 lo(-0.5f, -0.6f, -0.4f), hi(0.5f, 0.4f, 0.6f), offset(3.0f, -2.0f, 1.0f);
     std::vector<float> fractions;
     for (const float scale : {0.02f, 2.0f}) {
@@ -434,14 +459,16 @@ TEST_P(CameraProjection, FrameFillsTheSameFractionOfTheViewAtAnyScale) {
             EXPECT_TRUE(allVisible) << "scale " << scale;
             EXPECT_GT(fraction, 0.4f);
             EXPECT_LT(fraction, 1.0f);
-            if (preset == ViewPreset::Front) fractions.push_back(fraction);
+            if (preset == ViewPreset::Front)
+                fractions.push_back(fraction);
         }
     }
     ASSERT_EQ(fractions.size(), 2u);
     EXPECT_NEAR(fractions[0], fractions[1], 1e-4f);
 }
 
-TEST_P(CameraProjection, NearAndFarBracketTheFramedBox) {
+TEST_P(CameraProjection, NearAndFarBracketTheFramedBox)
+{
     for (const float scale : {0.02f, 2.0f}) {
         const glm::vec3 lo = glm::vec3(-0.08f, -0.12f, -0.1f) * (scale / 0.2f);
         const glm::vec3 hi = glm::vec3(0.08f, 0.12f, 0.1f) * (scale / 0.2f);
@@ -471,7 +498,8 @@ TEST_P(CameraProjection, NearAndFarBracketTheFramedBox) {
     }
 }
 
-TEST(Camera, DepthResolvesAtTheTargetForSmallAndLargeModels) {
+TEST(Camera, DepthResolvesAtTheTargetForSmallAndLargeModels)
+{
     // Two points a ten-thousandth of the model apart in depth, at the target, land on different 24-bit depth
     // values, framed and zoomed all the way in; the same for a 2 cm and a 2 m model.
     for (const float scale : {0.02f, 2.0f}) {
@@ -483,12 +511,14 @@ TEST(Camera, DepthResolvesAtTheTargetForSmallAndLargeModels) {
             const float b = c.worldToScreen(c.target() + forwardOf(c) * step, kView).z;
             EXPECT_GT(std::floor(double(b) * 16777215.0) - std::floor(double(a) * 16777215.0), 10.0)
                 << "scale " << scale << " zoomed " << zoomed;
-            for (int i = 0; i < 100; ++i) c.zoom(1.0f, {400.0f, 300.0f}, kView);
+            for (int i = 0; i < 100; ++i)
+                c.zoom(1.0f, {400.0f, 300.0f}, kView);
         }
     }
 }
 
-TEST(Camera, FrameIgnoresAnEmptyBoxAndHandlesAPoint) {
+TEST(Camera, FrameIgnoresAnEmptyBoxAndHandlesAPoint)
+{
     Camera c;
     c.frame(glm::vec3(-1.0f), glm::vec3(1.0f));
     const float distance = c.distance();
@@ -504,7 +534,8 @@ TEST(Camera, FrameIgnoresAnEmptyBoxAndHandlesAPoint) {
     EXPECT_GT(c.farPlane(), c.distance());
 }
 
-TEST_P(CameraProjection, FocusFillsAboutAThirdOfTheView) {
+TEST_P(CameraProjection, FocusFillsAboutAThirdOfTheView)
+{
     Camera c = obliqueCamera(GetParam());
     const glm::vec3 point = c.sceneCentre() + 0.3f * c.sceneSize() * glm::vec3(1.0f, -0.5f, 0.2f);
     const float radius = 0.01f * c.sceneSize();

@@ -63,93 +63,128 @@ struct PickCase {
 
 std::ostream& operator<<(std::ostream& os, const PickCase& row) { return os << row.name; }
 
-const std::vector<PickCase>& pickCases() {
+const std::vector<PickCase>& pickCases()
+{
     static const std::vector<PickCase> rows = {
         {.name = "NearestToTheViewerWins",
          .vertices = {{0, 1, 0, 3.5f}, {0, -2, 1, 2.5f}, {0, 0, 0, 3.0f}, {0, 10, 0, 2.2f}},
-         .surface = 0, .vertex = 1},
+         .surface = 0,
+         .vertex = 1},
         {.name = "NearestAcrossSurfaces",
          .vertices = {{0, 1, 1, 3.0f}, {1, -3, 2, 2.9f}, {2, 4, -4, 3.9f}},
-         .surface = 1, .vertex = 0},
+         .surface = 1,
+         .vertex = 0},
         {.name = "OutsideTheRadiusIgnored",
          .vertices = {{0, 8.5f, 0, 2.5f}, {0, 6.0f, 5.9f, 2.4f}, {0, 5.6f, 5.6f, 3.5f}},
-         .surface = 0, .vertex = 2},
+         .surface = 0,
+         .vertex = 2},
         {.name = "OnlyOutsideTheRadius", .vertices = {{0, 8.5f, 0, 2.5f}, {0, -7, 7, 3.0f}}},
-        {.name = "BehindTheCameraIgnored", .vertices = {{0, 0, 0, -1.0f}, {0, 0.5f, 0, 3.8f}}, .surface = 0,
+        {.name = "BehindTheCameraIgnored",
+         .vertices = {{0, 0, 0, -1.0f}, {0, 0.5f, 0, 3.8f}},
+         .surface = 0,
          .vertex = 1},
         {.name = "OnlyBehindTheCamera", .vertices = {{0, 0, 0, -1.0f}, {0, 2, 1, -0.5f}}},
-        {.name = "BeyondTheFarPlaneIgnored", .vertices = {{0, 0, 0, 1e4f}, {0, 1, 0, 3.5f}}, .surface = 0,
+        {.name = "BeyondTheFarPlaneIgnored", .vertices = {{0, 0, 0, 1e4f}, {0, 1, 0, 3.5f}}, .surface = 0, .vertex = 1},
+        {.name = "OffScreenIgnored",
+         .vertices = {{0, -5, 0, 2.5f}, {0, 6, 0, 3.5f}},
+         .cursor = {3.0f, 100.0f},
+         .surface = 0,
          .vertex = 1},
-        {.name = "OffScreenIgnored", .vertices = {{0, -5, 0, 2.5f}, {0, 6, 0, 3.5f}}, .cursor = {3.0f, 100.0f},
-         .surface = 0, .vertex = 1},
         {.name = "OnlyOffScreen", .vertices = {{0, 0, 6, 2.5f}}, .cursor = {100.0f, 197.0f}},
         {.name = "CursorOutsideTheViewport", .vertices = {{0, -8, 0, 3.0f}}, .cursor = {210.0f, 100.0f}},
         {.name = "UnpickableSurfaceIgnored",
          .vertices = {{0, 0, 0, 2.2f}, {1, 1, 1, 3.5f}, {2, 0, 1, 2.1f}},
          .unpickable = {0, 2},
-         .surface = 1, .vertex = 0},
+         .surface = 1,
+         .vertex = 0},
         {.name = "OccludedSkippedWithOcclusion",
          .vertices = {{0, -2, 0, 2.6f}, {0, 3, 0, 3.2f}},
-         .sampler = Sampler::WallLeft, .wall = 2.3f,
-         .surface = 0, .vertex = 1},
+         .sampler = Sampler::WallLeft,
+         .wall = 2.3f,
+         .surface = 0,
+         .vertex = 1},
         {.name = "OccludedPickedWithoutOcclusion",
          .vertices = {{0, -2, 0, 2.6f}, {0, 3, 0, 3.2f}},
-         .occlusion = false, .sampler = Sampler::WallLeft, .wall = 2.3f,
-         .surface = 0, .vertex = 0, .occluded = true},
+         .occlusion = false,
+         .sampler = Sampler::WallLeft,
+         .wall = 2.3f,
+         .surface = 0,
+         .vertex = 0,
+         .occluded = true},
         {.name = "VisibleWithoutOcclusionIsNotOccluded",
          .vertices = {{0, 2, 0, 2.6f}, {0, 3, 0, 3.2f}},
-         .occlusion = false, .sampler = Sampler::WallLeft, .wall = 2.3f,
-         .surface = 0, .vertex = 0, .occluded = false},
+         .occlusion = false,
+         .sampler = Sampler::WallLeft,
+         .wall = 2.3f,
+         .surface = 0,
+         .vertex = 0,
+         .occluded = false},
         {.name = "OnTheRenderedSurfaceIsVisible",
          .vertices = {{0, -2, 0, 2.6f}, {0, 3, 0, 3.2f}},
-         .sampler = Sampler::WallLeft, .wall = 2.6f,
-         .surface = 0, .vertex = 0},
+         .sampler = Sampler::WallLeft,
+         .wall = 2.6f,
+         .surface = 0,
+         .vertex = 0},
         {.name = "NoSamplerNoOcclusionTest",
          .vertices = {{0, -2, 0, 2.6f}, {0, 3, 0, 3.2f}},
-         .surface = 0, .vertex = 0},
+         .surface = 0,
+         .vertex = 0},
         {.name = "BackgroundOccludesNothing",
          .vertices = {{0, -2, 0, 3.9f}, {0, 3, 0, 2.2f}},
          .sampler = Sampler::Background,
-         .surface = 0, .vertex = 1},
+         .surface = 0,
+         .vertex = 1},
         {.name = "AllOccluded",
          .vertices = {{0, -2, 0, 2.6f}, {0, 3, 0, 3.2f}, {1, 0, 0, 2.5f}},
-         .sampler = Sampler::WallEverywhere, .wall = 2.2f},
+         .sampler = Sampler::WallEverywhere,
+         .wall = 2.2f},
         {.name = "DepthTieGoesToTheNearestToTheCursor",
          .vertices = {{0, 5, 0, 3.0f}, {0, 0, -2, 3.0f}, {0, -3, 3, 3.0f}},
-         .surface = 0, .vertex = 1},
+         .surface = 0,
+         .vertex = 1},
         {.name = "FullTieGoesToTheLowerSurfaceThenVertex",
          .vertices = {{1, 2, 1, 3.0f}, {0, 6, 0, 3.0f}, {0, 2, 1, 3.0f}, {0, 2, 1, 3.0f}},
-         .surface = 0, .vertex = 1},
+         .surface = 0,
+         .vertex = 1},
         {.name = "EmptyScene", .vertices = {}},
         {.name = "OnlyEmptySurfaces", .vertices = {{2, 0, 0, 3.0f}}, .unpickable = {2}},
         {.name = "RadiusInDevicePixelsAtRatio2",
          .vertices = {{0, 12, 0, 2.5f}, {0, 7, 0, 3.5f}},
          .viewport = {400, 400, 2.0f},
-         .surface = 0, .vertex = 1},
+         .surface = 0,
+         .vertex = 1},
         {.name = "RadiusZeroNeedsAnExactHit", .vertices = {{0, 1, 0, 2.5f}}, .radius = 0.0f},
         {.name = "OrthographicNearestWins",
          .vertices = {{0, 3, 0, 3.5f}, {0, 1, 0, 2.5f}, {0, 0, 0, 3.9f}},
          .projection = Projection::Orthographic,
-         .surface = 0, .vertex = 1},
+         .surface = 0,
+         .vertex = 1},
         {.name = "OrthographicHasNoForeshortening",
          .vertices = {{0, 10, 0, 3.9f}},
-         .projection = Projection::Orthographic, .planeOffsets = true},
+         .projection = Projection::Orthographic,
+         .planeOffsets = true},
         {.name = "PerspectiveForeshortensTheSamePoint",
          .vertices = {{0, 10, 0, 3.9f}},
          .planeOffsets = true,
-         .surface = 0, .vertex = 0},
+         .surface = 0,
+         .vertex = 0},
         {.name = "OrthographicOcclusion",
          .vertices = {{0, -2, 0, 2.6f}, {0, 3, 0, 3.2f}},
-         .projection = Projection::Orthographic, .sampler = Sampler::WallLeft, .wall = 2.3f,
-         .surface = 0, .vertex = 1},
+         .projection = Projection::Orthographic,
+         .sampler = Sampler::WallLeft,
+         .wall = 2.3f,
+         .surface = 0,
+         .vertex = 1},
     };
     return rows;
 }
 
 // Window depth of view depth D, from the OpenGL projection formulas and the camera's clip planes.
-float windowDepth(const Camera& c, float d) {
+float windowDepth(const Camera& c, float d)
+{
     const double n = c.nearPlane(), f = c.farPlane();
-    if (c.projection() == Projection::Orthographic) return float((d - n) / (f - n));
+    if (c.projection() == Projection::Orthographic)
+        return float((d - n) / (f - n));
     return float(f * (d - n) / ((f - n) * d));
 }
 
@@ -158,7 +193,8 @@ class PickTable : public ::testing::TestWithParam<PickCase> {};
 INSTANTIATE_TEST_SUITE_P(Cases, PickTable, ::testing::ValuesIn(pickCases()),
                          [](const auto& info) { return info.param.name; });
 
-TEST_P(PickTable, PicksTheExpectedVertex) {
+TEST_P(PickTable, PicksTheExpectedVertex)
+{
     const PickCase& row = GetParam();
     Camera camera;
     camera.setProjection(row.projection);
@@ -167,15 +203,15 @@ TEST_P(PickTable, PicksTheExpectedVertex) {
     const float tanHalf = std::tan(0.5f * camera.fieldOfViewY());
 
     int surfaceCount = 0;
-    for (const Vertex& v : row.vertices) surfaceCount = std::max(surfaceCount, v.surface + 1);
+    for (const Vertex& v : row.vertices)
+        surfaceCount = std::max(surfaceCount, v.surface + 1);
     std::vector<std::vector<glm::vec3>> positions(static_cast<std::size_t>(surfaceCount));
     for (const Vertex& v : row.vertices) {
         const float scaleDepth = row.projection == Projection::Orthographic || row.planeOffsets ? 3.0f : v.depth;
         const float pixelSize = 2.0f * scaleDepth * tanHalf / float(vp.height);
         const glm::vec2 pixel = cursor + glm::vec2(v.dx, v.dy);
-        positions[std::size_t(v.surface)].push_back(
-            glm::vec3((pixel.x - vp.width / 2.0f) * pixelSize, -(pixel.y - vp.height / 2.0f) * pixelSize,
-                      3.0f - v.depth));
+        positions[std::size_t(v.surface)].push_back(glm::vec3(
+            (pixel.x - vp.width / 2.0f) * pixelSize, -(pixel.y - vp.height / 2.0f) * pixelSize, 3.0f - v.depth));
     }
     std::vector<PickSurface> surfaces;
     for (int s = 0; s < surfaceCount; ++s) {
@@ -203,14 +239,14 @@ TEST_P(PickTable, PicksTheExpectedVertex) {
     query.radius = row.radius;
     query.occlusion = row.occlusion;
 
-    const PickResult r =
-        pickVertex(camera, vp, surfaces, query, row.sampler == Sampler::None ? nullptr : &sampler);
+    const PickResult r = pickVertex(camera, vp, surfaces, query, row.sampler == Sampler::None ? nullptr : &sampler);
     EXPECT_EQ(r.surface, row.surface);
     EXPECT_EQ(r.vertex, row.vertex);
     EXPECT_EQ(r.occluded, row.occluded);
     EXPECT_EQ(bool(r), row.surface >= 0);
     EXPECT_LE(calls, 3) << "a pick reads only a few depth samples";
-    if (!r) return;
+    if (!r)
+        return;
     const glm::vec3 p = positions[std::size_t(r.surface)][std::size_t(r.vertex)];
     EXPECT_NEAR(r.viewDistance, glm::length(p - camera.eye()), 1e-5f);
     const glm::vec3 s = camera.worldToScreen(p, vp);
@@ -229,21 +265,25 @@ struct Cloud {
 
 // Clumps of points around the scene (so radii catch many at once), spread over three surfaces of which the
 // middle one is not pickable, plus exact duplicates across surfaces (seams).
-Cloud makeCloud(std::size_t n, unsigned seed) {
+Cloud makeCloud(std::size_t n, unsigned seed)
+{
     Cloud cloud;
     cloud.positions.resize(3);
     std::mt19937 rng(seed);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
     std::normal_distribution<float> g(0.0f, 0.02f);
     std::vector<glm::vec3> centres;
-    for (int i = 0; i < 64; ++i) centres.emplace_back(u(rng), u(rng), u(rng));
+    for (int i = 0; i < 64; ++i)
+        centres.emplace_back(u(rng), u(rng), u(rng));
     for (std::size_t i = 0; i < n; ++i) {
         const glm::vec3 c = centres[i % centres.size()];
         const glm::vec3 p = c + glm::vec3(g(rng), g(rng), g(rng));
         cloud.positions[i % 3].push_back(p);
-        if (i % 97 == 0) cloud.positions[(i + 2) % 3].push_back(p);
+        if (i % 97 == 0)
+            cloud.positions[(i + 2) % 3].push_back(p);
     }
-    for (std::size_t s = 0; s < 3; ++s) cloud.surfaces.push_back({cloud.positions[s], s != 1});
+    for (std::size_t s = 0; s < 3; ++s)
+        cloud.surfaces.push_back({cloud.positions[s], s != 1});
     return cloud;
 }
 
@@ -258,7 +298,8 @@ struct Projected {
     std::vector<std::vector<char>> visible;
 };
 
-Projected project(const Camera& camera, const Viewport& vp, const Cloud& cloud) {
+Projected project(const Camera& camera, const Viewport& vp, const Cloud& cloud)
+{
     Projected out;
     for (const auto& ps : cloud.positions) {
         out.screen.emplace_back();
@@ -273,11 +314,13 @@ Projected project(const Camera& camera, const Viewport& vp, const Cloud& cloud) 
 }
 
 Reference referencePick(const Projected& projected, const Viewport& vp, const Cloud& cloud, const PickQuery& q,
-                        const DepthSampler* sampler) {
+                        const DepthSampler* sampler)
+{
     using Key = std::tuple<float, float, int, int>;
     std::vector<Key> candidates;
     for (std::size_t s = 0; s < cloud.surfaces.size(); ++s) {
-        if (!cloud.surfaces[s].pickable) continue;
+        if (!cloud.surfaces[s].pickable)
+            continue;
         for (std::size_t i = 0; i < projected.screen[s].size(); ++i) {
             const glm::vec3 w = projected.screen[s][i];
             if (!projected.visible[s][i] || w.x < 0 || w.y < 0 || w.x > float(vp.width) || w.y > float(vp.height)) {
@@ -285,7 +328,8 @@ Reference referencePick(const Projected& projected, const Viewport& vp, const Cl
             }
             const glm::vec2 d = glm::vec2(w) - q.cursor;
             const float d2 = d.x * d.x + d.y * d.y;
-            if (d2 > q.radius * q.radius) continue;
+            if (d2 > q.radius * q.radius)
+                continue;
             candidates.emplace_back(w.z, d2, int(s), int(i));
         }
     }
@@ -295,33 +339,37 @@ Reference referencePick(const Projected& projected, const Viewport& vp, const Cl
             const glm::vec3 w = projected.screen[std::size_t(s)][std::size_t(i)];
             const int x = std::clamp(int(std::floor(w.x)), 0, vp.width - 1);
             const int y = std::clamp(int(std::floor(w.y)), 0, vp.height - 1);
-            if (depth > (*sampler)(x, y) + q.depthTolerance) continue;
+            if (depth > (*sampler)(x, y) + q.depthTolerance)
+                continue;
         }
         return {s, i, depth};
     }
     return {};
 }
 
-void expectSamePick(const PickResult& got, const Reference& want, const std::string& what) {
-    if (got.surface == want.surface && got.vertex == want.vertex) return;
+void expectSamePick(const PickResult& got, const Reference& want, const std::string& what)
+{
+    if (got.surface == want.surface && got.vertex == want.vertex)
+        return;
     // Only a tie within rounding may come out differently.
-    ASSERT_TRUE(got && want.surface >= 0) << what << ": got " << got.surface << "/" << got.vertex << ", want "
-                                          << want.surface << "/" << want.vertex;
+    ASSERT_TRUE(got && want.surface >= 0)
+        << what << ": got " << got.surface << "/" << got.vertex << ", want " << want.surface << "/" << want.vertex;
     EXPECT_NEAR(got.depth, want.depth, 1e-6f) << what;
 }
 
 class PickDifferential : public ::testing::TestWithParam<std::tuple<Projection, std::size_t>> {};
 
-INSTANTIATE_TEST_SUITE_P(
-    Clouds, PickDifferential,
-    ::testing::Combine(::testing::Values(Projection::Perspective, Projection::Orthographic),
-                       ::testing::Values(std::size_t(3000), std::size_t(600000))),
-    [](const auto& info) {
-        return std::string(std::get<0>(info.param) == Projection::Perspective ? "Perspective" : "Orthographic") +
-               "_" + std::to_string(std::get<1>(info.param));
-    });
+INSTANTIATE_TEST_SUITE_P(Clouds, PickDifferential,
+                         ::testing::Combine(::testing::Values(Projection::Perspective, Projection::Orthographic),
+                                            ::testing::Values(std::size_t(3000), std::size_t(600000))),
+                         [](const auto& info) {
+                             return std::string(std::get<0>(info.param) == Projection::Perspective ? "Perspective"
+                                                                                                   : "Orthographic") +
+                                    "_" + std::to_string(std::get<1>(info.param));
+                         });
 
-TEST_P(PickDifferential, MatchesTheBruteForceReference) {
+TEST_P(PickDifferential, MatchesTheBruteForceReference)
+{
     const auto [projection, n] = GetParam();
     const Cloud cloud = makeCloud(n, unsigned(n));
     const Viewport vp{640, 480, 1.0f};
@@ -364,7 +412,8 @@ TEST_P(PickDifferential, MatchesTheBruteForceReference) {
     EXPECT_GT(hits, picks);
 }
 
-TEST(Pick, ConcurrentPicksAgree) {
+TEST(Pick, ConcurrentPicksAgree)
+{
     // Several threads picking at once share the one helper thread or scan alone; all get the same answers.
     const Cloud cloud = makeCloud(400000, 11);
     const Viewport vp{640, 480, 1.0f};
@@ -376,7 +425,8 @@ TEST(Pick, ConcurrentPicksAgree) {
         queries[k].radius = 6.0f;
     }
     std::vector<PickResult> expected;
-    for (const PickQuery& q : queries) expected.push_back(pickVertex(camera, vp, cloud.surfaces, q));
+    for (const PickQuery& q : queries)
+        expected.push_back(pickVertex(camera, vp, cloud.surfaces, q));
     std::vector<std::thread> threads;
     std::vector<int> mismatches(4, 0);
     for (std::size_t t = 0; t < mismatches.size(); ++t) {
@@ -384,17 +434,22 @@ TEST(Pick, ConcurrentPicksAgree) {
             for (int round = 0; round < 3; ++round) {
                 for (std::size_t k = 0; k < queries.size(); ++k) {
                     const PickResult r = pickVertex(camera, vp, cloud.surfaces, queries[k]);
-                    if (r.surface != expected[k].surface || r.vertex != expected[k].vertex) ++mismatches[t];
+                    if (r.surface != expected[k].surface || r.vertex != expected[k].vertex)
+                        ++mismatches[t];
                 }
             }
         });
     }
-    for (std::thread& t : threads) t.join();
-    for (const int m : mismatches) EXPECT_EQ(m, 0);
-    for (const PickResult& r : expected) EXPECT_TRUE(r);
+    for (std::thread& t : threads)
+        t.join();
+    for (const int m : mismatches)
+        EXPECT_EQ(m, 0);
+    for (const PickResult& r : expected)
+        EXPECT_TRUE(r);
 }
 
-TEST(Pick, ReadsEachDepthPixelAtMostOnceAndRescansPastManyHiddenCandidates) {
+TEST(Pick, ReadsEachDepthPixelAtMostOnceAndRescansPastManyHiddenCandidates)
+{
     // A thousand candidates left of the cursor, all behind a wall, and one visible vertex farther away on the
     // right: the pick must go past more candidates than it keeps at once, and sample each pixel only once.
     Camera camera;
@@ -403,7 +458,8 @@ TEST(Pick, ReadsEachDepthPixelAtMostOnceAndRescansPastManyHiddenCandidates) {
     std::vector<glm::vec3> points;
     std::mt19937 rng(5);
     std::uniform_real_distribution<float> ux(-7.0f, -0.5f), uy(-5.0f, 5.0f), uz(0.0f, 0.5f);
-    for (int i = 0; i < 1000; ++i) points.emplace_back(ux(rng) * pixelSize, uy(rng) * pixelSize, uz(rng));
+    for (int i = 0; i < 1000; ++i)
+        points.emplace_back(ux(rng) * pixelSize, uy(rng) * pixelSize, uz(rng));
     points.emplace_back(3.0f * pixelSize, 0.0f, -0.8f);
     const PickSurface surface{points, true};
 
@@ -423,7 +479,8 @@ TEST(Pick, ReadsEachDepthPixelAtMostOnceAndRescansPastManyHiddenCandidates) {
     EXPECT_LE(calls, 17 * 17 + 1);
 }
 
-TEST(Pick, SamplesTheVertexPixelClampedToTheViewport) {
+TEST(Pick, SamplesTheVertexPixelClampedToTheViewport)
+{
     Camera camera;
     const Viewport vp{100, 80, 1.0f};
     // A vertex projecting exactly onto the bottom-right corner (100, 80) is inside the viewport; its pixel is
@@ -454,7 +511,8 @@ TEST(Pick, SamplesTheVertexPixelClampedToTheViewport) {
     EXPECT_EQ(reads[0], std::make_pair(99, 79));
 }
 
-TEST(Pick, EmptySamplerMeansNoOcclusionTest) {
+TEST(Pick, EmptySamplerMeansNoOcclusionTest)
+{
     Camera camera;
     const Viewport vp{100, 100, 1.0f};
     const std::vector<glm::vec3> points{glm::vec3(0.0f)};
@@ -467,7 +525,8 @@ TEST(Pick, EmptySamplerMeansNoOcclusionTest) {
     EXPECT_FALSE(r.occluded);
 }
 
-TEST(Pick, DegenerateViewportPicksNothing) {
+TEST(Pick, DegenerateViewportPicksNothing)
+{
     Camera camera;
     const std::vector<glm::vec3> points{glm::vec3(0.0f)};
     const PickSurface surface{points, true};

@@ -84,7 +84,8 @@ std::string cube(const std::string& name, glm::vec3 c, float h, const std::strin
     return s.str();
 }
 
-const std::string kSkin = "material Material { diffuseColor 0.85 0.66 0.55 specularColor 0.25 0.22 0.2 shininess 0.25 }";
+const std::string kSkin =
+    "material Material { diffuseColor 0.85 0.66 0.55 specularColor 0.25 0.22 0.2 shininess 0.25 }";
 
 std::string modesScene()
 {
@@ -97,8 +98,7 @@ std::string modesScene()
             checker += y >= 28 ? "0x3A6EA5 " : (x / 4 + y / 4) % 2 ? "0xE0B080 " : "0x7A4A30 ";
     checker += "}";
     return "#VRML V2.0 utf8\n" + sphere("textured", {-0.55f, 0.0f, 0.0f}, 0.5f, checker) +
-           sphere("skin", {0.55f, 0.0f, 0.0f}, 0.5f, kSkin) +
-           cube("unlit", {0.0f, 0.45f, -0.6f}, 0.18f, "") +
+           sphere("skin", {0.55f, 0.0f, 0.0f}, 0.5f, kSkin) + cube("unlit", {0.0f, 0.45f, -0.6f}, 0.18f, "") +
            cube("blue", {0.0f, -0.45f, -0.3f}, 0.2f,
                 "material Material { diffuseColor 0.25 0.4 0.75 specularColor 0.5 0.5 0.5 shininess 0.5 }");
 }
@@ -121,10 +121,7 @@ std::string threeSpheres()
            sphere("right", {0.9f, 0.0f, 0.0f}, 0.4f, "material Material { diffuseColor 0.5 0.8 0.4 }");
 }
 
-std::string headScene()
-{
-    return "#VRML V2.0 utf8\n" + sphere("head", {0.0f, 0.0f, 0.0f}, 1.0f, kSkin, 24, 36);
-}
+std::string headScene() { return "#VRML V2.0 utf8\n" + sphere("head", {0.0f, 0.0f, 0.0f}, 1.0f, kSkin, 24, 36); }
 
 // ---- Comparison ----
 
@@ -449,9 +446,10 @@ TEST_F(RendererImageTest, DevicePixelRatioScalesMarkers)
 TEST_F(RendererImageTest, BackFacesAreLitLikeFronts)
 {
     // One quad facing +z, seen from the front and from the back: two-sided lighting, no culling.
-    load("#VRML V2.0 utf8\nShape { appearance Appearance { material Material { diffuseColor 0.8 0.5 0.3 } }\n"
-         "geometry IndexedFaceSet { solid TRUE coord Coordinate { point [ -1 -1 0, 1 -1 0, 1 1 0, -1 1 0 ] }\n"
-         "coordIndex [ 0 1 2 3 -1 ] } }\n");
+    load(
+        "#VRML V2.0 utf8\nShape { appearance Appearance { material Material { diffuseColor 0.8 0.5 0.3 } }\n"
+        "geometry IndexedFaceSet { solid TRUE coord Coordinate { point [ -1 -1 0, 1 -1 0, 1 1 0, -1 1 0 ] }\n"
+        "coordIndex [ 0 1 2 3 -1 ] } }\n");
     const Image front = render(withMode(RenderMode::Textured));
     m_camera.setPreset(ViewPreset::Back);
     const Image back = render(withMode(RenderMode::Textured));
@@ -467,10 +465,11 @@ TEST_F(RendererImageTest, TextureImageRowsGoFromTheTop)
     TextureImage image{2, 2, {255, 0, 0, 255, 255, 0, 0, 255, 0, 0, 255, 255, 0, 0, 255, 255}};
     std::vector<TextureImage> textures;
     textures.push_back(image);
-    load("#VRML V2.0 utf8\nShape { appearance Appearance { texture ImageTexture { url \"missing.png\" repeatS FALSE "
-         "repeatT FALSE } }\ngeometry IndexedFaceSet { coord Coordinate { point [ -1 -1 0, 1 -1 0, 1 1 0, -1 1 0 ] }\n"
-         "coordIndex [ 0 1 2 3 -1 ] texCoord TextureCoordinate { point [ 0 0, 1 0, 1 1, 0 1 ] } } }\n",
-         textures);
+    load(
+        "#VRML V2.0 utf8\nShape { appearance Appearance { texture ImageTexture { url \"missing.png\" repeatS FALSE "
+        "repeatT FALSE } }\ngeometry IndexedFaceSet { coord Coordinate { point [ -1 -1 0, 1 -1 0, 1 1 0, -1 1 0 ] }\n"
+        "coordIndex [ 0 1 2 3 -1 ] texCoord TextureCoordinate { point [ 0 0, 1 0, 1 1, 0 1 ] } } }\n",
+        textures);
     const Image out = render(withMode(RenderMode::Textured));
     const glm::ivec2 top = project({0.0f, 0.8f, 0.0f}), bottom = project({0.0f, -0.8f, 0.0f});
     EXPECT_GT(out.at(top.x, top.y).r, 200);
@@ -596,9 +595,9 @@ TEST(PngIo, ReadsLowBitDepthsAndPalettes)
         EXPECT_EQ(grey.rgba[4 * i], g[i]) << i;
     // 2-bit palette with a transparent entry, 4x1: indices 0 1 2 1, Up-filtered row.
     TextureImage pal;
-    ASSERT_TRUE(decodePng(handMadePng(4, 1, 2, 3, {2, 0x19},
-                                      {{"PLTE", {255, 0, 0, 0, 255, 0, 0, 0, 255}}, {"tRNS", {255, 0}}}),
-                          pal, &error))
+    ASSERT_TRUE(
+        decodePng(handMadePng(4, 1, 2, 3, {2, 0x19}, {{"PLTE", {255, 0, 0, 0, 255, 0, 0, 0, 255}}, {"tRNS", {255, 0}}}),
+                  pal, &error))
         << error;
     EXPECT_EQ(std::vector<std::uint8_t>(pal.rgba.begin(), pal.rgba.begin() + 12),
               (std::vector<std::uint8_t>{255, 0, 0, 255, 0, 255, 0, 0, 0, 0, 255, 255}));

@@ -40,10 +40,7 @@ std::vector<std::uint8_t> header(int storage, int bpc, unsigned dimension, unsig
 }
 
 // A sample value that tells channel, row and column apart.
-std::uint8_t sample(unsigned c, unsigned y, unsigned x)
-{
-    return std::uint8_t(40 * c + 16 * y + 3 * x + 1);
-}
+std::uint8_t sample(unsigned c, unsigned y, unsigned x) { return std::uint8_t(40 * c + 16 * y + 3 * x + 1); }
 
 // Verbatim: one plane per channel, rows bottom-up; 16-bit samples have a distinct low byte to ignore.
 std::vector<std::uint8_t> verbatim(unsigned w, unsigned h, unsigned channels, int bpc)
@@ -102,7 +99,8 @@ TEST_P(SgiLayouts, DecodesTopRowFirstIntoRgba)
 {
     const Layout& l = GetParam();
     const unsigned w = 5, h = 3;
-    const std::vector<std::uint8_t> file = l.compressed ? rle(w, h, l.channels, l.bpc) : verbatim(w, h, l.channels, l.bpc);
+    const std::vector<std::uint8_t> file =
+        l.compressed ? rle(w, h, l.channels, l.bpc) : verbatim(w, h, l.channels, l.bpc);
     TextureImage image;
     std::string error;
     ASSERT_TRUE(decodeSgi(file, image, &error)) << error;
@@ -187,20 +185,90 @@ struct Damage {
     const char* message;  // a part of the expected message
 };
 
-std::vector<std::uint8_t> truncateHeader() { auto b = verbatim(2, 2, 3, 1); b.resize(100); return b; }
-std::vector<std::uint8_t> badMagic() { auto b = verbatim(2, 2, 3, 1); b[1] = 0; return b; }
-std::vector<std::uint8_t> truncatedPixels() { auto b = verbatim(4, 4, 3, 1); b.resize(b.size() - 1); return b; }
-std::vector<std::uint8_t> tooLarge() { auto b = verbatim(1, 1, 1, 1); put16(b, 6, 20000); return b; }
-std::vector<std::uint8_t> emptyImage() { auto b = verbatim(1, 1, 1, 1); put16(b, 8, 0); return b; }
-std::vector<std::uint8_t> badBpc() { auto b = verbatim(1, 1, 1, 1); b[3] = 3; return b; }
-std::vector<std::uint8_t> badStorage() { auto b = verbatim(1, 1, 1, 1); b[2] = 7; return b; }
-std::vector<std::uint8_t> badDimension() { auto b = verbatim(1, 1, 1, 1); put16(b, 4, 4); return b; }
-std::vector<std::uint8_t> colormap() { auto b = verbatim(1, 1, 1, 1); put32(b, 104, 3); return b; }
-std::vector<std::uint8_t> rleTableTruncated() { auto b = rle(4, 4, 3, 1); b.resize(512 + 40); return b; }
-std::vector<std::uint8_t> rleOffsetOutside() { auto b = rle(4, 2, 1, 1); put32(b, 512, 1u << 30); return b; }
-std::vector<std::uint8_t> rleOffsetInHeader() { auto b = rle(4, 2, 1, 1); put32(b, 512, 4); return b; }
-std::vector<std::uint8_t> rleLengthOutside() { auto b = rle(4, 2, 1, 1); put32(b, 512 + 8, 0xffffffffu); return b; }
-std::vector<std::uint8_t> rleRunTooLong() { auto b = rle(4, 1, 1, 1); b[512 + 8] = 0x85; return b; }
+std::vector<std::uint8_t> truncateHeader()
+{
+    auto b = verbatim(2, 2, 3, 1);
+    b.resize(100);
+    return b;
+}
+std::vector<std::uint8_t> badMagic()
+{
+    auto b = verbatim(2, 2, 3, 1);
+    b[1] = 0;
+    return b;
+}
+std::vector<std::uint8_t> truncatedPixels()
+{
+    auto b = verbatim(4, 4, 3, 1);
+    b.resize(b.size() - 1);
+    return b;
+}
+std::vector<std::uint8_t> tooLarge()
+{
+    auto b = verbatim(1, 1, 1, 1);
+    put16(b, 6, 20000);
+    return b;
+}
+std::vector<std::uint8_t> emptyImage()
+{
+    auto b = verbatim(1, 1, 1, 1);
+    put16(b, 8, 0);
+    return b;
+}
+std::vector<std::uint8_t> badBpc()
+{
+    auto b = verbatim(1, 1, 1, 1);
+    b[3] = 3;
+    return b;
+}
+std::vector<std::uint8_t> badStorage()
+{
+    auto b = verbatim(1, 1, 1, 1);
+    b[2] = 7;
+    return b;
+}
+std::vector<std::uint8_t> badDimension()
+{
+    auto b = verbatim(1, 1, 1, 1);
+    put16(b, 4, 4);
+    return b;
+}
+std::vector<std::uint8_t> colormap()
+{
+    auto b = verbatim(1, 1, 1, 1);
+    put32(b, 104, 3);
+    return b;
+}
+std::vector<std::uint8_t> rleTableTruncated()
+{
+    auto b = rle(4, 4, 3, 1);
+    b.resize(512 + 40);
+    return b;
+}
+std::vector<std::uint8_t> rleOffsetOutside()
+{
+    auto b = rle(4, 2, 1, 1);
+    put32(b, 512, 1u << 30);
+    return b;
+}
+std::vector<std::uint8_t> rleOffsetInHeader()
+{
+    auto b = rle(4, 2, 1, 1);
+    put32(b, 512, 4);
+    return b;
+}
+std::vector<std::uint8_t> rleLengthOutside()
+{
+    auto b = rle(4, 2, 1, 1);
+    put32(b, 512 + 8, 0xffffffffu);
+    return b;
+}
+std::vector<std::uint8_t> rleRunTooLong()
+{
+    auto b = rle(4, 1, 1, 1);
+    b[512 + 8] = 0x85;
+    return b;
+}
 std::vector<std::uint8_t> rleRowShort()
 {
     auto b = rle(4, 1, 1, 1);
@@ -250,8 +318,8 @@ TEST(SgiImage, RleRowsMayShareData)
 {
     // Encoders point identical rows at the same bytes; that is allowed.
     std::vector<std::uint8_t> b = rle(3, 2, 1, 1);
-    const std::uint32_t firstStart = (std::uint32_t(b[512]) << 24) | (std::uint32_t(b[513]) << 16) |
-                                     (std::uint32_t(b[514]) << 8) | b[515];
+    const std::uint32_t firstStart =
+        (std::uint32_t(b[512]) << 24) | (std::uint32_t(b[513]) << 16) | (std::uint32_t(b[514]) << 8) | b[515];
     put32(b, 516, firstStart);
     put32(b, 524, std::uint32_t(b[520]) << 24 | std::uint32_t(b[521]) << 16 | std::uint32_t(b[522]) << 8 | b[523]);
     TextureImage image;

@@ -24,10 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string exporterFile(const std::string& name)
-{
-    return std::string(FDP_TEST_DATA_DIR) + "/exporters/" + name;
-}
+std::string exporterFile(const std::string& name) { return std::string(FDP_TEST_DATA_DIR) + "/exporters/" + name; }
 
 std::string describe(const Diagnostics& diagnostics)
 {
@@ -43,10 +40,7 @@ bool sameFile(const std::string& a, const std::string& b)
     return !a.empty() && fs::equivalent(a, b, ec);
 }
 
-std::array<std::uint32_t, 3> corners(const Triangle& t)
-{
-    return {t.v[0], t.v[1], t.v[2]};
-}
+std::array<std::uint32_t, 3> corners(const Triangle& t) { return {t.v[0], t.v[1], t.v[2]}; }
 
 struct SurfaceRow {
     const char* name;
@@ -67,10 +61,7 @@ struct ExporterCase {
     std::vector<PointRow> points;
 };
 
-void PrintTo(const ExporterCase& c, std::ostream* os)
-{
-    *os << c.file;
-}
+void PrintTo(const ExporterCase& c, std::ostream* os) { *os << c.file; }
 
 // clang-format off
 const std::vector<ExporterCase> kCases = {
@@ -258,7 +249,7 @@ TEST(ExporterModels, TextureUrlsResolveToTheImageBesideTheModel)
     };
     const std::vector<Row> rows = {
         {"blender24_face.wrl", 0, {"skin.jpg"}},
-        {"blender24_face.wrl", 1, {"skin.jpg"}},  // texture USE skin_jpg
+        {"blender24_face.wrl", 1, {"skin.jpg"}},                       // texture USE skin_jpg
         {"blender27_face.wrl", 2, {"textures/skin.jpg", "skin.jpg"}},  // no textures/ folder: the file name
         {"max8_face.wrl", 0, {"maps/skin.jpg"}},
         {"maya_face.wrl", 0, {R"(C:\Users\artist\maps\skin.jpg)"}},  // "C:\\Users\\..." in the file

@@ -35,7 +35,8 @@ using Tris = std::vector<std::array<std::uint32_t, 3>>;
 // Triangulation
 
 // Twice the signed area of a 2D polygon (shoelace), independent of the code under test.
-double shoelace(const std::vector<glm::dvec2>& p) {
+double shoelace(const std::vector<glm::dvec2>& p)
+{
     double sum = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         const glm::dvec2& a = p[i];
@@ -45,7 +46,8 @@ double shoelace(const std::vector<glm::dvec2>& p) {
     return sum;
 }
 
-double distanceToBoundary(const std::vector<glm::dvec2>& poly, glm::dvec2 q) {
+double distanceToBoundary(const std::vector<glm::dvec2>& poly, glm::dvec2 q)
+{
     double best = std::numeric_limits<double>::max();
     for (std::size_t i = 0; i < poly.size(); ++i) {
         const glm::dvec2 a = poly[i], b = poly[(i + 1) % poly.size()];
@@ -57,12 +59,14 @@ double distanceToBoundary(const std::vector<glm::dvec2>& poly, glm::dvec2 q) {
     return best;
 }
 
-bool insidePolygon2d(const std::vector<glm::dvec2>& poly, glm::dvec2 q) {
+bool insidePolygon2d(const std::vector<glm::dvec2>& poly, glm::dvec2 q)
+{
     bool inside = false;
     for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
         const glm::dvec2& a = poly[i];
         const glm::dvec2& b = poly[j];
-        if ((a.y > q.y) != (b.y > q.y) && q.x < (b.x - a.x) * (q.y - a.y) / (b.y - a.y) + a.x) inside = !inside;
+        if ((a.y > q.y) != (b.y > q.y) && q.x < (b.x - a.x) * (q.y - a.y) / (b.y - a.y) + a.x)
+            inside = !inside;
     }
     return inside;
 }
@@ -75,14 +79,17 @@ struct Placement {
     bool reversed;  // feed the corners clockwise
 };
 
-std::vector<glm::vec3> place(const std::vector<glm::dvec2>& poly, const Placement& pl) {
+std::vector<glm::vec3> place(const std::vector<glm::dvec2>& poly, const Placement& pl)
+{
     const glm::dvec3 n = glm::normalize(pl.normal);
     const glm::dvec3 helper = std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
     const glm::dvec3 u = glm::normalize(glm::cross(helper, n));
     const glm::dvec3 v = glm::cross(n, u);  // u x v == n: CCW in 2D stays CCW around n
     std::vector<glm::vec3> out;
-    for (const glm::dvec2& p : poly) out.emplace_back(pl.origin + p.x * u + p.y * v);
-    if (pl.reversed) std::reverse(out.begin(), out.end());
+    for (const glm::dvec2& p : poly)
+        out.emplace_back(pl.origin + p.x * u + p.y * v);
+    if (pl.reversed)
+        std::reverse(out.begin(), out.end());
     return out;
 }
 
@@ -91,7 +98,8 @@ struct PolygonCase {
     std::vector<glm::dvec2> points;  // counter-clockwise, simple
 };
 
-std::vector<glm::dvec2> star(int points, double outer, double inner) {
+std::vector<glm::dvec2> star(int points, double outer, double inner)
+{
     std::vector<glm::dvec2> p;
     for (int i = 0; i < 2 * points; ++i) {
         const double r = i % 2 == 0 ? outer : inner;
@@ -102,7 +110,8 @@ std::vector<glm::dvec2> star(int points, double outer, double inner) {
 }
 
 // A comb with `teeth` teeth pointing up: many reflex corners, all of them on a common line.
-std::vector<glm::dvec2> comb(int teeth) {
+std::vector<glm::dvec2> comb(int teeth)
+{
     std::vector<glm::dvec2> p{{0, 0}, {2.0 * teeth - 1, 0}};
     for (int k = teeth - 1; k >= 0; --k) {
         const double x = 2.0 * k;
@@ -117,7 +126,8 @@ std::vector<glm::dvec2> comb(int teeth) {
 }
 
 // A thin spiral strip: most ear candidates are blocked by reflex corners of the neighbouring turn.
-std::vector<glm::dvec2> spiral(int turns) {
+std::vector<glm::dvec2> spiral(int turns)
+{
     std::vector<glm::dvec2> outer, inner;
     for (int i = 0; i < 4 * turns; ++i) {
         const double a = std::numbers::pi / 2 * i;
@@ -127,11 +137,13 @@ std::vector<glm::dvec2> spiral(int turns) {
     }
     std::vector<glm::dvec2> p(outer.rbegin(), outer.rend());
     p.insert(p.end(), inner.begin(), inner.end());
-    if (shoelace(p) < 0) std::reverse(p.begin(), p.end());
+    if (shoelace(p) < 0)
+        std::reverse(p.begin(), p.end());
     return p;
 }
 
-std::vector<PolygonCase> polygonCases() {
+std::vector<PolygonCase> polygonCases()
+{
     return {
         {"square", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}},
         {"hexagon", star(3, 2.0, 2.0)},
@@ -150,7 +162,8 @@ std::vector<PolygonCase> polygonCases() {
     };
 }
 
-std::vector<Placement> placements() {
+std::vector<Placement> placements()
+{
     return {
         {"xy", {0, 0, 0}, {0, 0, 1}, false},
         {"xy_clockwise", {0, 0, 0}, {0, 0, 1}, true},
@@ -165,14 +178,16 @@ struct Triangulated {
     std::size_t returned = 0;
 };
 
-Triangulated triangulate(const std::vector<glm::vec3>& pts, bool convex) {
+Triangulated triangulate(const std::vector<glm::vec3>& pts, bool convex)
+{
     Triangulated r;
     r.returned = triangulatePolygon(pts, convex, r.tris);
     return r;
 }
 
 // Checks valid, distinct indices and that every corner appears in some triangle.
-void expectWellFormed(const Tris& tris, std::size_t n) {
+void expectWellFormed(const Tris& tris, std::size_t n)
+{
     ASSERT_EQ(tris.size(), n >= 3 ? n - 2 : 0);
     std::vector<bool> used(n, false);
     for (const auto& t : tris) {
@@ -187,7 +202,8 @@ void expectWellFormed(const Tris& tris, std::size_t n) {
     }
 }
 
-TEST(Triangulate, ConcavePolygonsInAnyPlaneAndWinding) {
+TEST(Triangulate, ConcavePolygonsInAnyPlaneAndWinding)
+{
     for (const PolygonCase& pc : polygonCases()) {
         for (const Placement& pl : placements()) {
             SCOPED_TRACE(pc.name + " / " + pl.name);
@@ -216,7 +232,8 @@ TEST(Triangulate, ConcavePolygonsInAnyPlaneAndWinding) {
 
             // Corner numbers refer to the fed order; map them back to the 2D polygon for the containment check.
             std::vector<glm::dvec2> corner2 = pc.points;
-            if (pl.reversed) std::reverse(corner2.begin(), corner2.end());
+            if (pl.reversed)
+                std::reverse(corner2.begin(), corner2.end());
 
             double signedSum = 0.0, absSum = 0.0;
             for (const auto& t : r.tris) {
@@ -242,18 +259,20 @@ TEST(Triangulate, ConcavePolygonsInAnyPlaneAndWinding) {
     }
 }
 
-TEST(Triangulate, ConvexFlagGivesFanFromCornerZero) {
+TEST(Triangulate, ConvexFlagGivesFanFromCornerZero)
+{
     const std::vector<glm::vec3> hex = place(star(3, 1.0, 1.0), placements()[3]);
     const Triangulated r = triangulate(hex, true);
     ASSERT_EQ(r.returned, 4u);
     expectWellFormed(r.tris, 6);
     for (std::size_t i = 0; i < r.tris.size(); ++i) {
         EXPECT_EQ(r.tris[i], (std::array<std::uint32_t, 3>{0u, static_cast<std::uint32_t>(i + 1),
-                                                          static_cast<std::uint32_t>(i + 2)}));
+                                                           static_cast<std::uint32_t>(i + 2)}));
     }
 }
 
-TEST(Triangulate, AppendsWithoutClearingAndCountsOnlyNewTriangles) {
+TEST(Triangulate, AppendsWithoutClearingAndCountsOnlyNewTriangles)
+{
     Tris out{{7u, 8u, 9u}};
     const std::vector<glm::vec3> l{{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 3, 0}, {0, 3, 0}};
     EXPECT_EQ(triangulatePolygon(l, false, out), 4u);
@@ -261,7 +280,8 @@ TEST(Triangulate, AppendsWithoutClearingAndCountsOnlyNewTriangles) {
     EXPECT_EQ(out[0], (std::array<std::uint32_t, 3>{7u, 8u, 9u}));
 }
 
-TEST(Triangulate, FewerThanThreeCorners) {
+TEST(Triangulate, FewerThanThreeCorners)
+{
     for (std::size_t n = 0; n < 3; ++n) {
         std::vector<glm::vec3> pts(n, glm::vec3(1.0f));
         for (bool convex : {false, true}) {
@@ -278,15 +298,18 @@ struct DegenerateCase {
     std::vector<glm::vec3> points;
 };
 
-std::vector<glm::vec3> randomPolygon(unsigned seed, int n) {
+std::vector<glm::vec3> randomPolygon(unsigned seed, int n)
+{
     std::mt19937 rng(seed);
     std::uniform_real_distribution<float> d(-1.0f, 1.0f);
     std::vector<glm::vec3> p;
-    for (int i = 0; i < n; ++i) p.emplace_back(d(rng), d(rng), 0.1f * d(rng));
+    for (int i = 0; i < n; ++i)
+        p.emplace_back(d(rng), d(rng), 0.1f * d(rng));
     return p;
 }
 
-TEST(Triangulate, DegenerateInputTerminatesWithNMinusTwoTriangles) {
+TEST(Triangulate, DegenerateInputTerminatesWithNMinusTwoTriangles)
+{
     const float nan = std::numeric_limits<float>::quiet_NaN();
     std::vector<DegenerateCase> cases{
         {"collinear", {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}, {5, 5, 5}}},
@@ -313,7 +336,8 @@ TEST(Triangulate, DegenerateInputTerminatesWithNMinusTwoTriangles) {
             // Clipping corner i off (a, i, c) never changes the vector area of triangle plus remainder, so even a
             // fallback triangulation of garbage sums to the polygon's Newell vector.
             const glm::dvec3 newell(newellNormal(dc.points));
-            if (!std::isfinite(glm::length(newell))) continue;
+            if (!std::isfinite(glm::length(newell)))
+                continue;
             glm::dvec3 sum(0.0);
             double scale = 1e-6;
             for (const auto& t : r.tris) {
@@ -327,15 +351,18 @@ TEST(Triangulate, DegenerateInputTerminatesWithNMinusTwoTriangles) {
     }
 }
 
-TEST(Triangulate, LargeConcavePolygonIsExact) {
+TEST(Triangulate, LargeConcavePolygonIsExact)
+{
     // 2000 corners, half of them reflex: a star with many points exercises the cached ear flags.
     std::vector<glm::dvec2> s = star(1000, 10.0, 9.0);
     std::vector<glm::vec3> pts;
-    for (const glm::dvec2& p : s) pts.emplace_back(p.x, p.y, 0.0);
+    for (const glm::dvec2& p : s)
+        pts.emplace_back(p.x, p.y, 0.0);
     const Triangulated r = triangulate(pts, false);
     expectWellFormed(r.tris, pts.size());
     double absSum = 0.0;
-    for (const auto& t : r.tris) absSum += 0.5 * glm::length(glm::cross(pts[t[1]] - pts[t[0]], pts[t[2]] - pts[t[0]]));
+    for (const auto& t : r.tris)
+        absSum += 0.5 * glm::length(glm::cross(pts[t[1]] - pts[t[0]], pts[t[2]] - pts[t[0]]));
     EXPECT_NEAR(absSum, 0.5 * shoelace(s), 1e-3);
 }
 
@@ -349,9 +376,11 @@ struct IndexedMesh {
 };
 
 // A unit cube with shared corners, two triangles per face, triangles of a face consecutive.
-IndexedMesh cube() {
+IndexedMesh cube()
+{
     IndexedMesh m;
-    for (int i = 0; i < 8; ++i) m.positions.emplace_back(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1);
+    for (int i = 0; i < 8; ++i)
+        m.positions.emplace_back(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1);
     const std::uint32_t quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                                        {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
     for (std::uint32_t f = 0; f < 6; ++f) {
@@ -366,7 +395,8 @@ IndexedMesh cube() {
 
 // A latitude/longitude sphere with one vertex per position (no seam or pole duplicates), so smoothing is free
 // to cross every edge.
-IndexedMesh sharedSphere(int slices, int stacks) {
+IndexedMesh sharedSphere(int slices, int stacks)
+{
     IndexedMesh m;
     m.positions.emplace_back(0, -1, 0);
     for (int i = 1; i < stacks; ++i) {
@@ -391,11 +421,13 @@ IndexedMesh sharedSphere(int slices, int stacks) {
 }
 
 std::set<std::tuple<float, float, float>> distinctNormalsAt(const IndexedMesh& m, const std::vector<glm::vec3>& n,
-                                                            std::uint32_t vertex) {
+                                                            std::uint32_t vertex)
+{
     std::set<std::tuple<float, float, float>> s;
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
         for (int k = 0; k < 3; ++k) {
-            if (m.triangles[t].v[k] != vertex) continue;
+            if (m.triangles[t].v[k] != vertex)
+                continue;
             const glm::vec3 v = n[3 * t + k];
             // Rounded so that equal directions computed along different paths compare equal.
             s.emplace(std::round(v.x * 1e4f), std::round(v.y * 1e4f), std::round(v.z * 1e4f));
@@ -404,27 +436,31 @@ std::set<std::tuple<float, float, float>> distinctNormalsAt(const IndexedMesh& m
     return s;
 }
 
-TEST(Normals, CubeStaysFlatBelowNinetyDegrees) {
+TEST(Normals, CubeStaysFlatBelowNinetyDegrees)
+{
     const IndexedMesh m = cube();
     for (float crease : {0.0f, 0.5f, 1.5f}) {
         for (bool grouped : {true, false}) {
             SCOPED_TRACE("crease " + std::to_string(crease) + (grouped ? " grouped" : " ungrouped"));
             const std::vector<glm::vec3> n = computeCornerNormals(
-                m.positions, m.triangles, crease, grouped ? std::span<const std::uint32_t>(m.faceOf)
-                                                          : std::span<const std::uint32_t>());
+                m.positions, m.triangles, crease,
+                grouped ? std::span<const std::uint32_t>(m.faceOf) : std::span<const std::uint32_t>());
             ASSERT_EQ(n.size(), 3 * m.triangles.size());
-            for (std::uint32_t v = 0; v < 8; ++v) EXPECT_EQ(distinctNormalsAt(m, n, v).size(), 3u);
+            for (std::uint32_t v = 0; v < 8; ++v)
+                EXPECT_EQ(distinctNormalsAt(m, n, v).size(), 3u);
             for (std::size_t t = 0; t < m.triangles.size(); ++t) {
                 const Triangle& tri = m.triangles[t];
                 const glm::vec3 face = glm::normalize(glm::cross(m.positions[tri.v[1]] - m.positions[tri.v[0]],
                                                                  m.positions[tri.v[2]] - m.positions[tri.v[0]]));
-                for (int k = 0; k < 3; ++k) EXPECT_GT(glm::dot(n[3 * t + k], face), 0.99999f);
+                for (int k = 0; k < 3; ++k)
+                    EXPECT_GT(glm::dot(n[3 * t + k], face), 0.99999f);
             }
         }
     }
 }
 
-TEST(Normals, CubeFullySmoothWithGroupedFacesPointsAlongDiagonals) {
+TEST(Normals, CubeFullySmoothWithGroupedFacesPointsAlongDiagonals)
+{
     const IndexedMesh m = cube();
     const std::vector<glm::vec3> n = computeCornerNormals(m.positions, m.triangles, kPi, m.faceOf);
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
@@ -436,7 +472,8 @@ TEST(Normals, CubeFullySmoothWithGroupedFacesPointsAlongDiagonals) {
     }
 }
 
-TEST(Normals, FineSphereSmoothNormalsAreRadial) {
+TEST(Normals, FineSphereSmoothNormalsAreRadial)
+{
     const IndexedMesh m = sharedSphere(64, 32);
     for (float crease : {kPi, 4.0f, 0.5f}) {
         SCOPED_TRACE(crease);
@@ -458,7 +495,8 @@ struct RoofCase {
     bool smooth;
 };
 
-TEST(Normals, RoofAtHundredDegreesHonoursCreaseAngle) {
+TEST(Normals, RoofAtHundredDegreesHonoursCreaseAngle)
+{
     // Two faces meeting at a ridge along X with 100 degrees between them, i.e. normals 80 degrees (1.396) apart.
     const float tilt = 40.0f * kPi / 180.0f;
     const glm::vec3 d1(0, -std::sin(tilt), std::cos(tilt)), d2(0, -std::sin(tilt), -std::cos(tilt));
@@ -468,8 +506,8 @@ TEST(Normals, RoofAtHundredDegreesHonoursCreaseAngle) {
     m.triangles = {{{0, 2, 3}}, {{0, 3, 1}}, {{0, 1, 5}}, {{0, 5, 4}}};
     m.faceOf = {0, 0, 1, 1};
     const glm::vec3 n1(0, std::cos(tilt), std::sin(tilt)), n2(0, std::cos(tilt), -std::sin(tilt));
-    for (const RoofCase rc : {RoofCase{2.0f, true}, RoofCase{1.0f, false}, RoofCase{1.5f, true},
-                              RoofCase{1.3f, false}, RoofCase{0.0f, false}}) {
+    for (const RoofCase rc : {RoofCase{2.0f, true}, RoofCase{1.0f, false}, RoofCase{1.5f, true}, RoofCase{1.3f, false},
+                              RoofCase{0.0f, false}}) {
         SCOPED_TRACE(rc.crease);
         const std::vector<glm::vec3> n = computeCornerNormals(m.positions, m.triangles, rc.crease, m.faceOf);
         for (std::size_t t = 0; t < 4; ++t) {
@@ -484,7 +522,8 @@ TEST(Normals, RoofAtHundredDegreesHonoursCreaseAngle) {
     }
 }
 
-TEST(Normals, SmoothNormalsAreAreaWeighted) {
+TEST(Normals, SmoothNormalsAreAreaWeighted)
+{
     // Two faces at right angles sharing the edge x = 0, the upward one three times the area of the other: the
     // shared corners lean 3:1 towards +z, where a plain average of unit normals would give the 45 degree bisector.
     IndexedMesh m;
@@ -493,16 +532,17 @@ TEST(Normals, SmoothNormalsAreAreaWeighted) {
     m.faceOf = {0, 0, 1, 1};
     const glm::vec3 expected = glm::normalize(glm::vec3(-1, 0, 3));
     for (bool grouped : {true, false}) {
-        const std::vector<glm::vec3> n = computeCornerNormals(
-            m.positions, m.triangles, kPi,
-            grouped ? std::span<const std::uint32_t>(m.faceOf) : std::span<const std::uint32_t>());
+        const std::vector<glm::vec3> n =
+            computeCornerNormals(m.positions, m.triangles, kPi,
+                                 grouped ? std::span<const std::uint32_t>(m.faceOf) : std::span<const std::uint32_t>());
         // Corner 0 of triangle 0 and corner 2 of triangle 1 sit on the shared edge.
         EXPECT_GT(glm::dot(n[0], expected), 0.99999f) << grouped;
         EXPECT_GT(glm::dot(n[5], expected), 0.99999f) << grouped;
     }
 }
 
-TEST(Normals, DegenerateAndEmptyInputFallBack) {
+TEST(Normals, DegenerateAndEmptyInputFallBack)
+{
     EXPECT_TRUE(computeCornerNormals({}, {}, 0.5f).empty());
     // A real triangle facing +y, a zero-area one beside it and one with an out-of-range index: the real one keeps
     // its normal (the sliver adds nothing to its corners), the other two fall back to +z.
@@ -512,8 +552,10 @@ TEST(Normals, DegenerateAndEmptyInputFallBack) {
         SCOPED_TRACE(crease);
         const std::vector<glm::vec3> n = computeCornerNormals(pos, tris, crease);
         ASSERT_EQ(n.size(), 9u);
-        for (int k = 0; k < 3; ++k) EXPECT_EQ(n[k], glm::vec3(0, 1, 0)) << k;
-        for (int k = 3; k < 9; ++k) EXPECT_EQ(n[k], glm::vec3(0, 0, 1)) << k;
+        for (int k = 0; k < 3; ++k)
+            EXPECT_EQ(n[k], glm::vec3(0, 1, 0)) << k;
+        for (int k = 3; k < 9; ++k)
+            EXPECT_EQ(n[k], glm::vec3(0, 0, 1)) << k;
     }
     // A mismatched faceOf is ignored, sparse face ids are accepted.
     const std::vector<std::uint32_t> wrongSize{0};
@@ -522,7 +564,8 @@ TEST(Normals, DegenerateAndEmptyInputFallBack) {
     EXPECT_EQ(computeCornerNormals(pos, tris, 0.5f, sparse).size(), 9u);
 }
 
-TEST(Normals, MillionVertexGridRuns) {
+TEST(Normals, MillionVertexGridRuns)
+{
     // 1000 x 1000 vertices, ~2M triangles: the size the loader meets; a gentle wave keeps smoothing busy.
     const int n = 1000;
     IndexedMesh m;
@@ -542,7 +585,8 @@ TEST(Normals, MillionVertexGridRuns) {
     }
     const std::vector<glm::vec3> normals = computeCornerNormals(m.positions, m.triangles, 0.5f);
     ASSERT_EQ(normals.size(), 3 * m.triangles.size());
-    for (std::size_t i = 0; i < normals.size(); i += 9973) EXPECT_GT(normals[i].z, 0.98f);
+    for (std::size_t i = 0; i < normals.size(); i += 9973)
+        EXPECT_GT(normals[i].z, 0.98f);
 }
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -553,7 +597,8 @@ struct Box3 {
     glm::vec3 max{-std::numeric_limits<float>::max()};
 };
 
-Box3 boundsOf(const PrimitiveMesh& m) {
+Box3 boundsOf(const PrimitiveMesh& m)
+{
     Box3 b;
     for (const glm::vec3& p : m.positions) {
         b.min = glm::min(b.min, p);
@@ -562,7 +607,8 @@ Box3 boundsOf(const PrimitiveMesh& m) {
     return b;
 }
 
-void expectNear(const glm::vec3& a, const glm::vec3& b, float tol) {
+void expectNear(const glm::vec3& a, const glm::vec3& b, float tol)
+{
     EXPECT_NEAR(a.x, b.x, tol);
     EXPECT_NEAR(a.y, b.y, tol);
     EXPECT_NEAR(a.z, b.z, tol);
@@ -571,11 +617,13 @@ void expectNear(const glm::vec3& a, const glm::vec3& b, float tol) {
 // Structural checks every primitive must pass: sizes agree, unit normals, texcoords in [0,1], triangles not
 // degenerate, each wound so that its geometric normal agrees with its vertex normals and points away from the
 // (convex, origin-centred) solid.
-void expectSane(const PrimitiveMesh& m) {
+void expectSane(const PrimitiveMesh& m)
+{
     ASSERT_EQ(m.normals.size(), m.positions.size());
     ASSERT_EQ(m.texCoords.size(), m.positions.size());
     ASSERT_EQ(m.indices.size() % 3, 0u);
-    for (std::uint32_t i : m.indices) ASSERT_LT(i, m.positions.size());
+    for (std::uint32_t i : m.indices)
+        ASSERT_LT(i, m.positions.size());
     for (std::size_t i = 0; i < m.positions.size(); ++i) {
         EXPECT_NEAR(glm::length(m.normals[i]), 1.0f, 1e-5f);
         EXPECT_GE(m.texCoords[i].x, 0.0f);
@@ -590,13 +638,15 @@ void expectSane(const PrimitiveMesh& m) {
         ASSERT_GT(glm::length(cr), 0.0f) << "degenerate triangle " << t / 3;
         const glm::vec3 face = glm::normalize(cr);
         EXPECT_GT(glm::dot(face, (a + b + c) / 3.0f), 0.0f) << "inward triangle " << t / 3;
-        for (int k = 0; k < 3; ++k) EXPECT_GT(glm::dot(face, m.normals[m.indices[t + k]]), 0.0f);
+        for (int k = 0; k < 3; ++k)
+            EXPECT_GT(glm::dot(face, m.normals[m.indices[t + k]]), 0.0f);
     }
 }
 
 // Welds vertices by exact position and requires every undirected edge to bound exactly two triangles, in
 // opposite directions (a closed, consistently oriented surface).
-void expectClosed(const PrimitiveMesh& m) {
+void expectClosed(const PrimitiveMesh& m)
+{
     std::map<std::tuple<float, float, float>, std::uint32_t> ids;
     std::vector<std::uint32_t> weld(m.positions.size());
     for (std::size_t i = 0; i < m.positions.size(); ++i) {
@@ -618,7 +668,8 @@ void expectClosed(const PrimitiveMesh& m) {
     }
 }
 
-TEST(Primitives, BoxSizeClosedAndFlat) {
+TEST(Primitives, BoxSizeClosedAndFlat)
+{
     for (const glm::vec3 size : {glm::vec3(2, 2, 2), glm::vec3(1, 3, 0.5f)}) {
         const PrimitiveMesh m = makeBox(size);
         expectSane(m);
@@ -644,15 +695,16 @@ struct BoxTexCase {
     glm::vec2 st;      // the texture coordinate VRML97 gives it
 };
 
-TEST(Primitives, BoxTextureOrientationPerFace) {
+TEST(Primitives, BoxTextureOrientationPerFace)
+{
     // Sides upright seen from outside with +Y up; top seen from above with -Z up; bottom from below with +Z up.
     const std::vector<BoxTexCase> cases{
-        {"front", {0, 0, 1}, {1, 1, 1}, {1, 1}},     {"front", {0, 0, 1}, {-1, -1, 1}, {0, 0}},
-        {"back", {0, 0, -1}, {-1, 1, -1}, {1, 1}},   {"back", {0, 0, -1}, {1, -1, -1}, {0, 0}},
-        {"right", {1, 0, 0}, {1, 1, -1}, {1, 1}},    {"right", {1, 0, 0}, {1, -1, 1}, {0, 0}},
-        {"left", {-1, 0, 0}, {-1, 1, 1}, {1, 1}},    {"left", {-1, 0, 0}, {-1, -1, -1}, {0, 0}},
-        {"top", {0, 1, 0}, {1, 1, -1}, {1, 1}},      {"top", {0, 1, 0}, {-1, 1, 1}, {0, 0}},
-        {"bottom", {0, -1, 0}, {1, -1, 1}, {1, 1}},  {"bottom", {0, -1, 0}, {-1, -1, -1}, {0, 0}},
+        {"front", {0, 0, 1}, {1, 1, 1}, {1, 1}},    {"front", {0, 0, 1}, {-1, -1, 1}, {0, 0}},
+        {"back", {0, 0, -1}, {-1, 1, -1}, {1, 1}},  {"back", {0, 0, -1}, {1, -1, -1}, {0, 0}},
+        {"right", {1, 0, 0}, {1, 1, -1}, {1, 1}},   {"right", {1, 0, 0}, {1, -1, 1}, {0, 0}},
+        {"left", {-1, 0, 0}, {-1, 1, 1}, {1, 1}},   {"left", {-1, 0, 0}, {-1, -1, -1}, {0, 0}},
+        {"top", {0, 1, 0}, {1, 1, -1}, {1, 1}},     {"top", {0, 1, 0}, {-1, 1, 1}, {0, 0}},
+        {"bottom", {0, -1, 0}, {1, -1, 1}, {1, 1}}, {"bottom", {0, -1, 0}, {-1, -1, -1}, {0, 0}},
     };
     const PrimitiveMesh m = makeBox(glm::vec3(2.0f));
     for (const BoxTexCase& c : cases) {
@@ -668,7 +720,8 @@ TEST(Primitives, BoxTextureOrientationPerFace) {
     }
 }
 
-TEST(Primitives, SphereRadialClosedAndSeamAtBack) {
+TEST(Primitives, SphereRadialClosedAndSeamAtBack)
+{
     for (const auto& [slices, stacks] : {std::pair{32, 16}, std::pair{3, 2}, std::pair{7, 5}}) {
         SCOPED_TRACE(std::to_string(slices) + "x" + std::to_string(stacks));
         const float r = 2.5f;
@@ -693,11 +746,13 @@ TEST(Primitives, SphereRadialClosedAndSeamAtBack) {
     for (const auto& [dir, svalues] : equator) {
         std::vector<float> seen;
         for (std::size_t i = 0; i < m.positions.size(); ++i) {
-            if (glm::length(m.positions[i] - dir) < 1e-5f) seen.push_back(m.texCoords[i].x);
+            if (glm::length(m.positions[i] - dir) < 1e-5f)
+                seen.push_back(m.texCoords[i].x);
         }
         std::sort(seen.begin(), seen.end());
         ASSERT_EQ(seen.size(), svalues.size());
-        for (std::size_t k = 0; k < seen.size(); ++k) EXPECT_NEAR(seen[k], svalues[k], 1e-6f);
+        for (std::size_t k = 0; k < seen.size(); ++k)
+            EXPECT_NEAR(seen[k], svalues[k], 1e-6f);
     }
 }
 
@@ -705,18 +760,20 @@ struct CylinderFlags {
     bool side, top, bottom;
 };
 
-TEST(Primitives, CylinderPartsAndTextures) {
+TEST(Primitives, CylinderPartsAndTextures)
+{
     const float r = 1.5f, h = 4.0f;
     const int slices = 24;
-    for (const CylinderFlags f : {CylinderFlags{true, true, true}, CylinderFlags{true, false, false},
-                                  CylinderFlags{false, true, false}, CylinderFlags{false, false, true},
-                                  CylinderFlags{true, true, false}, CylinderFlags{false, false, false}}) {
+    for (const CylinderFlags f :
+         {CylinderFlags{true, true, true}, CylinderFlags{true, false, false}, CylinderFlags{false, true, false},
+          CylinderFlags{false, false, true}, CylinderFlags{true, true, false}, CylinderFlags{false, false, false}}) {
         SCOPED_TRACE(std::to_string(f.side) + std::to_string(f.top) + std::to_string(f.bottom));
         const PrimitiveMesh m = makeCylinder(r, h, f.side, f.top, f.bottom, slices);
         expectSane(m);
         const std::size_t expectedTris = (f.side ? 2 * slices : 0) + (f.top ? slices : 0) + (f.bottom ? slices : 0);
         EXPECT_EQ(m.indices.size(), 3 * expectedTris);
-        if (f.side && f.top && f.bottom) expectClosed(m);
+        if (f.side && f.top && f.bottom)
+            expectClosed(m);
         bool sawTop = false, sawBottom = false;
         for (std::size_t i = 0; i < m.positions.size(); ++i) {
             const glm::vec3 p = m.positions[i], n = m.normals[i];
@@ -755,7 +812,8 @@ TEST(Primitives, CylinderPartsAndTextures) {
     }
 }
 
-TEST(Primitives, ConePartsNormalsAndBounds) {
+TEST(Primitives, ConePartsNormalsAndBounds)
+{
     const float r = 1.0f, h = 3.0f;
     const int slices = 16;
     for (const auto& [side, bottom] : {std::pair{true, true}, std::pair{true, false}, std::pair{false, true}}) {
@@ -763,7 +821,8 @@ TEST(Primitives, ConePartsNormalsAndBounds) {
         const PrimitiveMesh m = makeCone(r, h, side, bottom, slices);
         expectSane(m);
         EXPECT_EQ(m.indices.size(), 3u * ((side ? slices : 0) + (bottom ? slices : 0)));
-        if (side && bottom) expectClosed(m);
+        if (side && bottom)
+            expectClosed(m);
         const Box3 b = boundsOf(m);
         expectNear(b.min, glm::vec3(-r, -0.5f * h, -r), 1e-5f);
         expectNear(b.max, glm::vec3(r, side ? 0.5f * h : -0.5f * h, r), 1e-5f);
@@ -785,7 +844,8 @@ TEST(Primitives, ConePartsNormalsAndBounds) {
     }
 }
 
-TEST(Primitives, HostileDivisionsAreClamped) {
+TEST(Primitives, HostileDivisionsAreClamped)
+{
     const PrimitiveMesh tiny = makeSphere(1.0f, -5, 0);
     expectSane(tiny);
     expectClosed(tiny);

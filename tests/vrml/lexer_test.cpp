@@ -111,7 +111,7 @@ TEST(Lexer, IdentifiersFollowTheGrammar)
     Lexed l("ME_Cube.001 a+b-c 3D _x \xC3\xA9t\xC3\xA9");
     std::string id;
     ASSERT_TRUE(l.lexer.readIdentifier(id));
-    EXPECT_EQ(id, "ME_Cube");  // '.' ends an identifier (ROUTE a.b)
+    EXPECT_EQ(id, "ME_Cube");                         // '.' ends an identifier (ROUTE a.b)
     EXPECT_EQ(l.lexer.peek(), Lexer::Token::Number);  // and ".001" is a number
     float f;
     ASSERT_TRUE(l.lexer.readFloat(f));

@@ -62,9 +62,10 @@ struct TempDir {
 TEST(Loader, TransformAppliesTheStandardOrder)
 {
     // P' = T * C * R * SR * S * -SR * -C * P, checked against each step applied by hand.
-    const Scene scene = load("Transform { translation 1 2 3 center 0.5 0 0 rotation 0 0 1 1.5707963 "
-                             "scale 2 1 1 scaleOrientation 0 0 1 0.7853982 children Shape { geometry "
-                             "IndexedFaceSet { coord Coordinate { point [ 1 0 0, 0 1 0, 0 0 1 ] } coordIndex [ 0 1 2 ] } } }");
+    const Scene scene = load(
+        "Transform { translation 1 2 3 center 0.5 0 0 rotation 0 0 1 1.5707963 "
+        "scale 2 1 1 scaleOrientation 0 0 1 0.7853982 children Shape { geometry "
+        "IndexedFaceSet { coord Coordinate { point [ 1 0 0, 0 1 0, 0 0 1 ] } coordIndex [ 0 1 2 ] } } }");
     ASSERT_EQ(scene.surfaces.size(), 1u);
     const glm::vec3 center(0.5f, 0, 0);
     auto rotateZ = [](glm::vec3 p, float a) {
@@ -86,25 +87,37 @@ TEST(Loader, TransformAppliesTheStandardOrder)
 
 TEST(Loader, NestedTransformsCompose)
 {
-    const Scene scene = load("Transform { translation 10 0 0 children Transform { scale 2 2 2 children "
-                             "Transform { translation 0 1 0 children Shape { geometry " + std::string(kQuad) + " } } } }");
+    const Scene scene = load(
+        "Transform { translation 10 0 0 children Transform { scale 2 2 2 children "
+        "Transform { translation 0 1 0 children Shape { geometry " +
+        std::string(kQuad) + " } } } }");
     expectNear(scene.surfaces.at(0).positions[2], {12, 4, 0});
 }
 
 TEST(Loader, SurfacesAreShapeInstancesInDepthFirstOrderWithNames)
 {
-    const Scene scene = load("DEF Head Transform { children [\n"
-                             "  DEF Skin Shape { geometry " + std::string(kQuad) + " }\n"
-                             "  DEF EyeL Transform { translation 1 0 0 children DEF Eye Shape { geometry " + kQuad + " } }\n"
-                             "  DEF EyeR Transform { translation -1 0 0 children USE Eye }\n"
-                             "  Transform { children Shape { geometry " + kQuad + " } }\n"
-                             "  Shape { geometry DEF TongueMesh " + kQuad + " }\n"
-                             "] }\n"
-                             "Shape { geometry " + kQuad + " }\n");
+    const Scene scene = load(
+        "DEF Head Transform { children [\n"
+        "  DEF Skin Shape { geometry " +
+        std::string(kQuad) +
+        " }\n"
+        "  DEF EyeL Transform { translation 1 0 0 children DEF Eye Shape { geometry " +
+        kQuad +
+        " } }\n"
+        "  DEF EyeR Transform { translation -1 0 0 children USE Eye }\n"
+        "  Transform { children Shape { geometry " +
+        kQuad +
+        " } }\n"
+        "  Shape { geometry DEF TongueMesh " +
+        kQuad +
+        " }\n"
+        "] }\n"
+        "Shape { geometry " +
+        kQuad + " }\n");
     ASSERT_EQ(scene.surfaces.size(), 6u);
     EXPECT_EQ(scene.surfaces[0].name, "Skin");
     EXPECT_EQ(scene.surfaces[1].name, "Eye");
-    EXPECT_EQ(scene.surfaces[2].name, "Eye");  // the USE'd Shape keeps its own DEF name
+    EXPECT_EQ(scene.surfaces[2].name, "Eye");   // the USE'd Shape keeps its own DEF name
     EXPECT_EQ(scene.surfaces[3].name, "Head");  // nearest named ancestor
     EXPECT_EQ(scene.surfaces[4].name, "Head");
     EXPECT_EQ(scene.surfaces[5].name, "surface 5");
@@ -114,8 +127,9 @@ TEST(Loader, SurfacesAreShapeInstancesInDepthFirstOrderWithNames)
 
 TEST(Loader, VerticesKeepTheCoordinateOrderAndUnusedPoints)
 {
-    const Scene scene = load("Shape { geometry IndexedFaceSet { coord Coordinate { point [ 5 5 5, 0 0 0, 1 0 0, "
-                             "0 1 0, 0 0 0, 9 9 9 ] } coordIndex [ 1 2 3 -1 4 2 3 -1 ] } }");
+    const Scene scene = load(
+        "Shape { geometry IndexedFaceSet { coord Coordinate { point [ 5 5 5, 0 0 0, 1 0 0, "
+        "0 1 0, 0 0 0, 9 9 9 ] } coordIndex [ 1 2 3 -1 4 2 3 -1 ] } }");
     const Surface& s = scene.surfaces.at(0);
     ASSERT_EQ(s.positions.size(), 6u);  // never merged (0 and 4 coincide) and never dropped (0 and 5 unused)
     expectNear(s.positions[0], {5, 5, 5});
@@ -128,13 +142,25 @@ TEST(Loader, VerticesKeepTheCoordinateOrderAndUnusedPoints)
 TEST(Loader, SwitchAndLodChooseOneChildGroupsPassAll)
 {
     const std::string shape = std::string("Shape { geometry ") + kQuad + " }";
-    const Scene scene = load("Switch { whichChoice 1 choice [ DEF A " + shape + " DEF B " + shape + " ] }\n"
-                             "Switch { whichChoice -1 choice [ " + shape + " ] }\n"
-                             "LOD { level [ DEF Near " + shape + " DEF Far " + shape + " ] }\n"
-                             "Anchor { children DEF InAnchor " + shape + " }\n"
-                             "Billboard { children DEF InBillboard " + shape + " }\n"
-                             "Collision { children DEF InCollision " + shape + " }\n"
-                             "Group { children DEF InGroup " + shape + " }\n");
+    const Scene scene = load("Switch { whichChoice 1 choice [ DEF A " + shape + " DEF B " + shape +
+                             " ] }\n"
+                             "Switch { whichChoice -1 choice [ " +
+                             shape +
+                             " ] }\n"
+                             "LOD { level [ DEF Near " +
+                             shape + " DEF Far " + shape +
+                             " ] }\n"
+                             "Anchor { children DEF InAnchor " +
+                             shape +
+                             " }\n"
+                             "Billboard { children DEF InBillboard " +
+                             shape +
+                             " }\n"
+                             "Collision { children DEF InCollision " +
+                             shape +
+                             " }\n"
+                             "Group { children DEF InGroup " +
+                             shape + " }\n");
     std::vector<std::string> names;
     for (const Surface& s : scene.surfaces)
         names.push_back(s.name);
@@ -145,11 +171,15 @@ TEST(Loader, WindingFollowsCcwAndMirroringTransforms)
 {
     auto firstTriangleNormal = [](const Surface& s) {
         const Triangle& t = s.triangles.at(0);
-        return glm::normalize(glm::cross(s.positions[t.v[1]] - s.positions[t.v[0]], s.positions[t.v[2]] - s.positions[t.v[0]]));
+        return glm::normalize(
+            glm::cross(s.positions[t.v[1]] - s.positions[t.v[0]], s.positions[t.v[2]] - s.positions[t.v[0]]));
     };
-    const Scene scene = load(std::string("Shape { geometry ") + kQuad + " }\n"
-                             "Shape { geometry IndexedFaceSet { ccw FALSE coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0 ] } coordIndex [ 0 1 2 ] } }\n"
-                             "Transform { scale -1 1 1 children Shape { geometry " + kQuad + " } }\n");
+    const Scene scene = load(std::string("Shape { geometry ") + kQuad +
+                             " }\n"
+                             "Shape { geometry IndexedFaceSet { ccw FALSE coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 "
+                             "0 ] } coordIndex [ 0 1 2 ] } }\n"
+                             "Transform { scale -1 1 1 children Shape { geometry " +
+                             kQuad + " } }\n");
     expectNear(firstTriangleNormal(scene.surfaces[0]), {0, 0, 1});
     expectNear(firstTriangleNormal(scene.surfaces[1]), {0, 0, -1});
     expectNear(firstTriangleNormal(scene.surfaces[2]), {0, 0, 1});  // a mirror flips the winding back
@@ -160,13 +190,15 @@ TEST(Loader, WindingFollowsCcwAndMirroringTransforms)
 TEST(Loader, ConcavePolygonsAreTriangulatedInsideTheOutline)
 {
     // An L shape: a fan from corner 0 would cover the notch.
-    const Scene scene = load("Shape { geometry IndexedFaceSet { convex FALSE coord Coordinate { point [ "
-                             "0 0 0, 2 0 0, 2 1 0, 1 1 0, 1 2 0, 0 2 0 ] } coordIndex [ 0 1 2 3 4 5 -1 ] } }");
+    const Scene scene = load(
+        "Shape { geometry IndexedFaceSet { convex FALSE coord Coordinate { point [ "
+        "0 0 0, 2 0 0, 2 1 0, 1 1 0, 1 2 0, 0 2 0 ] } coordIndex [ 0 1 2 3 4 5 -1 ] } }");
     const Surface& s = scene.surfaces.at(0);
     ASSERT_EQ(s.triangles.size(), 4u);
     float area = 0;
     for (const Triangle& t : s.triangles) {
-        const glm::vec3 c = glm::cross(s.positions[t.v[1]] - s.positions[t.v[0]], s.positions[t.v[2]] - s.positions[t.v[0]]);
+        const glm::vec3 c =
+            glm::cross(s.positions[t.v[1]] - s.positions[t.v[0]], s.positions[t.v[2]] - s.positions[t.v[0]]);
         EXPECT_GT(c.z, 0.0f);
         area += 0.5f * c.z;
     }
@@ -175,10 +207,13 @@ TEST(Loader, ConcavePolygonsAreTriangulatedInsideTheOutline)
 
 TEST(Loader, CreaseAngleDecidesWhereRenderVerticesSplit)
 {
-    const std::string cube = "coord Coordinate { point [ -1 -1 -1, 1 -1 -1, 1 1 -1, -1 1 -1, -1 -1 1, 1 -1 1, 1 1 1, -1 1 1 ] } "
-                             "coordIndex [ 0 3 2 1 -1 4 5 6 7 -1 0 1 5 4 -1 2 3 7 6 -1 1 2 6 5 -1 0 4 7 3 -1 ]";
-    const Scene scene = load("Shape { geometry IndexedFaceSet { " + cube + " } }\n"
-                             "Shape { geometry IndexedFaceSet { creaseAngle 3.2 " + cube + " } }\n");
+    const std::string cube =
+        "coord Coordinate { point [ -1 -1 -1, 1 -1 -1, 1 1 -1, -1 1 -1, -1 -1 1, 1 -1 1, 1 1 1, -1 1 1 ] } "
+        "coordIndex [ 0 3 2 1 -1 4 5 6 7 -1 0 1 5 4 -1 2 3 7 6 -1 1 2 6 5 -1 0 4 7 3 -1 ]";
+    const Scene scene = load("Shape { geometry IndexedFaceSet { " + cube +
+                             " } }\n"
+                             "Shape { geometry IndexedFaceSet { creaseAngle 3.2 " +
+                             cube + " } }\n");
     EXPECT_EQ(scene.surfaces[0].positions.size(), 8u);
     EXPECT_EQ(scene.surfaces[0].render.positionOf.size(), 24u);  // flat: each corner has its face's normal
     EXPECT_EQ(scene.surfaces[1].render.positionOf.size(), 8u);   // smooth
@@ -195,7 +230,8 @@ TEST(Loader, GivenNormalsPerVertexPerFaceAndIndexed)
         "Transform { rotation 0 1 0 1.5707963 children [\n"
         "Shape { geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0 ] } coordIndex [ 0 1 2 ] "
         "  normal Normal { vector [ 0 0 2, 0 1 0 ] } normalIndex [ 0 0 1 ] } }\n"
-        "Shape { geometry IndexedFaceSet { normalPerVertex FALSE coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0, 0 1 0 ] } "
+        "Shape { geometry IndexedFaceSet { normalPerVertex FALSE coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0, 0 1 0 "
+        "] } "
         "  coordIndex [ 0 1 2 -1 0 2 3 ] normal Normal { vector [ 1 0 0, 0 1 0 ] } } }\n"
         "] }");
     const Surface& a = scene.surfaces.at(0);
@@ -214,7 +250,8 @@ TEST(Loader, TextureCoordinatesSplitAtSeamsAndDefaultMapping)
     const Scene scene = load(
         "Shape { appearance Appearance { texture ImageTexture { url \"none.png\" } } geometry IndexedFaceSet {\n"
         "  coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0, 0 1 0 ] } coordIndex [ 0 1 2 -1 0 2 3 -1 ]\n"
-        "  texCoord TextureCoordinate { point [ 0 0, 1 0, 1 1, 0 1, 0.5 0.5 ] } texCoordIndex [ 0 1 2 -1 4 2 3 -1 ] } }\n"
+        "  texCoord TextureCoordinate { point [ 0 0, 1 0, 1 1, 0 1, 0.5 0.5 ] } texCoordIndex [ 0 1 2 -1 4 2 3 -1 ] } "
+        "}\n"
         "Shape { appearance Appearance { texture ImageTexture { url \"none.png\" } } geometry IndexedFaceSet {\n"
         "  coord Coordinate { point [ 0 0 0, 4 0 0, 4 2 0 ] } coordIndex [ 0 1 2 ] } }\n"
         "Shape { appearance Appearance { texture ImageTexture { url \"none.png\" } "
@@ -252,8 +289,11 @@ TEST(Loader, MaterialAllFieldsAndPixelTexture)
     const Scene scene = load(
         "Shape { appearance Appearance { material Material { diffuseColor 0.1 0.2 0.3 ambientIntensity 0.4 "
         "  emissiveColor 0.5 0.6 0.7 specularColor 0.8 0.9 1 shininess 0.25 transparency 0.75 }\n"
-        "  texture PixelTexture { image 2 1 3 0xFF0000 0x0000FF repeatS FALSE } } geometry " + std::string(kQuad) + " }\n"
-        "Shape { geometry " + kQuad + " }");
+        "  texture PixelTexture { image 2 1 3 0xFF0000 0x0000FF repeatS FALSE } } geometry " +
+        std::string(kQuad) +
+        " }\n"
+        "Shape { geometry " +
+        kQuad + " }");
     const Surface& s = scene.surfaces.at(0);
     ASSERT_TRUE(s.hasMaterial);
     EXPECT_EQ(s.material.diffuseColor, glm::vec3(0.1f, 0.2f, 0.3f));
@@ -272,15 +312,24 @@ TEST(Loader, MaterialAllFieldsAndPixelTexture)
 
 TEST(Loader, PrimitivesLinesAndPointsAreDecorationsNotSurfaces)
 {
-    const Scene scene = load("Shape { geometry Box { size 2 4 6 } }\n"
-                             "Shape { geometry Sphere { } } Shape { geometry Cone { } } Shape { geometry Cylinder { } }\n"
-                             "Shape { geometry " + std::string(kQuad) + " }\n"
-                             "Shape { geometry IndexedLineSet { coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0 ] } coordIndex [ 0 1 2 -1 ] } }\n"
-                             "Shape { geometry PointSet { coord Coordinate { point [ 0 0 0, 1 0 0 ] } } }\n");
+    const Scene scene = load(
+        "Shape { geometry Box { size 2 4 6 } }\n"
+        "Shape { geometry Sphere { } } Shape { geometry Cone { } } Shape { geometry Cylinder { } }\n"
+        "Shape { geometry " +
+        std::string(kQuad) +
+        " }\n"
+        "Shape { geometry IndexedLineSet { coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0 ] } coordIndex [ 0 1 2 -1 ] "
+        "} }\n"
+        "Shape { geometry PointSet { coord Coordinate { point [ 0 0 0, 1 0 0 ] } } }\n");
     ASSERT_EQ(scene.surfaces.size(), 1u);
     ASSERT_EQ(scene.decorations.size(), 6u);
     EXPECT_EQ(scene.decorations[0].nodeType, "Box");
-    const Bounds box = [&] { Bounds b; for (auto& p : scene.decorations[0].positions) b.extend(p); return b; }();
+    const Bounds box = [&] {
+        Bounds b;
+        for (auto& p : scene.decorations[0].positions)
+            b.extend(p);
+        return b;
+    }();
     expectNear(box.size(), {2, 4, 6});
     EXPECT_EQ(scene.decorations[4].kind, DecorationKind::Lines);
     EXPECT_EQ(scene.decorations[4].indices, (std::vector<std::uint32_t>{0, 1, 1, 2}));
@@ -290,10 +339,11 @@ TEST(Loader, PrimitivesLinesAndPointsAreDecorationsNotSurfaces)
 
 TEST(Loader, BadFacesAreSkippedWithWarningsAndTheRestLoads)
 {
-    const LoadResult r = loadText("#VRML V2.0 utf8\nShape { geometry IndexedFaceSet {\n"
-                                  "coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0, 0 1 0 ] }\n"
-                                  "coordIndex [ 0 1 2 -1 0 9 2 -1 0 1 -1 0 2 3 -1 ] } }",
-                                  "bad.wrl");
+    const LoadResult r = loadText(
+        "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet {\n"
+        "coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0, 0 1 0 ] }\n"
+        "coordIndex [ 0 1 2 -1 0 9 2 -1 0 1 -1 0 2 3 -1 ] } }",
+        "bad.wrl");
     ASSERT_TRUE(r.ok()) << messages(r);
     EXPECT_EQ(r.scene->surfaces[0].triangles.size(), 2u);
     ASSERT_EQ(r.diagnostics.size(), 2u) << messages(r);
@@ -314,17 +364,20 @@ TEST(Loader, UseBombIsRefusedQuickly)
     }
     const LoadResult r = loadText(text, "bomb.wrl");
     ASSERT_FALSE(r.ok());
-    EXPECT_NE(r.errorMessage().find("expands to more than 100000 Shape instances"), std::string::npos) << r.errorMessage();
+    EXPECT_NE(r.errorMessage().find("expands to more than 100000 Shape instances"), std::string::npos)
+        << r.errorMessage();
 }
 
 TEST(Loader, InlineLoadsRelativeFilesAndGuardsCycles)
 {
     TempDir dir;
-    dir.write("parts/eye.wrl", std::string("#VRML V2.0 utf8\nDEF EyeShape Shape { geometry ") + kQuad + " }\n"
+    dir.write("parts/eye.wrl", std::string("#VRML V2.0 utf8\nDEF EyeShape Shape { geometry ") + kQuad +
+                                   " }\n"
                                    "Inline { url \"../main.wrl\" }\n");
-    const std::string main = dir.write("main.wrl", "#VRML V2.0 utf8\nTransform { translation 0 0 5 children "
-                                                   "Inline { url [ \"http://example.invalid/eye.wrl\" \"parts/eye.wrl\" ] } }\n"
-                                                   "Inline { url \"parts/eye.wrl\" }\n");
+    const std::string main = dir.write("main.wrl",
+                                       "#VRML V2.0 utf8\nTransform { translation 0 0 5 children "
+                                       "Inline { url [ \"http://example.invalid/eye.wrl\" \"parts/eye.wrl\" ] } }\n"
+                                       "Inline { url \"parts/eye.wrl\" }\n");
     const LoadResult r = loadFile(main);
     ASSERT_TRUE(r.ok()) << messages(r);
     ASSERT_EQ(r.scene->surfaces.size(), 2u);  // the same Inline file used twice gives two surfaces
@@ -358,11 +411,20 @@ TEST(Loader, TextureUrlsResolveBesideTheModel)
     dir.write("maps/skin.png", "not really a png");
     dir.write("eyes.jpg", "x");
     const std::string model = dir.write(
-        "face.wrl", std::string("#VRML V2.0 utf8\n") +
-                        "Shape { appearance Appearance { texture ImageTexture { url \"maps/skin.png\" } } geometry " + kQuad + " }\n"
-                        "Shape { appearance Appearance { texture ImageTexture { url \"C:\\\\Users\\\\artist\\\\eyes.jpg\" } } geometry " + kQuad + " }\n"
-                        "Shape { appearance Appearance { texture ImageTexture { url \"file:maps/skin%2Epng\" } } geometry " + kQuad + " }\n"
-                        "Shape { appearance Appearance { texture ImageTexture { url \"https://example.invalid/t.png\" } } geometry " + kQuad + " }\n");
+        "face.wrl",
+        std::string("#VRML V2.0 utf8\n") +
+            "Shape { appearance Appearance { texture ImageTexture { url \"maps/skin.png\" } } geometry " + kQuad +
+            " }\n"
+            "Shape { appearance Appearance { texture ImageTexture { url \"C:\\\\Users\\\\artist\\\\eyes.jpg\" } } "
+            "geometry " +
+            kQuad +
+            " }\n"
+            "Shape { appearance Appearance { texture ImageTexture { url \"file:maps/skin%2Epng\" } } geometry " +
+            kQuad +
+            " }\n"
+            "Shape { appearance Appearance { texture ImageTexture { url \"https://example.invalid/t.png\" } } "
+            "geometry " +
+            kQuad + " }\n");
     const LoadResult r = loadFile(model);
     ASSERT_TRUE(r.ok()) << messages(r);
     const auto& s = r.scene->surfaces;

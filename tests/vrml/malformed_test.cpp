@@ -50,10 +50,7 @@ struct Row {
     int tableLine = 0;
 };
 
-void PrintTo(const Row& row, std::ostream* os)
-{
-    *os << row.file;
-}
+void PrintTo(const Row& row, std::ostream* os) { *os << row.file; }
 
 struct Table {
     std::vector<Row> rows;
@@ -177,10 +174,7 @@ std::optional<LoadResult> loadWithinBudget(const fs::path& path)
     return future.get();
 }
 
-std::string severityName(Expect e)
-{
-    return e == Expect::Error ? "error" : e == Expect::Warning ? "warning" : "none";
-}
+std::string severityName(Expect e) { return e == Expect::Error ? "error" : e == Expect::Warning ? "warning" : "none"; }
 
 std::string describe(const Row& row)
 {
@@ -217,29 +211,30 @@ TEST_P(MalformedFile, GivesTheExpectedDiagnostic)
     EXPECT_EQ(result->ok(), result->errorMessage().empty()) << "scene and errors disagree:\n" << listing(diagnostics);
 
     switch (row.severity) {
-    case Expect::Error: {
-        EXPECT_FALSE(result->scene) << "a file with an error must give no scene";
-        const auto firstError = std::find_if(diagnostics.begin(), diagnostics.end(),
-                                             [](const Diagnostic& d) { return d.severity == Severity::Error; });
-        ASSERT_NE(firstError, diagnostics.end()) << "expected the error\n  " << describe(row) << "\nbut got:\n"
-                                                 << listing(diagnostics);
-        EXPECT_TRUE(matches(*firstError, row, Severity::Error))
-            << "expected the first error to be\n  " << describe(row) << "\nbut got:\n" << listing(diagnostics);
-        break;
-    }
-    case Expect::Warning: {
-        ASSERT_TRUE(result->scene) << "expected the file to load, but got:\n" << listing(diagnostics);
-        const bool found = std::any_of(diagnostics.begin(), diagnostics.end(),
-                                       [&](const Diagnostic& d) { return matches(d, row, Severity::Warning); });
-        EXPECT_TRUE(found) << "expected the warning\n  " << describe(row) << "\nbut got:\n" << listing(diagnostics);
-        EXPECT_EQ(result->scene->surfaces.size(), std::size_t(row.surfaces));
-        break;
-    }
-    case Expect::None:
-        ASSERT_TRUE(result->scene) << "expected the file to load, but got:\n" << listing(diagnostics);
-        EXPECT_TRUE(diagnostics.empty()) << "expected no diagnostics, but got:\n" << listing(diagnostics);
-        EXPECT_EQ(result->scene->surfaces.size(), std::size_t(row.surfaces));
-        break;
+        case Expect::Error: {
+            EXPECT_FALSE(result->scene) << "a file with an error must give no scene";
+            const auto firstError = std::find_if(diagnostics.begin(), diagnostics.end(),
+                                                 [](const Diagnostic& d) { return d.severity == Severity::Error; });
+            ASSERT_NE(firstError, diagnostics.end()) << "expected the error\n  " << describe(row) << "\nbut got:\n"
+                                                     << listing(diagnostics);
+            EXPECT_TRUE(matches(*firstError, row, Severity::Error))
+                << "expected the first error to be\n  " << describe(row) << "\nbut got:\n"
+                << listing(diagnostics);
+            break;
+        }
+        case Expect::Warning: {
+            ASSERT_TRUE(result->scene) << "expected the file to load, but got:\n" << listing(diagnostics);
+            const bool found = std::any_of(diagnostics.begin(), diagnostics.end(),
+                                           [&](const Diagnostic& d) { return matches(d, row, Severity::Warning); });
+            EXPECT_TRUE(found) << "expected the warning\n  " << describe(row) << "\nbut got:\n" << listing(diagnostics);
+            EXPECT_EQ(result->scene->surfaces.size(), std::size_t(row.surfaces));
+            break;
+        }
+        case Expect::None:
+            ASSERT_TRUE(result->scene) << "expected the file to load, but got:\n" << listing(diagnostics);
+            EXPECT_TRUE(diagnostics.empty()) << "expected no diagnostics, but got:\n" << listing(diagnostics);
+            EXPECT_EQ(result->scene->surfaces.size(), std::size_t(row.surfaces));
+            break;
     }
 }
 

@@ -77,13 +77,22 @@ const FieldCase kFieldCases[] = {
     {"SFColor", "Material { diffuseColor 1 0.5 0 }", "diffuseColor", FieldType::SFColor, {1, 0.5f, 0}},
     {"SFFloat", "Material { shininess .3 }", "shininess", FieldType::SFFloat, {0.3f}},
     {"SFFloatFromInteger", "Sphere { radius 2 }", "radius", FieldType::SFFloat, {2.0f}},
-    {"SFImage", "PixelTexture { image 2 1 3 0xFF0000 0x00FF00 }", "image", FieldType::SFImage, {},
+    {"SFImage",
+     "PixelTexture { image 2 1 3 0xFF0000 0x00FF00 }",
+     "image",
+     FieldType::SFImage,
+     {},
      {2, 1, 3, 0xFF0000, 0x00FF00}},
     {"SFInt32", "Switch { whichChoice -1 }", "whichChoice", FieldType::SFInt32, {}, {-1}},
     {"SFNode", "Shape { geometry Box { } }", "geometry", FieldType::SFNode, {}, {}, {}, {}, 1},
     {"SFNodeNull", "Shape { geometry NULL }", "geometry", FieldType::SFNode, {}, {}, {}, {}, 0},
     {"SFRotation", "Transform { rotation 0 1 0 3.14159 }", "rotation", FieldType::SFRotation, {0, 1, 0, 3.14159f}},
-    {"SFString", "WorldInfo { title \"Kungen \\\"face\\\"\" }", "title", FieldType::SFString, {}, {},
+    {"SFString",
+     "WorldInfo { title \"Kungen \\\"face\\\"\" }",
+     "title",
+     FieldType::SFString,
+     {},
+     {},
      {"Kungen \"face\""}},
     {"SFTime", "TimeSensor { cycleInterval 2.5 }", "cycleInterval", FieldType::SFTime, {}, {}, {}, {2.5}},
     {"SFVec2f", "TextureTransform { scale 2 3 }", "scale", FieldType::SFVec2f, {2, 3}},
@@ -91,23 +100,36 @@ const FieldCase kFieldCases[] = {
     {"MFColor", "Color { color [ 1 0 0, 0 1 0 ] }", "color", FieldType::MFColor, {1, 0, 0, 0, 1, 0}},
     {"MFColorWithoutBrackets", "Color { color 1 0 0 }", "color", FieldType::MFColor, {1, 0, 0}},
     {"MFFloat", "LOD { range [ 1 2.5 ] }", "range", FieldType::MFFloat, {1, 2.5f}},
-    {"MFInt32", "IndexedFaceSet { coordIndex [ 0 1 2 -1, 3 4 5 ] }", "coordIndex", FieldType::MFInt32, {},
+    {"MFInt32",
+     "IndexedFaceSet { coordIndex [ 0 1 2 -1, 3 4 5 ] }",
+     "coordIndex",
+     FieldType::MFInt32,
+     {},
      {0, 1, 2, -1, 3, 4, 5}},
     {"MFInt32WithoutBrackets", "IndexedFaceSet { coordIndex 5 }", "coordIndex", FieldType::MFInt32, {}, {5}},
     {"MFInt32Empty", "IndexedFaceSet { coordIndex [ ] }", "coordIndex", FieldType::MFInt32},
     {"MFNode", "Group { children [ Shape { } Group { } ] }", "children", FieldType::MFNode, {}, {}, {}, {}, 2},
     {"MFNodeWithoutBrackets", "Group { children Shape { } }", "children", FieldType::MFNode, {}, {}, {}, {}, 1},
-    {"MFRotation", "OrientationInterpolator { keyValue [ 0 1 0 0, 1 0 0 1.5 ] }", "keyValue",
-     FieldType::MFRotation, {0, 1, 0, 0, 1, 0, 0, 1.5f}},
+    {"MFRotation",
+     "OrientationInterpolator { keyValue [ 0 1 0 0, 1 0 0 1.5 ] }",
+     "keyValue",
+     FieldType::MFRotation,
+     {0, 1, 0, 0, 1, 0, 0, 1.5f}},
     {"MFString", "Inline { url [ \"a.wrl\" \"b.wrl\" ] }", "url", FieldType::MFString, {}, {}, {"a.wrl", "b.wrl"}},
     {"MFStringWithoutBrackets", "Inline { url \"a.wrl\" }", "url", FieldType::MFString, {}, {}, {"a.wrl"}},
     {"MFTime", "Script { field MFTime t [ 1 2.25 ] }", "t", FieldType::MFTime, {}, {}, {}, {1, 2.25}},
     {"MFVec2f", "TextureCoordinate { point [ 0 0, 1 0.5 ] }", "point", FieldType::MFVec2f, {0, 0, 1, 0.5f}},
     {"MFVec3f", "Coordinate { point [ 0 0 0, 1 1 1, ] }", "point", FieldType::MFVec3f, {0, 0, 0, 1, 1, 1}},
-    {"MFVec3fExponents", "Coordinate { point [ 6.13594e-005 -1E2 +.5 ] }", "point", FieldType::MFVec3f,
+    {"MFVec3fExponents",
+     "Coordinate { point [ 6.13594e-005 -1E2 +.5 ] }",
+     "point",
+     FieldType::MFVec3f,
      {6.13594e-005f, -100.0f, 0.5f}},
-    {"ScriptField", "Script { field SFVec3f offset 0 1 0 eventIn SFTime tick eventOut SFBool done }", "offset",
-     FieldType::SFVec3f, {0, 1, 0}},
+    {"ScriptField",
+     "Script { field SFVec3f offset 0 1 0 eventIn SFTime tick eventOut SFBool done }",
+     "offset",
+     FieldType::SFVec3f,
+     {0, 1, 0}},
 };
 
 INSTANTIATE_TEST_SUITE_P(Parser, FieldValueTest, ::testing::ValuesIn(kFieldCases),
@@ -138,15 +160,19 @@ TEST_P(ParseErrorTest, ReportsWhereAndWhat)
 }
 
 const ErrorCase kErrorCases[] = {
-    {"MissingBrace", "Transform children [ ]", 2, 11, "expected '{' after the node type 'Transform' but found 'children'"},
-    {"ShortVector", "Transform { translation 1 2 }", 2, 29, "expected SFVec3f (3 numbers) for 'translation' but found '}'"},
+    {"MissingBrace", "Transform children [ ]", 2, 11,
+     "expected '{' after the node type 'Transform' but found 'children'"},
+    {"ShortVector", "Transform { translation 1 2 }", 2, 29,
+     "expected SFVec3f (3 numbers) for 'translation' but found '}'"},
     {"StringForFloat", "Material { shininess \"high\" }", 2, 22, "expected SFFloat for 'shininess' but found a string"},
     {"FloatInIndex", "IndexedFaceSet { coordIndex [ 0 1.5 ] }", 2, 33,
      "expected an integer or ']' for 'coordIndex' but found '1.5'"},
     {"BadBool", "Cylinder { side True }", 2, 17, "expected TRUE or FALSE for 'side' but found 'True'"},
     {"UndefinedUse", "Group { children USE Nowhere }", 2, 22, "USE 'Nowhere' names no node defined before it with DEF"},
-    {"UnclosedList", "Coordinate { point [ 0 0 0\n", 3, 1, "expected MFVec3f (3 numbers) or ']' for 'point' but found the end of the file"},
-    {"EventOutWithValue", "TimeSensor { isActive TRUE }", 2, 14, "'isActive' of TimeSensor is an eventOut and takes no value"},
+    {"UnclosedList", "Coordinate { point [ 0 0 0\n", 3, 1,
+     "expected MFVec3f (3 numbers) or ']' for 'point' but found the end of the file"},
+    {"EventOutWithValue", "TimeSensor { isActive TRUE }", 2, 14,
+     "'isActive' of TimeSensor is an eventOut and takes no value"},
     {"IsOutsideProto", "Transform { translation IS t }", 2, 13, "IS is only allowed inside a PROTO body"},
     {"WrongIsType", "PROTO P [ field SFFloat s 1 ] { Transform { translation IS s } }", 2, 60,
      "'translation' of Transform is SFVec3f but 's' is SFFloat"},
@@ -179,11 +205,12 @@ TEST(Parser, DefIsBoundOnlyAfterItsNodeSoItCannotContainItself)
 
 TEST(Parser, ProtoInstancesExpandWithGivenAndDefaultValues)
 {
-    const Parsed p = parse("PROTO Eye [ field SFVec3f at 1 2 3 field SFFloat r 0.5 ] {\n"
-                           "  Transform { translation IS at children Shape { geometry Sphere { radius IS r } } }\n"
-                           "}\n"
-                           "DEF Left Eye { r 0.25 }\n"
-                           "Eye { at -1 0 0 }\n");
+    const Parsed p = parse(
+        "PROTO Eye [ field SFVec3f at 1 2 3 field SFFloat r 0.5 ] {\n"
+        "  Transform { translation IS at children Shape { geometry Sphere { radius IS r } } }\n"
+        "}\n"
+        "DEF Left Eye { r 0.25 }\n"
+        "Eye { at -1 0 0 }\n");
     ASSERT_TRUE(p.ok) << allMessages(p.diagnostics);
     ASSERT_EQ(p.file.roots.size(), 2u);
     const Node& left = *p.file.roots[0];
@@ -201,8 +228,9 @@ TEST(Parser, ProtoInstancesExpandWithGivenAndDefaultValues)
 
 TEST(Parser, ExternProtoInstancesAreSkippedWithOneWarning)
 {
-    const Parsed p = parse("EXTERNPROTO Head [ field SFFloat size ] [ \"lib.wrl#Head\" ]\n"
-                           "Head { size 2 } Head { } Group { }");
+    const Parsed p = parse(
+        "EXTERNPROTO Head [ field SFFloat size ] [ \"lib.wrl#Head\" ]\n"
+        "Head { size 2 } Head { } Group { }");
     ASSERT_TRUE(p.ok) << allMessages(p.diagnostics);
     EXPECT_EQ(p.file.roots.size(), 1u);
     ASSERT_EQ(p.diagnostics.size(), 1u);
@@ -212,10 +240,11 @@ TEST(Parser, ExternProtoInstancesAreSkippedWithOneWarning)
 
 TEST(Parser, UnknownNodesAndFieldsAreSkippedWithoutLosingSync)
 {
-    const Parsed p = parse("Group { children [\n"
-                           "  HAnimHumanoid { name \"x\" joints [ Joint { c [ 1 2 { } ] } ] skin USE Nothing }\n"
-                           "  Transform { bogus [ 1 2 3 ] other Box { } more 1 2 3 translation 0 1 0 }\n"
-                           "] }\n");
+    const Parsed p = parse(
+        "Group { children [\n"
+        "  HAnimHumanoid { name \"x\" joints [ Joint { c [ 1 2 { } ] } ] skin USE Nothing }\n"
+        "  Transform { bogus [ 1 2 3 ] other Box { } more 1 2 3 translation 0 1 0 }\n"
+        "] }\n");
     ASSERT_TRUE(p.ok) << allMessages(p.diagnostics);
     const auto& children = p.file.roots.at(0)->getNodes("children");
     ASSERT_EQ(children.size(), 1u);
@@ -228,14 +257,15 @@ TEST(Parser, UnknownNodesAndFieldsAreSkippedWithoutLosingSync)
 
 TEST(Parser, RoutesScriptsAndSensorsAreKept)
 {
-    const Parsed p = parse("DEF Clock TimeSensor { loop TRUE cycleInterval 4 }\n"
-                           "DEF Mover PositionInterpolator { key [ 0 1 ] keyValue [ 0 0 0, 1 0 0 ] }\n"
-                           "DEF S Script { url \"javascript: function t(v) { }\" field SFNode target NULL "
-                           "eventIn SFFloat t }\n"
-                           "ROUTE Clock.fraction_changed TO Mover.set_fraction\n"
-                           "Viewpoint { position 0 0 10 description \"front\" } NavigationInfo { type [ \"EXAMINE\" ] }\n"
-                           "Background { skyColor [ 0 0 0.2 ] } DirectionalLight { direction 0 0 -1 }\n"
-                           "WorldInfo { info [ \"a\" ] } Sound { source AudioClip { url \"x.wav\" } }\n");
+    const Parsed p = parse(
+        "DEF Clock TimeSensor { loop TRUE cycleInterval 4 }\n"
+        "DEF Mover PositionInterpolator { key [ 0 1 ] keyValue [ 0 0 0, 1 0 0 ] }\n"
+        "DEF S Script { url \"javascript: function t(v) { }\" field SFNode target NULL "
+        "eventIn SFFloat t }\n"
+        "ROUTE Clock.fraction_changed TO Mover.set_fraction\n"
+        "Viewpoint { position 0 0 10 description \"front\" } NavigationInfo { type [ \"EXAMINE\" ] }\n"
+        "Background { skyColor [ 0 0 0.2 ] } DirectionalLight { direction 0 0 -1 }\n"
+        "WorldInfo { info [ \"a\" ] } Sound { source AudioClip { url \"x.wav\" } }\n");
     ASSERT_TRUE(p.ok) << allMessages(p.diagnostics);
     EXPECT_EQ(p.file.roots.size(), 9u);
     ASSERT_EQ(p.file.routes.size(), 1u);
@@ -263,11 +293,10 @@ TEST(Parser, HeaderChecks)
         const char* text;
         const char* start;
     };
-    for (const Row& r : {Row{"#VRML V1.0 ascii\nSeparator { }", "this is a VRML 1.0 file"},
-                         Row{"<?xml version=\"1.0\"?>\n<X3D/>", "this is an X3D file"},
-                         Row{"#X3D V3.0 utf8\n", "this is an X3D file"},
-                         Row{"", "the file is empty"},
-                         Row{"Transform { }", "not a VRML97 file"}}) {
+    for (const Row& r :
+         {Row{"#VRML V1.0 ascii\nSeparator { }", "this is a VRML 1.0 file"},
+          Row{"<?xml version=\"1.0\"?>\n<X3D/>", "this is an X3D file"}, Row{"#X3D V3.0 utf8\n", "this is an X3D file"},
+          Row{"", "the file is empty"}, Row{"Transform { }", "not a VRML97 file"}}) {
         auto input = Input::fromText(r.text);
         ParsedFile file;
         Diagnostics d;

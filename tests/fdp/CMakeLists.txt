@@ -1,0 +1,1 @@
+fdp_add_test_suite(fdp_tests fdp_fdp)
