@@ -6,4 +6,4 @@ add_executable(fdptool
   render_command.cpp
   json_writer.cpp
 )
-target_link_libraries(fdptool PRIVATE fdp_vrml fdp_facegen fdp_render_headless fdp_sys)
+target_link_libraries(fdptool PRIVATE fdp_vrml fdp_fdp fdp_facegen fdp_render_headless fdp_sys)

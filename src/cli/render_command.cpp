@@ -1,5 +1,8 @@
 #include "commands.h"
 
+#include "fdp/fdp_file.h"
+#include "fdp/feature_points.h"
+
 #include "render/osmesa_context.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
@@ -16,7 +19,7 @@ namespace {
 
 constexpr const char* kRenderUsage =
     R"(usage: fdptool render MODEL -o OUT.png [--size WxH] [--mode MODE] [--view VIEW] [--ortho]
-                      [--surface N] [--fdp FILE]
+                      [--surface N] [--fdp FILE [--labels]]
 
 Draws a VRML97 model off-screen (OSMesa) with the editor's renderer and writes a PNG. Exit status 0 when the
 image was written, 1 when the model could not be read or the image not rendered or written, 2 for wrong
@@ -28,11 +31,40 @@ arguments.
   --view VIEW         front (default), back, left, right, top, bottom
   --ortho             orthographic projection instead of perspective
   --surface N         draw surface N only (numbered as 'fdptool info' lists them), framed
-  --fdp FILE          feature points to draw as markers (not yet supported)
+  --fdp FILE          draw the feature points of a .fdp file as markers, over the mesh (x-ray)
+  --labels            write each point's id (8.3) next to its marker
 
 Textures: SGI (.rgb, .rgba, .bw, .sgi) and PNG files are decoded; other formats (JPEG, BMP) are drawn
 without their texture, with a warning.
 )";
+
+// The points of a .fdp file as markers: at their surface.vertex when the model has it, else at the position the
+// file stores (and drawn as needing attention, since the file and the model disagree).
+bool readMarkers(const std::string& path, const vrml::Scene& scene, std::vector<render::Marker>& markers,
+                 std::ostream& err)
+{
+    const ReadResult read = readFdpFile(path);
+    for (const FdpDiagnostic& d : read.diagnostics)
+        err << d.format() << '\n';
+    if (!read.loaded)
+        return false;
+    for (const FeaturePoint& p : read.file.points) {
+        render::Marker m;
+        m.label = formatFeaturePointId(p.id());
+        m.position = {p.position.x, p.position.y, p.position.z};
+        const bool onModel = p.surface >= 0 && std::size_t(p.surface) < scene.surfaces.size() && p.vertex >= 0 &&
+                             std::size_t(p.vertex) < scene.surfaces[std::size_t(p.surface)].positions.size();
+        if (onModel) {
+            m.position = scene.surfaces[std::size_t(p.surface)].positions[std::size_t(p.vertex)];
+        } else {
+            m.kind = render::MarkerKind::Attention;
+            err << "fdptool render: warning: point " << m.label << " names " << p.surface << "." << p.vertex
+                << ", which the model does not have; drawn at its stored position\n";
+        }
+        markers.push_back(std::move(m));
+    }
+    return true;
+}
 
 bool parseInt(std::string_view text, int& value)
 {
@@ -123,6 +155,7 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
     render::RenderSettings settings;
     render::ViewPreset view = render::ViewPreset::Front;
     bool ortho = false;
+    std::string fdpPath;
     const auto wrong = [&](const std::string& message) {
         err << "fdptool render: " << message << "\n" << kRenderUsage;
         return 2;
@@ -136,16 +169,16 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
         }
         if (a == "--ortho") {
             ortho = true;
+        } else if (a == "--labels") {
+            settings.markers.labels = true;
         } else if (a == "-o" || a == "--output" || a == "--size" || a == "--mode" || a == "--view" ||
                    a == "--surface" || a == "--fdp") {
             if (!hasValue)
                 return wrong("option '" + std::string(a) + "' needs a value");
             const std::string_view v = args[++i];
-            if (a == "--fdp") {
-                err << "fdptool render: --fdp is not yet supported (the .fdp reader does not exist yet)\n";
-                return 2;
-            }
-            if (a == "-o" || a == "--output")
+            if (a == "--fdp")
+                fdpPath = std::string(v);
+            else if (a == "-o" || a == "--output")
                 output = std::string(v);
             else if (a == "--size" && !parseSize(v, width, height))
                 return wrong("bad size '" + std::string(v) + "' (WxH, 1..8192 each)");
@@ -181,6 +214,12 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
         return 2;
     }
     const std::vector<render::TextureImage> textures = loadTextures(scene, err);
+    std::vector<render::Marker> markers;
+    if (!fdpPath.empty()) {
+        if (!readMarkers(fdpPath, scene, markers, err))
+            return 1;
+        settings.xray = true;  // a still image: every point should show
+    }
 
     std::string error;
     auto context = render::OsMesaContext::create(width, height, &error);
@@ -213,7 +252,7 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
     camera.frame(bounds.min, bounds.max);
 
     const render::Viewport viewport{width, height, 1.0f};
-    renderer->render(camera, viewport, settings, {});
+    renderer->render(camera, viewport, settings, markers);
     render::TextureImage image;
     image.width = width;
     image.height = height;

@@ -1,4 +1,6 @@
 // Runs the real fdptool binary, as scripts and FMC tools do.
+#include "render/png_io.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -85,6 +87,39 @@ TEST(FdptoolInfo, BrokenModelGivesPositionAndNonZeroExit)
     EXPECT_NE(r.out.find("broken.wrl:4:1: error: expected SFVec3f (3 numbers) for 'translation' but found '}'"),
               std::string::npos)
         << r.out;
+}
+
+// Pixels of the defined-marker green (MarkerStyle::defined) in a PNG fdptool wrote.
+int markerPixels(const std::string& png)
+{
+    fdp::render::TextureImage image;
+    if (!fdp::render::readPngFile(png, image))
+        return -1;
+    int count = 0;
+    for (std::size_t i = 0; i + 3 < image.rgba.size(); i += 4)
+        count += image.rgba[i] < 90 && image.rgba[i + 1] > 170 && image.rgba[i + 2] < 130;
+    return count;
+}
+
+TEST(FdptoolRender, DrawsTheModelAndTheFeaturePointsOfAnFdpFile)
+{
+    const std::string plain = FDP_BINARY_DIR "/tests/render-plain.png";
+    const std::string points = FDP_BINARY_DIR "/tests/render-points.png";
+    const ToolRun a = run("render '" + kData + "two-shapes.wrl' -o '" + plain + "' --size 320x240 --mode solid", true);
+    ASSERT_EQ(a.exitCode, 0) << a.out;
+    const ToolRun b = run("render '" + kData + "two-shapes.wrl' -o '" + points +
+                              "' --size 320x240 --mode solid --fdp '" + kData + "two-shapes.fdp' --labels",
+                          true);
+    ASSERT_EQ(b.exitCode, 0) << b.out;
+    EXPECT_NE(b.out.find("point 9.3 names 5.9, which the model does not have"), std::string::npos) << b.out;
+    EXPECT_EQ(markerPixels(plain), 0);
+    EXPECT_GT(markerPixels(points), 20);  // two defined markers of about 9 px across
+}
+
+TEST(FdptoolRender, UnreadableFdpIsAnError)
+{
+    const ToolRun r = run("render '" + kData + "two-shapes.wrl' -o /tmp/x.png --fdp /nonexistent.fdp", true);
+    EXPECT_EQ(r.exitCode, 1) << r.out;
 }
 
 TEST(FdptoolInfo, WrongArgumentsExitWithTwo)
