@@ -68,6 +68,16 @@ TEST(Lexer, FastPathAgreesWithFromChars)
     }
 }
 
+std::string writeTemp(const std::string& text)
+{
+    char path[] = "/tmp/fdp-bulk-XXXXXX";
+    const int fd = mkstemp(path);
+    EXPECT_GE(fd, 0);
+    EXPECT_EQ(write(fd, text.data(), text.size()), ssize_t(text.size()));
+    close(fd);
+    return path;
+}
+
 struct Lexed {
     std::string text;
     std::unique_ptr<Input> input;
@@ -195,11 +205,7 @@ TEST(Lexer, TokensAcrossWindowBoundaries)
         text += (i % 7 == 0) ? "\n" : " ";
         expected.push_back(v);
     }
-    char path[] = "/tmp/fdp-lexer-XXXXXX";
-    const int fd = mkstemp(path);
-    ASSERT_GE(fd, 0);
-    ASSERT_EQ(write(fd, text.data(), text.size()), ssize_t(text.size()));
-    close(fd);
+    const std::string path = writeTemp(text);
     std::string error;
     auto input = Input::openFile(path, error);
     ASSERT_TRUE(input) << error;
@@ -210,7 +216,7 @@ TEST(Lexer, TokensAcrossWindowBoundaries)
         ASSERT_EQ(f, expected[i]) << "number " << i;
     }
     EXPECT_EQ(lexer.peek(), Lexer::Token::End);
-    unlink(path);
+    unlink(path.c_str());
 }
 
 }  // namespace
@@ -221,15 +227,6 @@ namespace {
 
 // Large arrays are converted on two threads a window at a time; the result, the line count and the place of
 // a bad number must be exactly what the one-number-at-a-time path gives.
-std::string writeTemp(const std::string& text)
-{
-    char path[] = "/tmp/fdp-bulk-XXXXXX";
-    const int fd = mkstemp(path);
-    EXPECT_GE(fd, 0);
-    EXPECT_EQ(write(fd, text.data(), text.size()), ssize_t(text.size()));
-    close(fd);
-    return path;
-}
 
 TEST(Lexer, BulkArraysMatchTheCarefulPath)
 {
