@@ -2,6 +2,7 @@
 
 #include "sys/memory_tuning.h"
 
+#include <filesystem>
 #include <iostream>
 #include <string_view>
 #include <vector>
@@ -22,9 +23,22 @@ Run 'fdptool COMMAND --help' for the options of one command.
 
 }  // namespace
 
+// The re-exec costs a second start of the program (OSMesa pulls in LLVM): only worth it for a large model.
+static bool namesLargeFile(int argc, char** argv)
+{
+    constexpr std::uintmax_t kLarge = 32u << 20;
+    for (int i = 2; i < argc; ++i) {
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(argv[i], ec) && std::filesystem::file_size(argv[i], ec) >= kLarge && !ec)
+            return true;
+    }
+    return false;
+}
+
 int main(int argc, char** argv)
 {
-    fdp::sys::relaunchWithMemoryTuning(argv);
+    if (namesLargeFile(argc, argv))
+        fdp::sys::relaunchWithMemoryTuning(argv);
     std::vector<std::string_view> args(argv + 1, argv + argc);
     if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
         (args.empty() ? std::cerr : std::cout) << kUsage;
