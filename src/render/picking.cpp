@@ -372,10 +372,26 @@ public:
         : m_sampler(sampler), m_width(int(s.width)), m_height(int(s.height))
     {}
 
-    float at(const glm::vec2& pixel)
+    // Whether a vertex at window depth `depth` shows at `pixel`: its own pixel first (one read for the usual
+    // visible vertex), then the 8 around it. A vertex on a silhouette (the lip contour seen from the side) shares
+    // its pixel with nearer parts of its own surface, but a neighbour shows what lies behind; a vertex hidden
+    // behind a surface has that surface all around it and stays hidden.
+    bool visible(const glm::vec2& pixel, float depth, float tolerance)
     {
-        const int x = std::clamp(int(std::floor(pixel.x)), 0, m_width - 1);
-        const int y = std::clamp(int(std::floor(pixel.y)), 0, m_height - 1);
+        const int cx = int(std::floor(pixel.x)), cy = int(std::floor(pixel.y));
+        if (depth <= at(cx, cy) + tolerance)
+            return true;
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx)
+                if ((dx || dy) && depth <= at(cx + dx, cy + dy) + tolerance)
+                    return true;
+        return false;
+    }
+
+    float at(int px, int py)
+    {
+        const int x = std::clamp(px, 0, m_width - 1);
+        const int y = std::clamp(py, 0, m_height - 1);
         const long long key = static_cast<long long>(y) * m_width + x;
         for (const auto& [k, value] : m_samples) {
             if (k == key)
@@ -442,7 +458,7 @@ PickResult pickVertex(const Camera& camera, const Viewport& viewport, std::span<
             return {};
         bool occluded = false;
         if (haveSampler) {
-            occluded = best.front().depth > DepthCache(*depth, s).at(best.front().pixel) + query.depthTolerance;
+            occluded = !DepthCache(*depth, s).visible(best.front().pixel, best.front().depth, query.depthTolerance);
         }
         return resultOf(best.front(), surfaces, eye, occluded);
     }
@@ -456,7 +472,7 @@ PickResult pickVertex(const Camera& camera, const Viewport& viewport, std::span<
         const bool more = batch.dropped();
         const std::vector<Candidate> sorted = batch.takeSorted();
         for (const Candidate& c : sorted) {
-            if (c.depth <= cache.at(c.pixel) + query.depthTolerance)
+            if (cache.visible(c.pixel, c.depth, query.depthTolerance))
                 return resultOf(c, surfaces, eye, false);
         }
         if (!more || sorted.empty())

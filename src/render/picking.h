@@ -42,7 +42,8 @@ struct PickResult {
 // The vertex a click at `query.cursor` means: among the vertices of pickable surfaces that project within
 // `query.radius` of the cursor (in front of the camera and inside the viewport), the one nearest to the viewer;
 // ties in depth go to the one nearest the cursor, then to the lower surface and vertex number. With occlusion,
-// vertices behind the depth that `depth` reports are skipped; without a sampler no occlusion test is made.
+// vertices behind the depth that `depth` reports, at their own pixel and at the 8 around it, are skipped (so a
+// vertex on a silhouette stays pickable); without a sampler no occlusion test is made.
 // A pure function of its inputs; safe to call from any thread. Returns an empty result when nothing is near (or
 // the viewport is empty, or the radius is negative or NaN).
 // Details: "inside the viewport" means the projection lies in [0, width] x [0, height]; depth is sampled at the

@@ -244,7 +244,8 @@ TEST_P(PickTable, PicksTheExpectedVertex)
     EXPECT_EQ(r.vertex, row.vertex);
     EXPECT_EQ(r.occluded, row.occluded);
     EXPECT_EQ(bool(r), row.surface >= 0);
-    EXPECT_LE(calls, 3) << "a pick reads only a few depth samples";
+    // One read for a visible candidate, at most nine for a hidden one, and the table has at most three.
+    EXPECT_LE(calls, 27) << "a pick reads only a few depth samples";
     if (!r)
         return;
     const glm::vec3 p = positions[std::size_t(r.surface)][std::size_t(r.vertex)];
@@ -337,9 +338,15 @@ Reference referencePick(const Projected& projected, const Viewport& vp, const Cl
     for (const auto& [depth, d2, s, i] : candidates) {
         if (sampler && q.occlusion) {
             const glm::vec3 w = projected.screen[std::size_t(s)][std::size_t(i)];
-            const int x = std::clamp(int(std::floor(w.x)), 0, vp.width - 1);
-            const int y = std::clamp(int(std::floor(w.y)), 0, vp.height - 1);
-            if (depth > (*sampler)(x, y) + q.depthTolerance)
+            // Visible when the vertex is not behind the depth at its pixel or at one of the 8 around it.
+            bool visible = false;
+            for (int dy = -1; dy <= 1 && !visible; ++dy)
+                for (int dx = -1; dx <= 1 && !visible; ++dx) {
+                    const int x = std::clamp(int(std::floor(w.x)) + dx, 0, vp.width - 1);
+                    const int y = std::clamp(int(std::floor(w.y)) + dy, 0, vp.height - 1);
+                    visible = depth <= (*sampler)(x, y) + q.depthTolerance;
+                }
+            if (!visible)
                 continue;
         }
         return {s, i, depth};
@@ -457,7 +464,8 @@ TEST(Pick, ReadsEachDepthPixelAtMostOnceAndRescansPastManyHiddenCandidates)
     const float pixelSize = camera.pixelSizeAtTarget(vp);
     std::vector<glm::vec3> points;
     std::mt19937 rng(5);
-    std::uniform_real_distribution<float> ux(-7.0f, -0.5f), uy(-5.0f, 5.0f), uz(0.0f, 0.5f);
+    // Hidden points stay more than a pixel inside the wall: within a pixel of its edge they count as showing.
+    std::uniform_real_distribution<float> ux(-7.0f, -1.5f), uy(-5.0f, 5.0f), uz(0.0f, 0.5f);
     for (int i = 0; i < 1000; ++i)
         points.emplace_back(ux(rng) * pixelSize, uy(rng) * pixelSize, uz(rng));
     points.emplace_back(3.0f * pixelSize, 0.0f, -0.8f);
@@ -534,6 +542,33 @@ TEST(Pick, DegenerateViewportPicksNothing)
     EXPECT_FALSE(pickVertex(camera, Viewport{0, 0, 1.0f}, {&surface, 1}, q));
     q.radius = NAN;
     EXPECT_FALSE(pickVertex(camera, Viewport{100, 100, 1.0f}, {&surface, 1}, q));
+}
+
+}  // namespace
+}  // namespace fdp::render
+
+namespace fdp::render {
+namespace {
+
+// A vertex on a silhouette: its own pixel holds a nearer part of its surface (the buffer is nearer than the
+// vertex by more than the tolerance), but the pixel next to it shows the background. It must stay pickable;
+// the same vertex with the surface all around it must not.
+TEST(Pick, SilhouetteVertexIsPickableButAVertexInsideACoverIsNot)
+{
+    Camera camera;
+    camera.frame(glm::vec3(-1.0f), glm::vec3(1.0f));
+    const Viewport vp{200, 200, 1.0f};
+    const std::vector<glm::vec3> points{glm::vec3(0.0f)};
+    const PickSurface surface{points, true};
+    const glm::vec3 at = camera.worldToScreen(points[0], vp);
+    const int px = int(std::floor(at.x));
+    const float nearer = at.z - 0.01f;
+    PickQuery q;
+    q.cursor = {at.x, at.y};
+    const DepthSampler silhouette = [&](int x, int) { return x <= px ? nearer : 1.0f; };
+    EXPECT_EQ(pickVertex(camera, vp, {&surface, 1}, q, &silhouette).vertex, 0);
+    const DepthSampler covered = [&](int, int) { return nearer; };
+    EXPECT_EQ(pickVertex(camera, vp, {&surface, 1}, q, &covered).vertex, -1);
 }
 
 }  // namespace
