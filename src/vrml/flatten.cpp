@@ -95,7 +95,7 @@ public:
             return error(file, "the scene expands to more than " + std::to_string(limits.maxNodeInstances) +
                                    " nodes through DEF/USE and Inline; the file is refused");
         for (const NodePtr& root : file.roots)
-            walk(*root, glm::mat4(1.0f), std::string(), nullptr);
+            walk(*root, glm::mat4(1.0f), std::string());
         build(out);
         return true;
     }
@@ -276,9 +276,8 @@ private:
         return c;
     }
 
-    void walk(const Node& node, const glm::mat4& matrix, std::string name, const Node* parent)
+    void walk(const Node& node, const glm::mat4& matrix, std::string name)
     {
-        (void)parent;
         if (!node.defName.empty())
             name = node.defName;
         if (node.type == "Shape") {
@@ -301,7 +300,7 @@ private:
         }
         if (node.type == "Switch") {
             if (const Node* chosen = switchChoice(node))
-                walk(*chosen, matrix, name, &node);
+                walk(*chosen, matrix, name);
             return;
         }
         const std::vector<NodePtr>* children = childrenOf(node);
@@ -319,11 +318,11 @@ private:
         }
         if (node.type == "LOD") {
             if (!children->empty())
-                walk(*children->front(), m, name, &node);
+                walk(*children->front(), m, name);
             return;
         }
         for (const NodePtr& child : *children)
-            walk(*child, m, name, &node);
+            walk(*child, m, name);
     }
 
     // Surfaces are independent: build them on all cores, then merge the warnings in surface order.
