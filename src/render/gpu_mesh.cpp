@@ -3,6 +3,7 @@
 #include "vrml/scene.h"
 
 #include <algorithm>
+#include <iterator>
 #include <cstring>
 #include <vector>
 
@@ -260,16 +261,12 @@ GpuMesh uploadDecoration(const GladGLContext& gl, const vrml::Decoration& d)
 
 void destroy(const GladGLContext& gl, GpuMesh& mesh)
 {
+    // glDelete* ignores the name 0, so objects never created need no check.
     const GLuint buffers[] = {mesh.triangleVbo, mesh.triangleIbo, mesh.positionVbo, mesh.colorVbo, mesh.edgeIbo};
-    for (GLuint b : buffers)
-        if (b)
-            gl.DeleteBuffers(1, &b);
+    gl.DeleteBuffers(GLsizei(std::size(buffers)), buffers);
     const GLuint arrays[] = {mesh.triangleVao, mesh.pointVao, mesh.edgeVao};
-    for (GLuint a : arrays)
-        if (a)
-            gl.DeleteVertexArrays(1, &a);
-    if (mesh.texture)
-        gl.DeleteTextures(1, &mesh.texture);
+    gl.DeleteVertexArrays(GLsizei(std::size(arrays)), arrays);
+    gl.DeleteTextures(1, &mesh.texture);
     mesh = GpuMesh{};
 }
 

@@ -6,6 +6,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <iterator>
 #include <cmath>
 #include <vector>
 
@@ -113,16 +114,11 @@ void MarkerPass::destroy(const GladGLContext& gl)
 {
     m_markerProgram.destroy(gl);
     m_labelProgram.destroy(gl);
-    const GLuint buffers[] = {m_markerVbo, m_labelVbo};
-    for (GLuint b : buffers)
-        if (b)
-            gl.DeleteBuffers(1, &b);
+    const GLuint buffers[] = {m_markerVbo, m_labelVbo};  // glDelete* ignores the name 0
+    gl.DeleteBuffers(GLsizei(std::size(buffers)), buffers);
     const GLuint arrays[] = {m_markerVao, m_labelVao};
-    for (GLuint a : arrays)
-        if (a)
-            gl.DeleteVertexArrays(1, &a);
-    if (m_atlas)
-        gl.DeleteTextures(1, &m_atlas);
+    gl.DeleteVertexArrays(GLsizei(std::size(arrays)), arrays);
+    gl.DeleteTextures(1, &m_atlas);
     m_markerVao = m_markerVbo = m_labelVao = m_labelVbo = m_atlas = 0;
 }
 

@@ -9,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <iterator>
 #include <cstring>
 
 namespace fdp::render {
@@ -87,18 +88,12 @@ bool Renderer::Impl::createPrograms(std::string* error)
 
 void Renderer::Impl::destroyTargets()
 {
-    const GLuint fbos[] = {drawFbo, resolveFbo};
-    for (GLuint f : fbos)
-        if (f)
-            gl.DeleteFramebuffers(1, &f);
+    const GLuint fbos[] = {drawFbo, resolveFbo};  // glDelete* ignores the name 0
+    gl.DeleteFramebuffers(GLsizei(std::size(fbos)), fbos);
     const GLuint rbs[] = {drawColor, drawDepth};
-    for (GLuint r : rbs)
-        if (r)
-            gl.DeleteRenderbuffers(1, &r);
+    gl.DeleteRenderbuffers(GLsizei(std::size(rbs)), rbs);
     const GLuint textures[] = {resolveColor, resolveDepth};
-    for (GLuint t : textures)
-        if (t)
-            gl.DeleteTextures(1, &t);
+    gl.DeleteTextures(GLsizei(std::size(textures)), textures);
     drawFbo = drawColor = drawDepth = resolveFbo = resolveColor = resolveDepth = 0;
     targetWidth = targetHeight = 0;
 }

@@ -6,6 +6,17 @@ namespace fdp::render {
 
 namespace {
 
+// The info log of a shader or a program, read through the matching pair of GL calls.
+template <typename GetIv, typename GetLog>
+std::string infoLog(GLuint id, GetIv getIv, GetLog getLog)
+{
+    GLint length = 0;
+    getIv(id, GL_INFO_LOG_LENGTH, &length);
+    std::vector<char> log(std::size_t(length > 0 ? length : 1), '\0');
+    getLog(id, GLsizei(log.size()), nullptr, log.data());
+    return log.data();
+}
+
 GLuint compile(const GladGLContext& gl, GLenum type, const char* source, const char* name, std::string* error)
 {
     const GLuint shader = gl.CreateShader(type);
@@ -15,13 +26,9 @@ GLuint compile(const GladGLContext& gl, GLenum type, const char* source, const c
     gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (ok == GL_TRUE)
         return shader;
-    GLint length = 0;
-    gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-    std::vector<char> log(std::size_t(length > 0 ? length : 1), '\0');
-    gl.GetShaderInfoLog(shader, GLsizei(log.size()), nullptr, log.data());
     if (error)
         *error = std::string("compiling the ") + name + (type == GL_VERTEX_SHADER ? " vertex" : " fragment") +
-                 " shader: " + log.data();
+                 " shader: " + infoLog(shader, gl.GetShaderiv, gl.GetShaderInfoLog);
     gl.DeleteShader(shader);
     return 0;
 }
@@ -49,12 +56,9 @@ bool GlProgram::build(const GladGLContext& gl, const char* name, const char* ver
     gl.GetProgramiv(m_id, GL_LINK_STATUS, &ok);
     if (ok == GL_TRUE)
         return true;
-    GLint length = 0;
-    gl.GetProgramiv(m_id, GL_INFO_LOG_LENGTH, &length);
-    std::vector<char> log(std::size_t(length > 0 ? length : 1), '\0');
-    gl.GetProgramInfoLog(m_id, GLsizei(log.size()), nullptr, log.data());
     if (error)
-        *error = std::string("linking the ") + name + " shaders: " + log.data();
+        *error =
+            std::string("linking the ") + name + " shaders: " + infoLog(m_id, gl.GetProgramiv, gl.GetProgramInfoLog);
     gl.DeleteProgram(m_id);
     m_id = 0;
     return false;
