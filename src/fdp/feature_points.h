@@ -6,7 +6,11 @@
 // Descriptions follow the facts file (shared/mpeg4-feature-points.md, section 1); most of its wording is from memory of
 // the standard ([MEM]) and must be checked against Annex C before it is frozen in the UI. Group 12 has generic text.
 
+// Qt 6.4's moc cannot preprocess libstdc++ 12's <compare> (it stops in <concepts>); moc needs nothing from it,
+// so headers with Q_OBJECT classes may include this one.
+#ifndef Q_MOC_RUN
 #include <compare>
+#endif
 #include <optional>
 #include <span>
 #include <string>
