@@ -1,6 +1,12 @@
-# The MPEG-4 feature point catalogue and the .fdp file model, reader and writer. Plain C++20, no Qt.
+# The MPEG-4 feature point catalogue, the .fdp file model, reader and writer, and what works on a point set
+# against a model: re-matching, validation, point profiles. Plain C++20 + GLM, no Qt, no VRML.
 add_library(fdp_fdp STATIC
   feature_points.cpp
   fdp_file.cpp
+  model_geometry.cpp
+  profile.cpp
+  rematch.cpp
+  vertex_grid.cpp
 )
 target_include_directories(fdp_fdp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(fdp_fdp PUBLIC glm::glm)

@@ -120,6 +120,32 @@ NumberStatus parseFloat(std::string_view s, float& out)
     return std::isfinite(out) ? NumberStatus::Ok : NumberStatus::NotFinite;
 }
 
+// "# surface <index> <vertexCount> <name>": two counts then the rest of the line (possibly empty) as the name.
+constexpr std::string_view kSurfaceRecordPrefix = "# surface ";
+
+std::optional<FdpFile::SurfaceRecord> parseSurfaceRecord(std::string_view comment)
+{
+    if (comment.substr(0, kSurfaceRecordPrefix.size()) != kSurfaceRecordPrefix)
+        return std::nullopt;
+    std::string_view rest = comment.substr(kSurfaceRecordPrefix.size());
+    const auto takeCount = [&rest]() -> std::optional<int> {
+        const std::size_t end = std::min(rest.find(' '), rest.size());
+        const auto n = parseCount(rest.substr(0, end));
+        rest.remove_prefix(end);
+        return n;
+    };
+    const auto index = takeCount();
+    if (!index || rest.empty())
+        return std::nullopt;
+    rest.remove_prefix(1);
+    const auto count = takeCount();
+    if (!count || (!rest.empty() && rest.front() != ' '))
+        return std::nullopt;
+    if (!rest.empty())
+        rest.remove_prefix(1);
+    return FdpFile::SurfaceRecord{*index, *count, std::string(rest)};
+}
+
 const char* const kAxisNames[3] = {"x", "y", "z"};
 
 struct LipListState {
@@ -212,7 +238,11 @@ void Reader::readLine(std::string_view raw)
     if (first == trimmed.size())
         return;
     if (trimmed[first] == '#') {
-        m_result.file.comments.emplace_back(trimmed.substr(first));
+        const std::string_view comment = trimmed.substr(first);
+        if (auto record = parseSurfaceRecord(comment))
+            m_result.file.surfaces.push_back(std::move(*record));
+        else
+            m_result.file.comments.emplace_back(comment);
         return;
     }
     std::string_view content = trimmed;
@@ -562,6 +592,19 @@ ReadResult readFdpFile(const std::string& path)
 std::string writeFdp(const FdpFile& file, std::string_view defaultName)
 {
     std::string out = "# FDP file, created by fdpedit.\n";
+    for (const FdpFile::SurfaceRecord& record : file.surfaces) {
+        std::string name = record.name;
+        std::replace(name.begin(), name.end(), '\n', ' ');
+        std::replace(name.begin(), name.end(), '\r', ' ');
+        out +=
+            std::string(kSurfaceRecordPrefix) + std::to_string(record.index) + ' ' + std::to_string(record.vertexCount);
+        const std::string_view trimmed = trimRight(name);
+        if (!trimmed.empty()) {
+            out += ' ';
+            out += trimmed;
+        }
+        out += '\n';
+    }
     for (const std::string& comment : file.comments) {
         std::string line = comment;
         std::replace(line.begin(), line.end(), '\n', ' ');
@@ -569,6 +612,9 @@ std::string writeFdp(const FdpFile& file, std::string_view defaultName)
         if (line.find_first_not_of(" \t") == std::string::npos || line[line.find_first_not_of(" \t")] != '#')
             line = "# " + line;
         if (line.compare(line.find('#'), 10, "# FDP file") == 0)
+            continue;
+        // Records come from `surfaces` alone; a stale copy among the comments would contradict them.
+        if (parseSurfaceRecord(trimRight(std::string_view(line).substr(line.find('#')))))
             continue;
         out += line + '\n';
     }

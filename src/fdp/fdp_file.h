@@ -61,6 +61,19 @@ struct FdpFile {
     // True when the reader found position-only point lines; visage then asks for re-indexing.
     bool oldFormat = false;
 
+    // The model's surfaces when the file was written, so re-matching can tell "vertex moved, layout unchanged"
+    // from "vertices added". Written as comment lines "# surface <index> <vertexCount> <name>" after the
+    // signature, which visage's reader and older fdpedit versions skip; read back here, not into `comments`.
+    // Empty for files without records (visage's, the thesis's). surfaceRecords() (model_geometry.h) fills it.
+    struct SurfaceRecord {
+        int index = 0;
+        int vertexCount = 0;
+        std::string name;  // may be empty; never holds a line break
+
+        bool operator==(const SurfaceRecord&) const = default;
+    };
+    std::vector<SurfaceRecord> surfaces;
+
     // nullptr when `id` is not defined.
     const FeaturePoint* find(FeaturePointId id) const;
 };
@@ -101,10 +114,11 @@ ReadResult readFdp(std::string_view text, const std::string& path);
 // Reads the file at `path`; when it cannot be read, `loaded` is false with one Error diagnostic saying why.
 ReadResult readFdpFile(const std::string& path);
 
-// The whole file text: a signature comment, the header line, the defined points in catalogue order, then the
-// NUL/UL and NLL/LL lists when they are not empty. Every coordinate is the shortest text that reads back to
-// the same float and always carries a decimal point. Non-finite coordinates are written as "nan"/"inf", which
-// no reader accepts: writeFdpFile refuses them. `defaultName` goes into the header when headerRest is empty.
+// The whole file text: a signature comment, the surface records, the other comments, the header line, the defined
+// points in catalogue order, then the NUL/UL and NLL/LL lists when they are not empty. Every coordinate is the shortest
+// text that reads back to the same float and always carries a decimal point. Non-finite coordinates are written as
+// "nan"/"inf", which no reader accepts: writeFdpFile refuses them. `defaultName` goes into the header when headerRest
+// is empty.
 std::string writeFdp(const FdpFile& file, std::string_view defaultName = "untitled");
 
 // Writes atomically: a temporary file in the target's folder, flushed and fsynced, then renamed over `path`.
