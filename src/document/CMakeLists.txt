@@ -1,9 +1,10 @@
-# The document: the model being edited and the edit state. QtCore/QtGui only.
+# The document: the model being edited and the edit state. QtCore/QtGui only (QUndoStack is in QtGui since Qt 6).
 find_package(Qt6 REQUIRED COMPONENTS Core Gui)
 add_library(fdp_document STATIC
   document.cpp
+  point_commands.cpp
   model_loader.cpp
 )
 set_target_properties(fdp_document PROPERTIES AUTOMOC ON)
 target_include_directories(fdp_document PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(fdp_document PUBLIC fdp_vrml fdp_render Qt6::Core Qt6::Gui)
+target_link_libraries(fdp_document PUBLIC fdp_vrml fdp_fdp fdp_render Qt6::Core Qt6::Gui)

@@ -1,30 +1,62 @@
 #pragma once
 
+#include "fdp/fdp_file.h"
+#include "fdp/profile.h"
+#include "fdp/rematch.h"
 #include "loaded_model.h"
 
 #include <QObject>
 #include <QString>
+#include <QStringList>
 
 #include <memory>
+#include <optional>
 #include <vector>
+
+class QUndoStack;
 
 namespace fdp {
 
-// The one place where the model being edited lives: the loaded scene with its textures, and which surfaces
-// are shown. Views ask it and listen to it; they never keep their own copy of the model. (The feature
-// points, lip sets and the undo stack join it with the feature point work.)
+// A vertex of the model: `surface.vertex` as in a .fdp file.
+struct VertexRef {
+    int surface = -1;
+    int vertex = -1;
+
+    bool valid() const { return surface >= 0 && vertex >= 0; }
+    bool operator==(const VertexRef&) const = default;
+};
+
+// How a feature point stands, most urgent first.
+enum class PointState {
+    NeedsAttention,  // flagged by re-matching (or placed on a vertex the model no longer has)
+    Changed,         // differs from the file as last saved or opened
+    Defined,
+    Undefined,
+};
+
+// The one place where the work lives: the model being edited with its textures and which surfaces are shown,
+// the feature points with the lip sets, the current point, the candidate vertex, what changed since the last
+// save, and the undo stack. Views ask it and listen to it; they never keep their own copy.
+//
+// Every edit of the points is a command on undoStack(). The current point, the candidate, the step order and
+// the profile are not edits: not undoable, not saved in the .fdp.
 class Document : public QObject {
     Q_OBJECT
 public:
     explicit Document(QObject* parent = nullptr);
+    ~Document() override;
 
-    // Replaces the model (null: no model). Emits sceneReplaced.
+    // --- the model ---------------------------------------------------------------------------------------
+    // Replaces the model (null: no model) and starts a new, empty point set with no file. Emits sceneReplaced
+    // then pointsReset.
     void setModel(std::shared_ptr<const LoadedModel> model);
     const LoadedModel* model() const { return m_model.get(); }
     std::shared_ptr<const LoadedModel> sharedModel() const { return m_model; }
     const vrml::Scene* scene() const { return m_model ? &m_model->scene : nullptr; }
     QString path() const;
     int surfaceCount() const;
+    // The world position of a vertex; nullopt when the model has no such vertex.
+    std::optional<Position> vertexPosition(VertexRef vertex) const;
 
     // Which surfaces are drawn and pickable. Isolating one shows only it (the tongue behind the lips);
     // isolating -1 returns to the hidden set. Not an edit: not undoable, not saved.
@@ -34,17 +66,118 @@ public:
     void setSurfaceHidden(int surface, bool hidden);
     void showAllSurfaces();
     const std::vector<bool>& hiddenSurfaces() const { return m_hidden; }
-    // Whether the surface is drawn with the current isolation and hidden set.
     bool isSurfaceVisible(int surface) const;
+
+    // --- the points file ---------------------------------------------------------------------------------
+    // `face.wrl`, `face.wrl.gz`, `face.wrz` -> `face.fdp` in the same folder.
+    static QString defaultPointsPath(const QString& modelPath);
+
+    // Reads `path` and re-matches it against the model (thesis 6.1). On success the points are replaced, the
+    // undo stack is cleared, `pointsPath()` becomes `path` and what re-matching changed shows as Changed (the
+    // document is then modified); flagged points show as NeedsAttention and the first of them becomes current.
+    // The reader's diagnostics and the re-match report stay available until the next open. Returns false and
+    // sets `error` (and changes nothing) when the file cannot be read at all.
+    bool openPoints(const QString& path, QString* error);
+    const std::vector<FdpDiagnostic>& lastReadDiagnostics() const { return m_readDiagnostics; }
+    const RematchReport& lastRematch() const { return m_rematch; }
+
+    // Writes the points atomically (a failed save leaves the old file as it was) and makes this the saved
+    // state: nothing is Changed, the undo stack is clean. Flagged points are written position-only, so any
+    // reader knows they need re-indexing. Returns false and sets `error` on failure; the document is unchanged.
+    bool savePoints(const QString& path, QString* error);
+    // Where the points were read from or last saved to; empty for a new set.
+    QString pointsPath() const { return m_pointsPath; }
+    // Whether the points differ from the last save or open (re-matching changes count as differences).
+    bool isModified() const;
+
+    // --- the points --------------------------------------------------------------------------------------
+    // The point set as it would be saved now.
+    const FdpFile& points() const { return m_points; }
+    const FeaturePoint* point(FeaturePointId id) const { return m_points.find(id); }
+    PointState pointState(FeaturePointId id) const;
+    bool isChangedSinceSave(FeaturePointId id) const;
+    // Defined but on no vertex of the model: flagged by re-matching (written position-only) or out of range.
+    bool needsAttention(FeaturePointId id) const;
+    // Ids of points changed since the save or open, catalogue order.
+    std::vector<FeaturePointId> changedPoints() const;
+    // The point defined on `vertex`, if any (the first in catalogue order).
+    std::optional<FeaturePointId> pointAt(VertexRef vertex) const;
+
+    // Undoable edits. definePoint puts `id` on `vertex` (ignored when the model has no such vertex or the
+    // point is already there); clearPoint undefines it (ignored when undefined).
+    void definePoint(FeaturePointId id, VertexRef vertex);
+    void clearPoint(FeaturePointId id);
+    QUndoStack* undoStack() const { return m_undo; }
+
+    // --- the workflow ------------------------------------------------------------------------------------
+    // The point being placed. Always a catalogue id; starts at the first point of the step order.
+    FeaturePointId currentPoint() const { return m_current; }
+    void setCurrentPoint(FeaturePointId id);
+
+    // The vertex picked for the current point but not yet accepted. Changing the current point drops it.
+    std::optional<VertexRef> candidate() const { return m_candidate; }
+    void setCandidate(VertexRef vertex);
+    void clearCandidate();
+    // Defines the current point on the candidate (one undo command) and moves to the next undefined required
+    // point in step order (or stays when every required point is defined). False when there is no candidate.
+    bool acceptCandidate();
+
+    // The order Next/Previous walk: standard catalogue order of the 84 points, or the artist's own (chapter
+    // 8.3; ids not in the catalogue are dropped, missing standard points are appended in catalogue order).
+    const std::vector<FeaturePointId>& stepOrder() const { return m_order; }
+    void setStepOrder(std::vector<FeaturePointId> order);
+    static std::vector<FeaturePointId> standardOrder();
+    // Steps along the order, wrapping around.
+    void goToNext();
+    void goToPrevious();
+    // The next point after the current one in step order that is required and undefined or needs attention;
+    // nullopt when there is none.
+    std::optional<FeaturePointId> nextOpenPoint() const;
+
+    // The required set: validation, progress and lip-mode admission use it.
+    const PointProfile& profile() const { return m_profile; }
+    void setProfile(PointProfile profile);
+    int requiredCount() const { return int(m_profile.required.size()); }
+    int requiredDefinedCount() const;
 
 signals:
     void sceneReplaced();
     void visibilityChanged();
+    // Everything about the points may have changed (new model, file opened).
+    void pointsReset();
+    // One point was defined, redefined or cleared (by an edit, undo or redo).
+    void pointChanged(fdp::FeaturePointId id);
+    void currentPointChanged(fdp::FeaturePointId id);
+    void candidateChanged();
+    void modifiedChanged(bool modified);
+    void pointsPathChanged(const QString& path);
+    void profileChanged();
+    void stepOrderChanged();
 
 private:
+    friend class SetPointCommand;
+    // Applies a point's new value (nullopt: undefined) without touching the undo stack.
+    void applyPoint(FeaturePointId id, const std::optional<FeaturePoint>& value);
+    void resetPoints(FdpFile points, FdpFile saved);
+    void updateModified();
+
     std::shared_ptr<const LoadedModel> m_model;
     std::vector<bool> m_hidden;
     int m_isolated = -1;
+
+    FdpFile m_points;  // now
+    FdpFile m_saved;   // as last saved or opened (before re-matching)
+    QString m_pointsPath;
+    std::vector<FdpDiagnostic> m_readDiagnostics;
+    RematchReport m_rematch;
+    bool m_modified = false;
+    bool m_openDroppedLines = false;  // the file as opened had lines the reader could not use
+    QUndoStack* m_undo;
+
+    FeaturePointId m_current;
+    std::optional<VertexRef> m_candidate;
+    std::vector<FeaturePointId> m_order;
+    PointProfile m_profile;
 };
 
 }  // namespace fdp
