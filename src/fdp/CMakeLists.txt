@@ -5,7 +5,10 @@ add_library(fdp_fdp STATIC
   fdp_file.cpp
   model_geometry.cpp
   profile.cpp
+  face_frame.cpp
   rematch.cpp
+  surface_kind.cpp
+  validate.cpp
   vertex_grid.cpp
 )
 target_include_directories(fdp_fdp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
