@@ -4,6 +4,8 @@ add_executable(fdptool
   info_command.cpp
   make_face_command.cpp
   render_command.cpp
+  rematch_command.cpp
+  validate_command.cpp
   json_writer.cpp
 )
 target_link_libraries(fdptool PRIVATE fdp_vrml fdp_fdp fdp_facegen fdp_render_headless fdp_sys)

@@ -11,5 +11,8 @@ namespace fdp::cli {
 int runInfo(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 int runRender(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 int runMakeFace(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+// rematch and validate report their verdict in the exit code instead: see their usage texts.
+int runRematch(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+int runValidate(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
 }  // namespace fdp::cli

@@ -17,6 +17,9 @@ commands:
                                      draw a model off-screen (OSMesa) into a PNG
   make-face -o OUT.wrl [--vertices N] [--variant K] [--scale S]
                                      write a generated face model (for tests, benchmarks and demos)
+  rematch MODEL FDP -o OUT           re-match a .fdp against a re-modelled face; flags points to place again
+  validate MODEL FDP [--profile FILE] [--json]
+                                     check a .fdp against its model (missing points, sides, order, surfaces)
 
 Run 'fdptool COMMAND --help' for the options of one command.
 )";
@@ -52,6 +55,10 @@ int main(int argc, char** argv)
         return fdp::cli::runRender(rest, std::cout, std::cerr);
     if (command == "make-face")
         return fdp::cli::runMakeFace(rest, std::cout, std::cerr);
+    if (command == "rematch")
+        return fdp::cli::runRematch(rest, std::cout, std::cerr);
+    if (command == "validate")
+        return fdp::cli::runValidate(rest, std::cout, std::cerr);
     std::cerr << "fdptool: unknown command '" << command << "'\n" << kUsage;
     return 2;
 }

@@ -1,0 +1,147 @@
+#include "commands.h"
+#include "json_writer.h"
+
+#include "fdp/fdp_file.h"
+#include "fdp/model_geometry.h"
+#include "fdp/profile.h"
+#include "fdp/validate.h"
+#include "vrml/loader.h"
+
+#include <string>
+
+namespace fdp::cli {
+
+namespace {
+
+constexpr const char* kValidateUsage = R"(usage: fdptool validate MODEL FDP [--profile FILE] [--json]
+
+Checks the feature points of FDP against MODEL: every point the profile requires is defined, each on a vertex
+of its own that the model has, on a plausible surface (pupils on the eyeballs, the tongue points on the
+tongue, ...), left points on the face's left, upper points above lower ones. Rules: docs/validation.md.
+
+  --profile FILE   the required points (docs/point-profiles.md); default: all 84 standard points
+  --json           the report as JSON (docs/validation.md)
+
+Exit status: 0 passed (warnings allowed), 1 failed, 2 wrong arguments or an input that cannot be read (the
+messages name file, line and column).
+)";
+
+const char* severityName(ValidationIssue::Severity s)
+{
+    return s == ValidationIssue::Severity::Error ? "error" : "warning";
+}
+
+void writeJson(const std::string& model, const std::string& fdp, const PointProfile& profile,
+               const ValidationReport& report, std::ostream& out)
+{
+    JsonWriter json(out);
+    json.beginObject();
+    json.key("model");
+    json.value(model);
+    json.key("fdp");
+    json.value(fdp);
+    json.key("profile");
+    json.value(profile.name);
+    json.key("passed");
+    json.value(report.passed());
+    json.key("errors");
+    json.value(report.errorCount());
+    json.key("warnings");
+    json.value(report.warningCount());
+    json.key("issues");
+    json.beginArray();
+    for (const ValidationIssue& issue : report.issues) {
+        json.beginObject();
+        json.key("severity");
+        json.value(severityName(issue.severity));
+        json.key("rule");
+        json.value(issue.rule);
+        json.key("point");
+        if (issue.point)
+            json.value(formatFeaturePointId(*issue.point));
+        else
+            json.null();
+        json.key("message");
+        json.value(issue.message);
+        json.endObject();
+    }
+    json.endArray();
+    json.endObject();
+    out << '\n';
+}
+
+}  // namespace
+
+int runValidate(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
+{
+    std::vector<std::string> inputs;
+    std::string profilePath;
+    bool asJson = false;
+    const auto wrong = [&](const std::string& message) {
+        err << "fdptool validate: " << message << "\n" << kValidateUsage;
+        return 2;
+    };
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string_view a = args[i];
+        if (a == "--help" || a == "-h") {
+            out << kValidateUsage;
+            return 0;
+        }
+        if (a == "--json") {
+            asJson = true;
+        } else if (a == "--profile") {
+            if (i + 1 >= args.size())
+                return wrong("option '--profile' needs a value");
+            profilePath = std::string(args[++i]);
+        } else if (a.starts_with("-") && a != "-") {
+            return wrong("unknown option '" + std::string(a) + "'");
+        } else if (inputs.size() < 2) {
+            inputs.emplace_back(a);
+        } else {
+            return wrong("'" + std::string(a) + "' is extra: give one model and one .fdp file");
+        }
+    }
+    if (inputs.size() < 2)
+        return wrong("give a model and a .fdp file");
+
+    PointProfile profile = PointProfile::allStandard();
+    if (!profilePath.empty()) {
+        const ProfileReadResult read = readProfileFile(profilePath);
+        for (const FdpDiagnostic& d : read.diagnostics)
+            err << d.format() << '\n';
+        if (!read.ok)
+            return 2;
+        profile = read.profile;
+    }
+    const vrml::LoadResult loaded = vrml::loadFile(inputs[0]);
+    if (!loaded.ok()) {
+        for (const vrml::Diagnostic& d : loaded.diagnostics)
+            err << d.format() << '\n';
+        return 2;
+    }
+    const ReadResult read = readFdpFile(inputs[1]);
+    for (const FdpDiagnostic& d : read.diagnostics)
+        err << d.format() << '\n';
+    if (!read.loaded || read.hasErrors()) {
+        err << "fdptool validate: " << inputs[1] << " has errors; not validated\n";
+        return 2;
+    }
+
+    const ValidationReport report = validate(read.file, geometryOf(*loaded.scene), profile);
+    if (asJson) {
+        writeJson(inputs[0], inputs[1], profile, report, out);
+    } else {
+        for (const ValidationIssue& issue : report.issues) {
+            out << severityName(issue.severity) << " [" << issue.rule << "]";
+            if (issue.point)
+                out << ' ' << formatFeaturePointId(*issue.point);
+            out << ": " << issue.message << '\n';
+        }
+        out << "validation " << (report.passed() ? "passed" : "failed") << ": " << report.errorCount()
+            << (report.errorCount() == 1 ? " error, " : " errors, ") << report.warningCount()
+            << (report.warningCount() == 1 ? " warning" : " warnings") << " (profile '" << profile.name << "')\n";
+    }
+    return report.passed() ? 0 : 1;
+}
+
+}  // namespace fdp::cli
