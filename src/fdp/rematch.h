@@ -7,6 +7,24 @@
 //   - index valid, the surface's vertex layout unchanged, but the vertex moved: PositionUpdated;
 //   - neither: NeedsRepositioning (flagged; the artist must place it again).
 // Nothing is changed silently: the report lists every item that is not Kept.
+//
+// How each case is told apart:
+//   - Positions are looked up in a uniform grid over the model (vertex_grid.h), so 100k vertices and a few
+//     hundred items take milliseconds, not a scan per item.
+//   - Among several vertices at the stored position (an exporter's duplicated seam), the one chosen is on the
+//     recorded surface (same name in the file's surface records; without records, same index), then one no
+//     other item of its kind has taken (points, upper lip and lower lip each), then the one nearest the old
+//     index plus the surface's index shift (the median shift of the unambiguous matches on that surface),
+//     then the lowest surface.vertex. An item still at its vertex among such twins follows that shift too.
+//   - "Layout unchanged" with surface records (FdpFile::surfaces): the record of the item's surface has the
+//     current vertex count and name of the surface at that index. Without records (visage's files, the
+//     thesis's): no item on that surface was re-indexed, at least one item with a position on it was kept,
+//     and the vertex moved by less than 5% of the model's bounding-box diagonal. Both err towards flagging:
+//     vertices appended at the end of a surface keep every index valid, yet with records the count differs,
+//     so a moved point there is flagged rather than trusted.
+//   - Position-only points (old format) are re-indexed when their position is found, else flagged. Lip
+//     vertices without a position (old "UL s.v" form) are kept, their position filled in, when the index is
+//     valid, else flagged. A vertex whose model position is not finite is never a match.
 
 #include "fdp/fdp_file.h"
 #include "fdp/model_geometry.h"
