@@ -1,23 +1,29 @@
 #include "commands.h"
 
+#include "facegen/face_fdp.h"
 #include "facegen/face_generator.h"
 
 #include <charconv>
+#include <cmath>
 #include <string>
 
 namespace fdp::cli {
 
 namespace {
 
-constexpr const char* kMakeFaceUsage = R"(usage: fdptool make-face -o OUT.wrl [--vertices N] [--variant K] [--scale S]
+constexpr const char* kMakeFaceUsage =
+    R"(usage: fdptool make-face -o OUT.wrl [--vertices N] [--variant K] [--scale S] [--rotate X,Y,Z] [--no-fdp]
 
-Writes a generated VRML97 face (skin with separate upper and lower lips, eyes, teeth, tongue), the kind of
-model the tests, the benchmarks and the demo use.
+Writes a generated VRML97 face (skin with ears and separate upper and lower lips, eyes, teeth, tongue, a
+short-hair cap), the kind of model the tests, the benchmarks, the guide face and the demo use, and beside it
+OUT.fdp with all 84 MPEG-4 feature points on their vertices (OUT.wrl's name with .fdp for .wrl).
 
   -o, --output FILE   where to write (required)
-  --vertices N        about N vertices over all surfaces (default 12000)
+  --vertices N        about N vertices over all surfaces (default 12000, at least about 600)
   --variant K         0 is the reference face; other numbers change its proportions (default 0)
   --scale S           head height about 0.25*S model units (default 1)
+  --rotate X,Y,Z      head pose in degrees about x, then y, then z, around the top of the spine (default 0,0,0)
+  --no-fdp            write the model only
   --no-normals        leave normals out (the reader computes them)
   --no-texcoords      leave texture coordinates out
 )";
@@ -29,12 +35,33 @@ bool parseNumber(std::string_view text, T& out)
     return r.ec == std::errc() && r.ptr == text.data() + text.size();
 }
 
+// "X,Y,Z": three finite numbers.
+bool parseTriple(std::string_view text, glm::vec3& out)
+{
+    for (int i = 0; i < 3; ++i) {
+        const std::size_t comma = i < 2 ? text.find(',') : text.size();
+        if (comma == std::string_view::npos || !parseNumber(text.substr(0, comma), out[i]) || !std::isfinite(out[i]))
+            return false;
+        text.remove_prefix(i < 2 ? comma + 1 : comma);
+    }
+    return text.empty();
+}
+
+std::string fdpPathFor(const std::string& wrl)
+{
+    constexpr std::string_view kWrl = ".wrl";
+    if (wrl.size() > kWrl.size() && wrl.compare(wrl.size() - kWrl.size(), kWrl.size(), kWrl) == 0)
+        return wrl.substr(0, wrl.size() - kWrl.size()) + ".fdp";
+    return wrl + ".fdp";
+}
+
 }  // namespace
 
 int runMakeFace(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
 {
     facegen::FaceOptions options;
     std::string output;
+    bool withFdp = true;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string_view a = args[i];
         const bool hasValue = i + 1 < args.size();
@@ -55,10 +82,17 @@ int runMakeFace(std::span<const std::string_view> args, std::ostream& out, std::
                 return 2;
             }
         } else if (a == "--scale" && hasValue) {
-            if (!parseNumber(args[++i], options.scale) || !(options.scale > 0.0f)) {
+            if (!parseNumber(args[++i], options.scale) || !(options.scale > 0.0f) || !std::isfinite(options.scale)) {
                 err << "fdptool make-face: --scale takes a positive number\n";
                 return 2;
             }
+        } else if (a == "--rotate" && hasValue) {
+            if (!parseTriple(args[++i], options.rotationDegrees)) {
+                err << "fdptool make-face: --rotate takes three numbers X,Y,Z (degrees)\n";
+                return 2;
+            }
+        } else if (a == "--no-fdp") {
+            withFdp = false;
         } else if (a == "--no-normals") {
             options.normals = false;
         } else if (a == "--no-texcoords") {
@@ -74,8 +108,9 @@ int runMakeFace(std::span<const std::string_view> args, std::ostream& out, std::
     }
     const facegen::FaceModel model = facegen::generateFace(options);
     std::string error;
-    if (!facegen::writeVrmlFile(model, output, &error)) {
-        err << "fdptool make-face: cannot write " << output << ": " << error << '\n';
+    if (!facegen::writeFaceFiles(model, output, withFdp ? fdpPathFor(output) : std::string(), &error)) {
+        err << "fdptool make-face: cannot write " << output << (withFdp ? " and its .fdp" : "") << ": " << error
+            << '\n';
         return 1;
     }
     return 0;

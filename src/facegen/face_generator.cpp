@@ -1,6 +1,8 @@
 #include "face_generator.h"
 
+#include "number_text.h"
 #include "parts.h"
+#include "skin_shape.h"
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -91,6 +93,7 @@ const Landmark* FaceModel::landmark(const std::string& id) const
 FaceModel generateFace(const FaceOptions& options)
 {
     const detail::Anatomy anatomy = detail::makeAnatomy(options.variant);
+    const detail::SkinShape shape(anatomy);
     const std::size_t target = std::clamp<std::size_t>(options.targetVertices, 600, 50'000'000);
 
     FaceModel model;
@@ -98,37 +101,42 @@ FaceModel generateFace(const FaceOptions& options)
     model.surfaces.resize(detail::kSurfaceCount);
     std::vector<RawLandmark> raw;
 
-    // The small parts first, then the skin takes what is left of the budget.
+    // The small parts first, then the skin (with its ears) takes what is left of the budget.
     const auto share = [&](double fraction) { return std::size_t(double(target) * fraction); };
     model.surfaces[detail::kLeftEye] = detail::buildEye(anatomy, true, share(0.035), options.texCoords, raw);
     model.surfaces[detail::kRightEye] = detail::buildEye(anatomy, false, share(0.035), options.texCoords, raw);
     model.surfaces[detail::kUpperTeeth] = detail::buildTeeth(anatomy, true, share(0.03), options.texCoords, raw);
     model.surfaces[detail::kLowerTeeth] = detail::buildTeeth(anatomy, false, share(0.03), options.texCoords, raw);
     model.surfaces[detail::kTongue] = detail::buildTongue(anatomy, share(0.03), options.texCoords, raw);
+    model.surfaces[detail::kHair] = detail::buildHair(shape, share(0.07), options.texCoords, raw);
     std::size_t used = 0;
     for (const FaceSurface& s : model.surfaces)
         used += s.positions.size();
-    detail::SkinMesh skin = detail::buildSkin(anatomy, target > used ? target - used : 200, options.texCoords, raw);
+    detail::SkinMesh skin = detail::buildSkin(shape, target > used + 400 ? target - used : 400, options.texCoords, raw);
     model.surfaces[detail::kSkin] = std::move(skin.surface);
 
     // Skin inside the eye openings lies under the eyeballs, where nobody can see or pick it: landmarks never
-    // take those vertices, nor the other lip's copy of the mouth line.
-    enum : std::uint8_t { kHidden = 1, kUpperCut = 2, kLowerCut = 4 };
-    std::vector<std::uint8_t> skinMask(model.surfaces[detail::kSkin].positions.size(), 0);
+    // take those vertices, nor the other lip's copy of the mouth line, nor the ears (but for group 10).
+    std::vector<std::uint8_t> skinFlags(model.surfaces[detail::kSkin].positions.size(), 0);
     {
         const glm::vec3 eyes[2] = {anatomy.leftEye, {-anatomy.leftEye.x, anatomy.leftEye.y, anatomy.leftEye.z}};
         const std::vector<glm::vec3>& positions = model.surfaces[detail::kSkin].positions;
         for (std::size_t v = 0; v < positions.size(); ++v)
             if (glm::distance(positions[v], eyes[0]) < anatomy.eyeRadius ||
                 glm::distance(positions[v], eyes[1]) < anatomy.eyeRadius)
-                skinMask[v] |= kHidden;
+                skinFlags[v] |= detail::kUnderEyeball;
         for (std::uint32_t v : skin.upperLipCut)
-            skinMask[v] |= kUpperCut;
+            skinFlags[v] |= detail::kUpperLipCut;
         for (std::uint32_t v : skin.lowerLipCut)
-            skinMask[v] |= kLowerCut;
+            skinFlags[v] |= detail::kLowerLipCut;
+        for (std::uint32_t v : skin.earVertices)
+            skinFlags[v] |= detail::kEar;
     }
+    const std::vector<int> vertexOf = detail::assignLandmarkVertices(model.surfaces, raw, skinFlags);
 
-    // Head centimetres to model units, posed about the top of the spine.
+    // Head centimetres to model units, posed about the top of the spine, then rounded as the file will hold
+    // them, so that every position here (a landmark's vertex included) is what a reader of writeVrml's output
+    // gets, bit for bit.
     const glm::vec3& rotation = options.rotationDegrees;
     const bool finite = std::isfinite(rotation.x) && std::isfinite(rotation.y) && std::isfinite(rotation.z);
     const glm::vec3 degrees = finite ? rotation : glm::vec3(0.0f);
@@ -137,32 +145,22 @@ FaceModel generateFace(const FaceOptions& options)
     const float unit = 0.25f * scale / detail::kHeadHeightCm;
     const glm::vec3 pivot = anatomy.spineTop;
     const auto place = [&](const glm::vec3& p) { return unit * (pose * (p - pivot) + pivot); };
+    const auto asWritten = [](const glm::vec3& p) {
+        return glm::vec3(detail::asWritten(p.x), detail::asWritten(p.y), detail::asWritten(p.z));
+    };
     for (FaceSurface& s : model.surfaces) {
         for (glm::vec3& p : s.positions)
-            p = place(p);
+            p = asWritten(place(p));
         if (options.normals)
             s.normals = vertexNormals(s);
     }
 
-    for (const RawLandmark& r : raw) {
+    for (std::size_t i = 0; i < raw.size(); ++i) {
         Landmark l;
-        l.id = r.id;
-        l.position = place(r.position);
-        l.surface = r.surface;
-        const FaceSurface& s = model.surfaces[std::size_t(r.surface)];
-        const bool onSkin = r.surface == detail::kSkin;
-        const auto avoid = std::uint8_t(kHidden | (r.lipSide > 0 ? kLowerCut : 0) | (r.lipSide < 0 ? kUpperCut : 0));
-        float best = INFINITY;
-        for (std::size_t v = 0; v < s.positions.size(); ++v) {
-            if (onSkin && (skinMask[v] & avoid) != 0)
-                continue;
-            const glm::vec3 d = s.positions[v] - l.position;
-            const float d2 = glm::dot(d, d);
-            if (d2 < best) {
-                best = d2;
-                l.vertex = int(v);
-            }
-        }
+        l.id = raw[i].id;
+        l.position = place(raw[i].position);
+        l.surface = raw[i].surface;
+        l.vertex = vertexOf[i];
         model.landmarks.push_back(std::move(l));
     }
     std::stable_sort(model.landmarks.begin(), model.landmarks.end(),

@@ -253,10 +253,16 @@ void addSkinLandmarks(const SkinShape& s, std::vector<RawLandmark>& out)
         };
         add(left ? "3.7" : "3.12", outer);
         add(left ? "3.11" : "3.8", inner);
+        // Each lid point takes a vertex of its own lid (above or below the eyeball's centre).
+        const float centreY = s.eyeCenter(e).y;
         add(left ? "3.1" : "3.2", onLid(true, 0.0f));
+        out.back().minY = centreY;
         add(left ? "3.3" : "3.4", onLid(false, 0.0f));
+        out.back().maxY = centreY;
         add(left ? "3.13" : "3.14", onLid(true, 0.3f));
+        out.back().minY = centreY;
         add(left ? "3.9" : "3.10", onLid(false, 0.28f));
+        out.back().maxY = centreY;
     }
 
     // Brows: inner end, top and outer end of the brow ridge over each eye.
@@ -298,6 +304,10 @@ void addSkinLandmarks(const SkinShape& s, std::vector<RawLandmark>& out)
         add("11.4", top);
     }
     add("11.6", loc.atHeight(kPi, pupil.y, 1.5f, 0.6f));
+
+    // 7.1, the top of the spine, lies inside the neck; a .fdp point needs a vertex, so it takes the skin straight
+    // behind it: the back of the neck on the midline, at the spine top's height.
+    add("7.1", loc.atHeight(kPi, a.spineTop.y, 2.2f, 0.5f));
 }
 
 }  // namespace fdp::facegen::detail

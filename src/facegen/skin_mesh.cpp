@@ -127,11 +127,12 @@ Grid makeGrid(const SkinShape& shape, std::size_t budget)
 
 }  // namespace
 
-SkinMesh buildSkin(const Anatomy& anatomy, std::size_t vertexBudget, bool texCoords,
+SkinMesh buildSkin(const SkinShape& shape, std::size_t vertexBudget, bool texCoords,
                    std::vector<RawLandmark>& landmarks)
 {
-    const SkinShape shape(anatomy);
-    const Grid g = makeGrid(shape, vertexBudget);
+    const Anatomy& anatomy = shape.anatomy();
+    const std::size_t earBudget = std::max<std::size_t>(vertexBudget / 30, 90);
+    const Grid g = makeGrid(shape, vertexBudget > 4 * earBudget ? vertexBudget - 2 * earBudget : vertexBudget / 2);
     const std::size_t nu = g.theta.size();
     const std::size_t nv = g.phi.size() - 1;  // rows below the pole
     const std::size_t jm = g.mouthRow;
@@ -208,6 +209,7 @@ SkinMesh buildSkin(const Anatomy& anatomy, std::size_t vertexBudget, bool texCoo
         }
     }
 
+    addEars(shape, earBudget, texCoords, mesh, landmarks);
     addSkinLandmarks(shape, landmarks);
     return mesh;
 }

@@ -76,6 +76,12 @@ private:
 };
 
 struct RawLandmark;
+struct SkinMesh;
+
+// Appends both ears to the skin mesh as connected components of their own (helix rim, concha, tragus, lobe),
+// their roots buried in the side of the head, and places 10.1-10.10 on their vertices.
+void addEars(const SkinShape& shape, std::size_t vertexBudgetPerEar, bool texCoords, SkinMesh& mesh,
+             std::vector<RawLandmark>& landmarks);
 
 // Appends the feature points that lie on the skin (surface kSkin): chin, lips, nose, eyelids, brows, cheeks,
 // hairline and skull.

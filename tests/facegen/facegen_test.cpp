@@ -63,8 +63,10 @@ TEST(FaceGenerator, HasTheExpectedSurfaces)
     std::vector<std::string> names;
     for (const FaceSurface& s : m.surfaces)
         names.push_back(s.name);
-    EXPECT_EQ(names, (std::vector<std::string>{"Skin", "LeftEye", "RightEye", "UpperTeeth", "LowerTeeth", "Tongue"}));
+    EXPECT_EQ(names,
+              (std::vector<std::string>{"Skin", "LeftEye", "RightEye", "UpperTeeth", "LowerTeeth", "Tongue", "Hair"}));
     EXPECT_EQ(m.surfaceIndex("Tongue"), 5);
+    EXPECT_EQ(m.surfaceIndex("Hair"), 6) << "appended, so older surface numbers stay";
     EXPECT_EQ(m.surfaceIndex("Ears"), -1);
 }
 
@@ -249,14 +251,16 @@ TEST(FaceGenerator, LandmarksAreCompleteAndOnTheirSurfaces)
     range(4, 1, 6);
     range(5, 1, 4);
     range(6, 1, 4);
+    range(7, 1, 1);
     range(8, 1, 10);
     range(9, 1, 15);
-    range(11, 1, 4);
-    range(11, 6, 6);
+    range(10, 1, 10);
+    range(11, 1, 6);
     std::vector<std::string> ids;
     for (const Landmark& l : m.landmarks)
         ids.push_back(l.id);
     EXPECT_EQ(ids, expected) << "all of them, each once, sorted by group and number";
+    EXPECT_EQ(ids.size(), 84u);
 
     const float h = headHeight(m);
     EXPECT_NEAR(h, 0.25f, 0.025f);
@@ -266,11 +270,14 @@ TEST(FaceGenerator, LandmarksAreCompleteAndOnTheirSurfaces)
         ASSERT_LT(std::size_t(l.surface), m.surfaces.size());
         ASSERT_GE(l.vertex, 0);
         ASSERT_LT(std::size_t(l.vertex), m.surfaces[std::size_t(l.surface)].positions.size());
-        EXPECT_LT(glm::length(vertexOf(m, l) - l.position), 0.03f * h) << "nearest vertex is far from the point";
+        EXPECT_LT(glm::length(vertexOf(m, l) - l.position), 1e-5f * h) << "the vertex is not on the point";
     }
     EXPECT_EQ(landmarkOf(m, "9.8").surface, m.surfaceIndex("UpperTeeth"));
     EXPECT_EQ(landmarkOf(m, "9.11").surface, m.surfaceIndex("LowerTeeth"));
     EXPECT_EQ(landmarkOf(m, "6.1").surface, m.surfaceIndex("Tongue"));
+    EXPECT_EQ(landmarkOf(m, "11.5").surface, m.surfaceIndex("Hair"));
+    for (const char* id : {"7.1", "10.1", "10.10", "11.4"})
+        EXPECT_EQ(landmarkOf(m, id).surface, m.surfaceIndex("Skin")) << id;
 }
 
 TEST(FaceGenerator, LandmarksAreMirrorSymmetricAndInAnatomicalOrder)
@@ -278,11 +285,12 @@ TEST(FaceGenerator, LandmarksAreMirrorSymmetricAndInAnatomicalOrder)
     const FaceModel& m = referenceFace();
     const float tolerance = 1e-4f;
     const std::pair<const char*, const char*> pairs[] = {
-        {"2.4", "2.5"}, {"2.6", "2.7"},   {"2.8", "2.9"},  {"2.11", "2.12"}, {"2.13", "2.14"}, {"3.1", "3.2"},
-        {"3.3", "3.4"}, {"3.5", "3.6"},   {"3.7", "3.12"}, {"3.11", "3.8"},  {"3.9", "3.10"},  {"3.13", "3.14"},
-        {"4.1", "4.2"}, {"4.3", "4.4"},   {"4.5", "4.6"},  {"5.1", "5.2"},   {"5.3", "5.4"},   {"6.3", "6.4"},
-        {"8.3", "8.4"}, {"8.5", "8.6"},   {"8.7", "8.8"},  {"8.10", "8.9"},  {"9.1", "9.2"},   {"9.5", "9.4"},
-        {"9.7", "9.6"}, {"9.13", "9.14"}, {"11.3", "11.2"}};
+        {"2.4", "2.5"},   {"2.6", "2.7"},   {"2.8", "2.9"},   {"2.11", "2.12"}, {"2.13", "2.14"}, {"3.1", "3.2"},
+        {"3.3", "3.4"},   {"3.5", "3.6"},   {"3.7", "3.12"},  {"3.11", "3.8"},  {"3.9", "3.10"},  {"3.13", "3.14"},
+        {"4.1", "4.2"},   {"4.3", "4.4"},   {"4.5", "4.6"},   {"5.1", "5.2"},   {"5.3", "5.4"},   {"6.3", "6.4"},
+        {"8.3", "8.4"},   {"8.5", "8.6"},   {"8.7", "8.8"},   {"8.10", "8.9"},  {"9.1", "9.2"},   {"9.5", "9.4"},
+        {"9.7", "9.6"},   {"9.13", "9.14"}, {"11.3", "11.2"}, {"10.1", "10.2"}, {"10.3", "10.4"}, {"10.5", "10.6"},
+        {"10.7", "10.8"}, {"10.9", "10.10"}};
     for (const auto& [left, right] : pairs) {
         SCOPED_TRACE(std::string(left) + " / " + right);
         const glm::vec3 l = landmarkOf(m, left).position;
@@ -292,8 +300,8 @@ TEST(FaceGenerator, LandmarksAreMirrorSymmetricAndInAnatomicalOrder)
         EXPECT_NEAR(l.y, r.y, tolerance);
         EXPECT_NEAR(l.z, r.z, tolerance);
     }
-    for (const char* id : {"2.1", "2.2", "2.3", "2.10", "6.1", "6.2", "8.1", "8.2", "9.3", "9.8", "9.9", "9.10", "9.11",
-                           "9.12", "9.15", "11.1", "11.4", "11.6"})
+    for (const char* id : {"2.1", "2.2",  "2.3",  "2.10", "6.1",  "6.2",  "8.1",  "8.2",  "9.3", "9.8",
+                           "9.9", "9.10", "9.11", "9.12", "9.15", "11.1", "11.4", "11.6", "7.1", "11.5"})
         EXPECT_NEAR(landmarkOf(m, id).position.x, 0.0f, tolerance) << id;
 
     const auto y = [&](const char* id) { return landmarkOf(m, id).position.y; };
@@ -413,7 +421,7 @@ TEST(FaceGenerator, TinyTargetsStillGiveACompleteHead)
     FaceOptions o;
     o.targetVertices = 100;
     const FaceModel m = generateFace(o);
-    EXPECT_EQ(m.surfaces.size(), 6u);
+    EXPECT_EQ(m.surfaces.size(), 7u);
     EXPECT_EQ(m.landmarks.size(), referenceFace().landmarks.size());
     EXPECT_GT(m.vertexCount(), 300u);
 }
