@@ -1,7 +1,8 @@
 #pragma once
 
 // A procedural human head, built in memory the way an artist's export is laid out: separate surfaces for the
-// skin, the eyes, the teeth and the tongue, with the upper and lower lips cut apart along the mouth line. Tests,
+// skin (with ears), the eyes, the teeth, the tongue and a short-hair cap, with the upper and lower lips cut apart
+// along the mouth line, and all 84 MPEG-4 feature points placed on it. Tests,
 // benchmarks and demos use it instead of shipping large models. Plain C++20 + GLM, no Qt.
 //
 // Axes follow the MPEG-4 neutral face: y up, gaze along +z, and the face's own left at +x.
@@ -18,7 +19,8 @@
 namespace fdp::facegen {
 
 struct FaceOptions {
-    // Vertices over all surfaces together; the result lands within a few percent of it (at least ~600).
+    // Vertices over all surfaces together; the result lands within a few percent of it (at least about 900: the
+    // smallest target, 600, still gives every part and point).
     std::size_t targetVertices = 12000;
     // 0 is the reference face. Any other value changes face width and height, nose length, mouth width, eye
     // spacing and jaw width by up to about 15%, the same way every time for the same value.
@@ -33,7 +35,9 @@ struct FaceOptions {
 };
 
 struct FaceSurface {
-    std::string name;  // "Skin", "LeftEye", "RightEye", "UpperTeeth", "LowerTeeth", "Tongue"
+    std::string name;  // "Skin", "LeftEye", "RightEye", "UpperTeeth", "LowerTeeth", "Tongue", "Hair"
+    // The skin's ears are connected components of their own at the end of its vertex list, their roots buried in
+    // the side of the head.
     // On the skin, the mouth line between the inner lip corners has two vertices per point, one for each lip
     // (about 1 mm apart at the middle, where the lips part slightly), so no face joins the lips.
     std::vector<glm::vec3> positions;
@@ -50,19 +54,25 @@ struct FaceSurface {
     bool closed = false;  // every edge shared by two faces (written as solid TRUE)
 };
 
-// An MPEG-4 feature point as the generator placed it. generateFace places 2.1-2.14, 3.1-3.14, 4.1-4.6,
-// 5.1-5.4, 6.1-6.4 (tongue), 8.1-8.10, 9.1-9.15 (9.8-9.11 on the teeth), 11.1-11.4 and 11.6; not group 10 (the
-// head has no ears), 7.1 (inside the neck, on no surface) or 11.5 (no hair). Brows and hair line are where they
-// would be on this bald head.
+// An MPEG-4 feature point as the generator placed it: all 84 (groups 2 to 11), each on a vertex of its own,
+// which the generator moves exactly onto the point (so `vertex` lies on `position` to the file's 6 significant
+// digits, at every density, variant, pose and scale). 3.5/3.6 are on the eyeballs, group 6 on the tongue,
+// 9.8-9.11 on the teeth, 11.5 on the hair (straight above 11.4), the rest on the skin; the brows are where they
+// would be on this browless head, 11.1-11.3 on the skin just in front of the hair's edge.
+// 7.1, the top of the spine (the pose pivot, Anatomy::spineTop), lies inside the neck, where no surface is; a .fdp
+// point needs a vertex, so 7.1 is the skin vertex straight behind it: the back of the neck on the midline at the
+// spine top's height. Its y is the pivot's; its z is the neck's back, not the pivot's.
 struct Landmark {
     std::string id;      // MPEG-4 feature point, "8.3"
-    glm::vec3 position;  // the exact point on the construction, world space (after scale and pose)
+    glm::vec3 position;  // the point on the construction, world space (after scale and pose)
     int surface = 0;     // index into FaceModel::surfaces
-    int vertex = 0;      // the vertex of that surface nearest to `position`
+    int vertex = 0;      // the vertex of that surface placed on `position`, used by no other landmark
 };
 
 struct FaceModel {
     FaceOptions options;  // what generateFace was given
+    // Skin 0, LeftEye 1, RightEye 2, UpperTeeth 3, LowerTeeth 4, Tongue 5, Hair 6. Positions are already rounded
+    // as writeVrml writes them: a reader of the file gets exactly these floats.
     std::vector<FaceSurface> surfaces;
     std::vector<Landmark> landmarks;  // sorted by group, then index ("2.1", "2.2", ..., "2.10", ...)
 

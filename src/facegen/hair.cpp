@@ -86,7 +86,7 @@ FaceSurface buildHair(const SkinShape& shape, std::size_t vertexBudget, bool tex
     const auto thickness = [&](float w, float phiEdge, float theta) {
         const float fromEdge = (1.0f - w) * phiEdge * 9.0f;  // about cm
         const float crown = 0.18f * (1.0f - smoothstep(0.3f, 1.0f, w)) * (0.6f + 0.4f * std::cos(theta));
-        return 0.02f + (0.5f + crown) * smoothstep(0.0f, 1.3f, fromEdge);
+        return 0.08f + (0.45f + crown) * smoothstep(0.0f, 1.1f, fromEdge);
     };
     const auto hairAt = [&](float theta, float w, float phiEdge) {
         const float phi = w * phiEdge;
