@@ -18,10 +18,11 @@ void MessagesPanel::setDiagnostics(const vrml::Diagnostics& diagnostics)
     }
 }
 
-void MessagesPanel::addError(const QString& message)
+void MessagesPanel::addMessage(const QString& message, Kind kind)
 {
     auto* item = new QListWidgetItem(message, this);
-    item->setForeground(QColor(255, 110, 110));
+    if (kind != Kind::Note)
+        item->setForeground(kind == Kind::Error ? QColor(255, 110, 110) : QColor(240, 200, 100));
     scrollToBottom();
 }
 

@@ -6,13 +6,16 @@
 
 namespace fdp {
 
-// The warnings and errors of the last load, one line each as "file:line:column: message".
+// The warnings and errors of the last load and of the points file, one line each as "file:line:column: message",
+// and what re-matching and validation found.
 class MessagesPanel : public QListWidget {
     Q_OBJECT
 public:
     explicit MessagesPanel(QWidget* parent = nullptr);
     void setDiagnostics(const vrml::Diagnostics& diagnostics);
-    void addError(const QString& message);
+    enum class Kind { Error, Warning, Note };
+    void addError(const QString& message) { addMessage(message, Kind::Error); }
+    void addMessage(const QString& message, Kind kind);
 };
 
 }  // namespace fdp

@@ -30,6 +30,10 @@ Preferences Preferences::load()
     p.backgroundTop = readColor(s, "view/backgroundTop", p.backgroundTop);
     p.backgroundBottom = readColor(s, "view/backgroundBottom", p.backgroundBottom);
     p.trackball = s.value("view/navigation", "turntable").toString() == "trackball";
+    p.guideFace = s.value("points/guideFace").toString();
+    p.profile = s.value("points/profile").toString();
+    p.stepOrder = s.value("points/stepOrder").toStringList();
+    p.autoAccept = s.value("points/autoAccept", false).toBool();
     return p;
 }
 
@@ -46,6 +50,10 @@ void Preferences::save() const
     s.setValue("view/backgroundTop", backgroundTop.name());
     s.setValue("view/backgroundBottom", backgroundBottom.name());
     s.setValue("view/navigation", trackball ? "trackball" : "turntable");
+    s.setValue("points/guideFace", guideFace);
+    s.setValue("points/profile", profile);
+    s.setValue("points/stepOrder", stepOrder);
+    s.setValue("points/autoAccept", autoAccept);
 }
 
 render::MarkerStyle Preferences::markerStyle() const

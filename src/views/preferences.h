@@ -3,6 +3,8 @@
 #include "render/render_settings.h"
 
 #include <QColor>
+#include <QString>
+#include <QStringList>
 
 namespace fdp {
 
@@ -18,6 +20,12 @@ struct Preferences {
     QColor backgroundTop{59, 61, 66};
     QColor backgroundBottom{31, 31, 33};
     bool trackball = false;  // false: turntable
+
+    // The workflow.
+    QString guideFace;        // a .wrl with a valid .fdp beside it; empty: the standard guide face
+    QString profile;          // a point profile file (docs/point-profiles.md); empty: all 84 points
+    QStringList stepOrder;    // the artist's own order of point ids; empty: the standard order
+    bool autoAccept = false;  // a click defines the current point at once
 
     static Preferences load();
     void save() const;

@@ -4,8 +4,11 @@
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QVBoxLayout>
 
@@ -39,7 +42,31 @@ private:
     QColor m_color;
 };
 
-PreferencesDialog::PreferencesDialog(const Preferences& p, QWidget* parent) : QDialog(parent)
+namespace {
+
+// A path field with a Browse button; empty means the built-in default named by `placeholder`.
+QWidget* pathRow(QLineEdit* field, const QString& placeholder, const QString& filter, QWidget* parent)
+{
+    auto* row = new QWidget(parent);
+    auto* layout = new QHBoxLayout(row);
+    layout->setContentsMargins(0, 0, 0, 0);
+    field->setPlaceholderText(placeholder);
+    field->setClearButtonEnabled(true);
+    field->setMinimumWidth(260);
+    auto* browse = new QPushButton(QObject::tr("Browse..."), row);
+    QObject::connect(browse, &QPushButton::clicked, field, [field, filter] {
+        const QString path = QFileDialog::getOpenFileName(field, QObject::tr("Choose a file"), field->text(), filter);
+        if (!path.isEmpty())
+            field->setText(path);
+    });
+    layout->addWidget(field, 1);
+    layout->addWidget(browse);
+    return row;
+}
+
+}  // namespace
+
+PreferencesDialog::PreferencesDialog(const Preferences& p, QWidget* parent) : QDialog(parent), m_base(p)
 {
     setWindowTitle(tr("Preferences"));
     auto spin = [this](double value, double lo, double hi, double step, const QString& suffix) {
@@ -78,18 +105,30 @@ PreferencesDialog::PreferencesDialog(const Preferences& p, QWidget* parent) : QD
     vf->addRow(tr("Pick radius"), m_pickRadius);
     vf->addRow(tr("Navigation"), m_navigation);
 
+    m_guideFace = new QLineEdit(p.guideFace, this);
+    m_guideFace->setObjectName("guideFace");
+    m_profile = new QLineEdit(p.profile, this);
+    m_profile->setObjectName("profile");
+    auto* points = new QGroupBox(tr("Feature points"), this);
+    auto* pf = new QFormLayout(points);
+    pf->addRow(tr("Guide face"), pathRow(m_guideFace, tr("Standard guide face"),
+                                         tr("VRML97 models with a .fdp beside them (*.wrl *.wrl.gz *.wrz)"), this));
+    pf->addRow(tr("Required points"), pathRow(m_profile, tr("All 84 MPEG-4 points"),
+                                              tr("Point profiles (*.profile *.txt);;All files (*)"), this));
+
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(markers);
     layout->addWidget(view);
+    layout->addWidget(points);
     layout->addWidget(buttons);
 }
 
 Preferences PreferencesDialog::preferences() const
 {
-    Preferences p;
+    Preferences p = m_base;
     p.definedColor = m_defined->color();
     p.currentColor = m_current->color();
     p.candidateColor = m_candidate->color();
@@ -100,6 +139,8 @@ Preferences PreferencesDialog::preferences() const
     p.backgroundBottom = m_backgroundBottom->color();
     p.pickRadius = m_pickRadius->value();
     p.trackball = m_navigation->currentIndex() == 1;
+    p.guideFace = m_guideFace->text().trimmed();
+    p.profile = m_profile->text().trimmed();
     return p;
 }
 

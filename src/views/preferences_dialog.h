@@ -6,6 +6,7 @@
 
 class QDoubleSpinBox;
 class QComboBox;
+class QLineEdit;
 
 namespace fdp {
 
@@ -29,6 +30,9 @@ private:
     QDoubleSpinBox* m_pulseRate;
     QDoubleSpinBox* m_pickRadius;
     QComboBox* m_navigation;
+    QLineEdit* m_guideFace;
+    QLineEdit* m_profile;
+    Preferences m_base;  // what the dialog does not edit is passed through
 };
 
 }  // namespace fdp
