@@ -207,6 +207,13 @@ void ViewportWidget::setBackground(const QColor& top, const QColor& bottom)
     update();
 }
 
+void ViewportWidget::setPickingEnabled(bool on)
+{
+    m_pickingEnabled = on;
+    if (!on)
+        setHover({});
+}
+
 void ViewportWidget::setMarkers(std::vector<render::Marker> markers)
 {
     m_markers = std::move(markers);
@@ -277,6 +284,8 @@ void ViewportWidget::setHover(const HoverInfo& hover)
 
 void ViewportWidget::updateHover(const QPointF& position)
 {
+    if (!m_pickingEnabled)
+        return;
     const render::PickResult pick = pickAt(position);
     if (!pick) {
         setHover({});
@@ -332,7 +341,7 @@ void ViewportWidget::mouseReleaseEvent(QMouseEvent* event)
 {
     if (event->button() != m_pressButton)
         return;
-    const bool click = m_drag == Drag::Pending;
+    const bool click = m_drag == Drag::Pending && m_pickingEnabled;
     m_drag = Drag::None;
     m_pressButton = Qt::NoButton;
     if (click) {

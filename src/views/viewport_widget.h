@@ -52,6 +52,10 @@ public:
     void setPickRadius(float deviceIndependentPixels) { m_pickRadius = deviceIndependentPixels; }
     void setPulseRate(float hertz) { m_pulseRate = hertz; }
     void setNavigationStyle(render::NavigationStyle style) { m_camera.setNavigationStyle(style); }
+    // Off: a click picks nothing and no hover ring follows the cursor (the guide view); orbit, pan and zoom keep
+    // working. On by default.
+    void setPickingEnabled(bool on);
+    bool pickingEnabled() const { return m_pickingEnabled; }
     // Markers to draw over the model (feature points); the hover marker is added by the view itself.
     void setMarkers(std::vector<render::Marker> markers);
 
@@ -108,6 +112,7 @@ private:
     HoverInfo m_hover;
     QVector3D m_lastPicked;
     bool m_hasPicked = false;
+    bool m_pickingEnabled = true;
     bool m_sceneDirty = true;
     bool m_framePending = true;
     QString m_glDescription;
