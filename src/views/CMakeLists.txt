@@ -8,6 +8,11 @@ add_library(fdp_views STATIC
   preferences_dialog.cpp
   shortcut_sheet.cpp
   theme.cpp
+  feature_point_model.cpp
+  feature_point_panel.cpp
+  step_order_dialog.cpp
+  guide_camera.cpp
+  guide_view.cpp
 )
 set_target_properties(fdp_views PROPERTIES AUTOMOC ON)
 target_include_directories(fdp_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
