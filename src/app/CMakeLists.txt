@@ -3,10 +3,16 @@ find_package(Qt6 REQUIRED COMPONENTS Widgets)
 qt_add_resources(FDP_RESOURCES ${PROJECT_SOURCE_DIR}/resources/fdpedit.qrc)
 
 # The window as a library, so GUI tests drive the same code the executable runs.
-add_library(fdp_app STATIC main_window.cpp editor_actions.cpp ${FDP_RESOURCES})
+add_library(fdp_app STATIC
+  main_window.cpp
+  editor_actions.cpp
+  point_markers.cpp
+  points_file_controller.cpp
+  ${FDP_RESOURCES})
 set_target_properties(fdp_app PROPERTIES AUTOMOC ON)
 target_include_directories(fdp_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(fdp_app PUBLIC fdp_views)
+target_compile_definitions(fdp_app PRIVATE FDP_SOURCE_GUIDE_FACES="${PROJECT_SOURCE_DIR}/guide_faces")
 
 add_executable(fdpedit main.cpp)
 target_compile_definitions(fdpedit PRIVATE FDP_VERSION="${PROJECT_VERSION}")

@@ -31,12 +31,43 @@ EditorActions::EditorActions(QObject* parent)
 {
     open = make(parent, QObject::tr("&Open model..."), QObject::tr("Open a VRML97 face model"), {QKeySequence::Open},
                 "open");
+    openPoints =
+        make(parent, QObject::tr("Open &points..."), QObject::tr("Open a .fdp file and re-match it against the model"),
+             {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O)}, "open-points");
+    save = make(parent, QObject::tr("&Save points"), QObject::tr("Save the feature points (.fdp)"),
+                {QKeySequence::Save}, "save");
+    saveAs = make(parent, QObject::tr("Save points &as..."), QObject::tr("Save the feature points under another name"),
+                  {QKeySequence::SaveAs});
     screenshot = make(parent, QObject::tr("Save &screenshot..."), QObject::tr("Save the 3D view as a PNG image"),
                       {QKeySequence(Qt::Key_F12)}, "screenshot");
     quit = make(parent, QObject::tr("&Quit"), QObject::tr("Quit fdpedit"), {QKeySequence::Quit});
     preferences =
         make(parent, QObject::tr("&Preferences..."), QObject::tr("Marker colours and size, background, navigation"),
              {QKeySequence(Qt::CTRL | Qt::Key_Comma)});
+
+    undo = make(parent, QObject::tr("&Undo"), QObject::tr("Undo the last point edit"), {QKeySequence::Undo}, "undo");
+    redo = make(parent, QObject::tr("&Redo"), QObject::tr("Redo the point edit undone last"),
+                {QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)}, "redo");
+    acceptPoint = make(parent, QObject::tr("&Accept vertex"),
+                       QObject::tr("Put the current point on the picked vertex and go to the next open point"),
+                       {QKeySequence(Qt::Key_Return), QKeySequence(Qt::Key_Enter)}, "accept");
+    clearPoint = make(parent, QObject::tr("&Clear point"), QObject::tr("Undefine the current point"),
+                      {QKeySequence(Qt::Key_Delete), QKeySequence(Qt::Key_Backspace)}, "clear");
+    nextPoint = make(parent, QObject::tr("&Next point"), QObject::tr("The next point in step order"),
+                     {QKeySequence(Qt::Key_PageDown), QKeySequence(Qt::Key_BracketRight)}, "next");
+    previousPoint = make(parent, QObject::tr("&Previous point"), QObject::tr("The previous point in step order"),
+                         {QKeySequence(Qt::Key_PageUp), QKeySequence(Qt::Key_BracketLeft)}, "previous");
+    nextOpenPoint = make(parent, QObject::tr("Next &open point"),
+                         QObject::tr("The next required point that is undefined or needs attention"),
+                         {QKeySequence(Qt::SHIFT | Qt::Key_PageDown), QKeySequence(Qt::Key_N)});
+    jumpToPoint = make(parent, QObject::tr("&Go to point..."), QObject::tr("Type a point id (8.3) or words to find"),
+                       {QKeySequence(Qt::CTRL | Qt::Key_G), QKeySequence::Find});
+    autoAccept = make(parent, QObject::tr("Accept on &click"),
+                      QObject::tr("A click defines the current point at once (no Enter needed)"), {});
+    autoAccept->setCheckable(true);
+    validate = make(parent, QObject::tr("&Validate"), QObject::tr("Check the points the way FMC needs them"),
+                    {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_V)}, "validate");
+    stepOrder = make(parent, QObject::tr("Step &order..."), QObject::tr("Your own order of the points"), {});
 
     modes = new QActionGroup(parent);
     textured = make(parent, QObject::tr("&Textured"), QObject::tr("Materials, lighting and textures"),
@@ -99,9 +130,11 @@ EditorActions::EditorActions(QObject* parent)
 
 QList<QAction*> EditorActions::all() const
 {
-    return {open,       screenshot, quit,     preferences, textured,  solid,     solidWireframe, wireframe, points,
-            xray,       labels,     frameAll, frameVertex, viewFront, viewBack,  viewLeft,       viewRight, viewTop,
-            viewBottom, projection, isolate,  hideSurface, showAll,   shortcuts, about};
+    return {open,       openPoints,  save,        saveAs,      screenshot,     quit,          preferences, undo,
+            redo,       acceptPoint, clearPoint,  nextPoint,   previousPoint,  nextOpenPoint, jumpToPoint, autoAccept,
+            validate,   stepOrder,   textured,    solid,       solidWireframe, wireframe,     points,      xray,
+            labels,     frameAll,    frameVertex, viewFront,   viewBack,       viewLeft,      viewRight,   viewTop,
+            viewBottom, projection,  isolate,     hideSurface, showAll,        shortcuts,     about};
 }
 
 }  // namespace fdp

@@ -14,9 +14,24 @@ struct EditorActions {
     explicit EditorActions(QObject* parent);
 
     QAction* open;
+    QAction* openPoints;
+    QAction* save;
+    QAction* saveAs;
     QAction* screenshot;
     QAction* quit;
     QAction* preferences;
+
+    QAction* undo;
+    QAction* redo;
+    QAction* acceptPoint;
+    QAction* clearPoint;
+    QAction* nextPoint;
+    QAction* previousPoint;
+    QAction* nextOpenPoint;
+    QAction* jumpToPoint;
+    QAction* autoAccept;
+    QAction* validate;
+    QAction* stepOrder;
 
     QActionGroup* modes;
     QAction* textured;

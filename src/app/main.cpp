@@ -31,7 +31,8 @@ int main(int argc, char** argv)
     parser.addHelpOption();
     parser.addVersionOption();
     parser.addPositionalArgument("model", "A VRML97 face model (.wrl, .wrl.gz).", "[MODEL.wrl");
-    parser.addPositionalArgument("points", "Feature points to open with it.", "[POINTS.fdp]]");
+    parser.addPositionalArgument("points", "Feature points to open with it (default: the .fdp beside it).",
+                                 "[POINTS.fdp]]");
     parser.process(app);
     const QStringList args = parser.positionalArguments();
     if (args.size() > 2) {
@@ -42,9 +43,6 @@ int main(int argc, char** argv)
     fdp::MainWindow window;
     window.show();
     if (!args.isEmpty())
-        window.openModel(args.front());
-    if (args.size() == 2)
-        std::cerr << "fdpedit: opening .fdp files comes with the feature point editor; " << args[1].toStdString()
-                  << " is ignored\n";
+        window.openModel(args.front(), args.size() == 2 ? args[1] : QString());
     return app.exec();
 }

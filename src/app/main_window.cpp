@@ -1,12 +1,18 @@
 #include "main_window.h"
 
 #include "editor_actions.h"
+#include "point_markers.h"
+#include "points_file_controller.h"
 
 #include "document/document.h"
 #include "document/model_loader.h"
+#include "fdp/validate.h"
+#include "views/feature_point_panel.h"
+#include "views/guide_view.h"
 #include "views/messages_panel.h"
 #include "views/preferences_dialog.h"
 #include "views/shortcut_sheet.h"
+#include "views/step_order_dialog.h"
 #include "views/surface_panel.h"
 #include "views/viewport_widget.h"
 
@@ -19,6 +25,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
@@ -27,6 +34,7 @@
 #include <QStatusBar>
 #include <QToolBar>
 #include <QToolButton>
+#include <QUndoStack>
 
 // The icons are compiled into the fdp_app static library; a static library's resources must be registered.
 static void initResources() { Q_INIT_RESOURCE(fdpedit); }
@@ -51,17 +59,23 @@ MainWindow::MainWindow(QWidget* parent)
     m_viewport->setObjectName("mainViewport");
     setCentralWidget(m_viewport);
     createDocks();
+    m_pointsFile = new PointsFileController(m_document, m_messages, this);
     createMenus();
     createToolBar();
     createStatusBar();
     connectActions();
+    connectPointActions();
     m_preferences = Preferences::load();
     applyPreferences();
+    applyWorkflowPreferences();
+    updateTitle();
+    updatePointLabel();
 
     connect(m_loader, &ModelLoader::progress, this, [this](double f) { m_progress->setValue(int(f * 1000)); });
     connect(m_loader, &ModelLoader::loaded, this, &MainWindow::onLoaded);
     connect(m_loader, &ModelLoader::failed, this, &MainWindow::onLoadFailed);
     connect(m_viewport, &ViewportWidget::hoverChanged, this, &MainWindow::onHover);
+    connect(m_viewport, &ViewportWidget::vertexPicked, this, &MainWindow::onVertexPicked);
     connect(m_viewport, &ViewportWidget::glFailed, this, [this](const QString& message) {
         QMessageBox::critical(this, tr("OpenGL"), tr("The 3D view cannot start: %1").arg(message));
     });
@@ -75,13 +89,36 @@ MainWindow::MainWindow(QWidget* parent)
 
 MainWindow::~MainWindow() = default;
 
+QString MainWindow::standardGuideFace()
+{
+    // Installed beside the executable's share folder, else the source tree this build came from.
+    const QString installed =
+        QCoreApplication::applicationDirPath() + QStringLiteral("/../share/fdpedit/guide_faces/standard.wrl.gz");
+    if (QFileInfo::exists(installed))
+        return QFileInfo(installed).canonicalFilePath();
+    return QStringLiteral(FDP_SOURCE_GUIDE_FACES "/standard.wrl.gz");
+}
+
 void MainWindow::createDocks()
 {
+    // As in the thesis: the guide face top right, the point controls under it; the surfaces on the left.
+    m_guide = new GuideView(this);
+    auto* guideDock = new QDockWidget(tr("Guide face"), this);
+    guideDock->setObjectName("guideDock");
+    guideDock->setWidget(m_guide);
+    addDockWidget(Qt::RightDockWidgetArea, guideDock);
+
+    m_pointPanel = new FeaturePointPanel(m_document, this);
+    auto* pointDock = new QDockWidget(tr("Feature points"), this);
+    pointDock->setObjectName("pointsDock");
+    pointDock->setWidget(m_pointPanel);
+    addDockWidget(Qt::RightDockWidgetArea, pointDock);
+
     m_surfaces = new SurfacePanel(m_document, this);
     auto* surfaceDock = new QDockWidget(tr("Surfaces"), this);
     surfaceDock->setObjectName("surfacesDock");
     surfaceDock->setWidget(m_surfaces);
-    addDockWidget(Qt::RightDockWidgetArea, surfaceDock);
+    addDockWidget(Qt::LeftDockWidgetArea, surfaceDock);
 
     m_messages = new MessagesPanel(this);
     auto* messageDock = new QDockWidget(tr("Messages"), this);
@@ -98,13 +135,34 @@ void MainWindow::createMenus()
     file->addAction(a.open);
     m_recentMenu = file->addMenu(tr("Open &recent"));
     rebuildRecentMenu();
+    file->addAction(a.openPoints);
+    file->addSeparator();
+    file->addAction(a.save);
+    file->addAction(a.saveAs);
     file->addSeparator();
     file->addAction(a.screenshot);
     file->addSeparator();
     file->addAction(a.quit);
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addAction(a.undo);
+    edit->addAction(a.redo);
+    edit->addSeparator();
     edit->addAction(a.preferences);
+
+    QMenu* points = menuBar()->addMenu(tr("&Points"));
+    points->addAction(a.acceptPoint);
+    points->addAction(a.clearPoint);
+    points->addSeparator();
+    points->addAction(a.previousPoint);
+    points->addAction(a.nextPoint);
+    points->addAction(a.nextOpenPoint);
+    points->addAction(a.jumpToPoint);
+    points->addSeparator();
+    points->addAction(a.autoAccept);
+    points->addAction(a.stepOrder);
+    points->addSeparator();
+    points->addAction(a.validate);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     for (QAction* mode : a.modes->actions())
@@ -144,7 +202,9 @@ void MainWindow::createToolBar()
     bar->setObjectName("mainToolBar");
     bar->setIconSize(QSize(22, 22));
     bar->addAction(a.open);
-    bar->addAction(a.screenshot);
+    bar->addAction(a.save);
+    bar->addAction(a.undo);
+    bar->addAction(a.redo);
     bar->addSeparator();
     for (QAction* mode : a.modes->actions())
         bar->addAction(mode);
@@ -160,6 +220,9 @@ void MainWindow::createToolBar()
     bar->addSeparator();
     bar->addAction(a.isolate);
     bar->addAction(a.showAll);
+    bar->addSeparator();
+    bar->addAction(a.validate);
+    bar->addAction(a.screenshot);
 }
 
 void MainWindow::createStatusBar()
@@ -167,6 +230,8 @@ void MainWindow::createStatusBar()
     m_hoverLabel = new QLabel(this);
     m_hoverLabel->setObjectName("hoverLabel");
     m_hoverLabel->setMinimumWidth(380);
+    m_pointLabel = new QLabel(this);
+    m_pointLabel->setObjectName("pointLabel");
     m_modelLabel = new QLabel(this);
     m_progress = new QProgressBar(this);
     m_progress->setRange(0, 1000);
@@ -178,6 +243,7 @@ void MainWindow::createStatusBar()
     m_cancel->setToolTip(tr("Stop loading the model"));
     m_cancel->hide();
     connect(m_cancel, &QToolButton::clicked, m_loader, &ModelLoader::cancel);
+    statusBar()->addWidget(m_pointLabel);
     statusBar()->addWidget(m_hoverLabel);
     statusBar()->addPermanentWidget(m_progress);
     statusBar()->addPermanentWidget(m_cancel);
@@ -244,8 +310,190 @@ void MainWindow::applyPreferences()
                                                            : render::NavigationStyle::Turntable);
 }
 
-void MainWindow::openModel(const QString& path)
+void MainWindow::connectPointActions()
 {
+    const EditorActions& a = *m_actions;
+    QUndoStack* undo = m_document->undoStack();
+    connect(a.undo, &QAction::triggered, undo, &QUndoStack::undo);
+    connect(a.redo, &QAction::triggered, undo, &QUndoStack::redo);
+    connect(undo, &QUndoStack::canUndoChanged, a.undo, &QAction::setEnabled);
+    connect(undo, &QUndoStack::canRedoChanged, a.redo, &QAction::setEnabled);
+    QAction* undoAction = a.undo;
+    QAction* redoAction = a.redo;
+    connect(undo, &QUndoStack::undoTextChanged, undoAction, [undoAction](const QString& text) {
+        undoAction->setText(text.isEmpty() ? tr("&Undo") : tr("&Undo %1").arg(text));
+    });
+    connect(undo, &QUndoStack::redoTextChanged, redoAction, [redoAction](const QString& text) {
+        redoAction->setText(text.isEmpty() ? tr("&Redo") : tr("&Redo %1").arg(text));
+    });
+    a.undo->setEnabled(false);
+    a.redo->setEnabled(false);
+
+    connect(a.openPoints, &QAction::triggered, m_pointsFile, &PointsFileController::choosePointsFile);
+    connect(a.save, &QAction::triggered, m_pointsFile, &PointsFileController::save);
+    connect(a.saveAs, &QAction::triggered, m_pointsFile, &PointsFileController::saveAs);
+    connect(a.acceptPoint, &QAction::triggered, m_document, &Document::acceptCandidate);
+    connect(a.clearPoint, &QAction::triggered, this, [this] {
+        if (m_document->candidate())
+            m_document->clearCandidate();
+        else
+            m_document->clearPoint(m_document->currentPoint());
+    });
+    connect(a.nextPoint, &QAction::triggered, m_document, &Document::goToNext);
+    connect(a.previousPoint, &QAction::triggered, m_document, &Document::goToPrevious);
+    connect(a.nextOpenPoint, &QAction::triggered, this, [this] {
+        if (const std::optional<FeaturePointId> next = m_document->nextOpenPoint())
+            m_document->setCurrentPoint(*next);
+        else
+            statusBar()->showMessage(tr("Every required point is defined."), 4000);
+    });
+    connect(a.jumpToPoint, &QAction::triggered, this, [this] {
+        m_pointPanel->parentWidget()->show();
+        m_pointPanel->jumpField()->setFocus(Qt::ShortcutFocusReason);
+        m_pointPanel->jumpField()->selectAll();
+    });
+    connect(a.autoAccept, &QAction::toggled, this, [this](bool on) {
+        m_preferences.autoAccept = on;
+        m_preferences.save();
+    });
+    connect(a.validate, &QAction::triggered, this, &MainWindow::runValidation);
+    connect(a.stepOrder, &QAction::triggered, this, &MainWindow::editStepOrder);
+    m_pointPanel->setActions(a.previousPoint, a.nextPoint, a.acceptPoint, a.clearPoint);
+
+    for (auto signal : {&Document::pointsReset, &Document::candidateChanged})
+        connect(m_document, signal, this, &MainWindow::updateMarkers);
+    connect(m_document, &Document::pointChanged, this, &MainWindow::updateMarkers);
+    connect(m_document, &Document::candidateChanged, this, &MainWindow::updatePointLabel);
+    connect(m_document, &Document::pointChanged, this, &MainWindow::updatePointLabel);
+    connect(m_document, &Document::pointsReset, this, &MainWindow::updatePointLabel);
+    connect(m_document, &Document::currentPointChanged, this, [this](FeaturePointId id) {
+        updateMarkers();
+        updatePointLabel();
+        m_guide->showPoint(id);
+    });
+    connect(m_document, &Document::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(m_document, &Document::pointsPathChanged, this, &MainWindow::updateTitle);
+    connect(m_guide, &GuideView::guideLoaded, this, [this] { m_guide->showPoint(m_document->currentPoint()); });
+    connect(m_guide, &GuideView::guideFailed, this, [this](const QString& message) {
+        m_messages->addMessage(tr("Guide face: %1").arg(message), MessagesPanel::Kind::Warning);
+        m_messages->parentWidget()->show();
+    });
+}
+
+void MainWindow::applyWorkflowPreferences()
+{
+    m_actions->autoAccept->setChecked(m_preferences.autoAccept);
+    std::vector<FeaturePointId> order;
+    for (const QString& id : m_preferences.stepOrder)
+        if (const std::optional<FeaturePointId> parsed = parseFeaturePointId(id.toStdString()))
+            order.push_back(*parsed);
+    m_document->setStepOrder(std::move(order));
+
+    PointProfile profile = PointProfile::allStandard();
+    if (!m_preferences.profile.isEmpty()) {
+        ProfileReadResult read = readProfileFile(m_preferences.profile.toStdString());
+        for (const FdpDiagnostic& d : read.diagnostics)
+            m_messages->addMessage(QString::fromStdString(d.format()), MessagesPanel::Kind::Warning);
+        if (read.ok)
+            profile = std::move(read.profile);
+        else
+            m_messages->addError(
+                tr("The point profile %1 cannot be used; all 84 points are required.").arg(m_preferences.profile));
+    }
+    m_document->setProfile(std::move(profile));
+
+    const QString guide = m_preferences.guideFace.isEmpty() ? standardGuideFace() : m_preferences.guideFace;
+    if (guide != m_guide->guidePath())
+        m_guide->setGuideFace(guide);
+}
+
+void MainWindow::updatePointLabel()
+{
+    const FeaturePointId id = m_document->currentPoint();
+    const FeaturePointInfo* info = findFeaturePoint(id);
+    QString hint;
+    if (!m_document->model())
+        hint = QString();
+    else if (const std::optional<VertexRef> candidate = m_document->candidate())
+        hint = tr("candidate %1.%2: Enter accepts").arg(candidate->surface).arg(candidate->vertex);
+    else if (m_document->needsAttention(id))
+        hint = tr("needs re-positioning: click its vertex");
+    else if (const FeaturePoint* p = m_document->point(id))
+        hint = tr("on %1.%2").arg(p->surface).arg(p->vertex);
+    else
+        hint = tr("click its vertex");
+    m_pointLabel->setText(
+        QStringLiteral("<b>%1</b> %2%3")
+            .arg(QString::fromStdString(formatFeaturePointId(id)),
+                 info ? QString::fromUtf8(info->description.data(), int(info->description.size())).toHtmlEscaped()
+                      : QString(),
+                 hint.isEmpty() ? QString() : QStringLiteral(" &mdash; ") + hint.toHtmlEscaped()));
+}
+
+void MainWindow::updateMarkers() { m_viewport->setMarkers(pointMarkers(*m_document)); }
+
+void MainWindow::updateTitle()
+{
+    QString title = QStringLiteral("fdpedit");
+    if (m_document->model()) {
+        const QString points =
+            m_document->pointsPath().isEmpty() ? tr("new points") : QFileInfo(m_document->pointsPath()).fileName();
+        title = QStringLiteral("%1[*] - %2 - fdpedit").arg(QFileInfo(m_document->path()).fileName(), points);
+    }
+    setWindowTitle(title);
+    setWindowModified(m_document->isModified());
+}
+
+void MainWindow::onVertexPicked(int surface, int vertex)
+{
+    m_document->setCandidate({surface, vertex});
+    const FeaturePointId current = m_document->currentPoint();
+    if (const std::optional<FeaturePointId> owner = m_document->pointAt({surface, vertex}); owner && *owner != current)
+        statusBar()->showMessage(tr("%1.%2 is already %3: one vertex for two points fails validation")
+                                     .arg(surface)
+                                     .arg(vertex)
+                                     .arg(QString::fromStdString(formatFeaturePointId(*owner))),
+                                 6000);
+    if (m_actions->autoAccept->isChecked())
+        m_document->acceptCandidate();
+}
+
+void MainWindow::runValidation()
+{
+    if (!m_document->scene())
+        return;
+    const ValidationReport report =
+        validate(m_document->points(), geometryOf(*m_document->scene()), m_document->profile());
+    m_pointPanel->setValidation(report);
+    for (const ValidationIssue& issue : report.issues)
+        m_messages->addMessage(QString::fromStdString(issue.message), issue.severity == ValidationIssue::Severity::Error
+                                                                          ? MessagesPanel::Kind::Error
+                                                                          : MessagesPanel::Kind::Warning);
+    if (!report.issues.empty())
+        m_messages->parentWidget()->show();
+    statusBar()->showMessage(report.passed() ? tr("Validation passed (%n warning(s)).", "", report.warningCount())
+                                             : tr("Validation failed: %n error(s).", "", report.errorCount()),
+                             8000);
+}
+
+void MainWindow::editStepOrder()
+{
+    const std::optional<std::vector<FeaturePointId>> order = StepOrderDialog::edit(m_document->stepOrder(), this);
+    if (!order)
+        return;
+    m_document->setStepOrder(*order);
+    m_preferences.stepOrder.clear();
+    if (m_document->stepOrder() != Document::standardOrder())
+        for (FeaturePointId id : m_document->stepOrder())
+            m_preferences.stepOrder << QString::fromStdString(formatFeaturePointId(id));
+    m_preferences.save();
+}
+
+void MainWindow::openModel(const QString& path, const QString& pointsPath)
+{
+    if (!m_pointsFile->maybeSave())
+        return;
+    m_pendingPoints = pointsPath;
     m_progress->setValue(0);
     m_progress->show();
     m_cancel->show();
@@ -270,8 +518,14 @@ void MainWindow::onLoaded(std::shared_ptr<LoadedModel> model)
             .arg(QLocale().toString(qulonglong(scene.triangleCount())))
             .arg(model->diagnostics.empty() ? QString() : tr(", %n warning(s)", "", int(model->diagnostics.size()))));
     m_document->setModel(std::move(model));
-    setWindowTitle(QStringLiteral("%1 - fdpedit").arg(QFileInfo(path).fileName()));
     addRecentFile(path);
+    const QString pending = std::exchange(m_pendingPoints, QString());
+    if (!pending.isEmpty())
+        m_pointsFile->openPoints(pending);
+    else
+        m_pointsFile->openBesideModel();
+    updateTitle();
+    updateMarkers();
     emit modelOpened(path);
 }
 
@@ -339,6 +593,7 @@ void MainWindow::editPreferences()
     m_preferences = dialog.preferences();
     m_preferences.save();
     applyPreferences();
+    applyWorkflowPreferences();
 }
 
 void MainWindow::showAbout()
@@ -376,6 +631,10 @@ void MainWindow::rebuildRecentMenu()
 
 void MainWindow::closeEvent(QCloseEvent* event)
 {
+    if (!m_pointsFile->maybeSave()) {
+        event->ignore();
+        return;
+    }
     m_loader->cancel();
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());
@@ -393,10 +652,16 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event)
 void MainWindow::dropEvent(QDropEvent* event)
 {
     const QList<QUrl> urls = event->mimeData()->urls();
-    if (!urls.isEmpty() && urls.front().isLocalFile()) {
-        openModel(urls.front().toLocalFile());
-        event->acceptProposedAction();
+    if (urls.isEmpty() || !urls.front().isLocalFile())
+        return;
+    const QString path = urls.front().toLocalFile();
+    if (path.endsWith(QLatin1String(".fdp"), Qt::CaseInsensitive)) {
+        if (m_document->model() && m_pointsFile->maybeSave())
+            m_pointsFile->openPoints(path);
+    } else {
+        openModel(path);
     }
+    event->acceptProposedAction();
 }
 
 }  // namespace fdp

@@ -17,6 +17,9 @@ class ModelLoader;
 class ViewportWidget;
 class SurfacePanel;
 class MessagesPanel;
+class FeaturePointPanel;
+class GuideView;
+class PointsFileController;
 struct EditorActions;
 struct LoadedModel;
 struct HoverInfo;
@@ -29,14 +32,21 @@ public:
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
 
-    // Starts loading `path` in the background; the window shows progress and can cancel.
-    void openModel(const QString& path);
+    // Starts loading `path` in the background; the window shows progress and can cancel. When the current
+    // points are modified, asks first. With `pointsPath`, opens those points with the model; without, the
+    // .fdp beside the model when there is one.
+    void openModel(const QString& path, const QString& pointsPath = {});
 
     Document* document() const { return m_document; }
     ViewportWidget* viewport() const { return m_viewport; }
     SurfacePanel* surfacePanel() const { return m_surfaces; }
     const EditorActions& actions() const { return *m_actions; }
     ModelLoader* loader() const { return m_loader; }
+    FeaturePointPanel* pointPanel() const { return m_pointPanel; }
+    GuideView* guideView() const { return m_guide; }
+    PointsFileController* pointsFile() const { return m_pointsFile; }
+    // The guide face used when the preferences name none: guide_faces/standard.wrl.gz.
+    static QString standardGuideFace();
 
 signals:
     // After a model has been shown, or a load has failed (for tests and scripts).
@@ -65,6 +75,14 @@ private:
     int surfaceForCommand() const;
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
+    void connectPointActions();
+    void updateMarkers();
+    void updateTitle();
+    void updatePointLabel();
+    void onVertexPicked(int surface, int vertex);
+    void runValidation();
+    void editStepOrder();
+    void applyWorkflowPreferences();
 
     Document* m_document;
     ModelLoader* m_loader;
@@ -72,8 +90,13 @@ private:
     ViewportWidget* m_viewport;
     SurfacePanel* m_surfaces;
     MessagesPanel* m_messages;
+    FeaturePointPanel* m_pointPanel;
+    GuideView* m_guide;
+    PointsFileController* m_pointsFile;
+    QString m_pendingPoints;  // to open when the model being loaded arrives
     QMenu* m_recentMenu = nullptr;
     QLabel* m_hoverLabel;
+    QLabel* m_pointLabel;  // the current point, visible even with the points panel closed
     QLabel* m_modelLabel;
     QProgressBar* m_progress;
     QToolButton* m_cancel;

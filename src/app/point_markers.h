@@ -1,0 +1,16 @@
+#pragma once
+
+#include "render/render_settings.h"
+
+#include <vector>
+
+namespace fdp {
+
+class Document;
+
+// What the main view draws for the points: every defined point (Defined, or Attention when it sits on no vertex
+// of the model, drawn at its stored position), the current point where it is defined (Current, on top), and
+// the candidate vertex (Candidate). Labels are the point ids.
+std::vector<render::Marker> pointMarkers(const Document& document);
+
+}  // namespace fdp

@@ -1,0 +1,188 @@
+#include "points_file_controller.h"
+
+#include "document/document.h"
+#include "views/messages_panel.h"
+
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QSettings>
+
+namespace fdp {
+
+namespace {
+
+const char* const kPointsFilter = "Feature points (*.fdp);;All files (*)";
+
+QString pointName(FeaturePointId id) { return QString::fromStdString(formatFeaturePointId(id)); }
+
+QString where(int surface, int vertex)
+{
+    return vertex < 0 ? QObject::tr("no vertex") : QStringLiteral("%1.%2").arg(surface).arg(vertex);
+}
+
+// One line per re-matched item that is not Kept, for the messages panel.
+QString describe(const PointMatch& m)
+{
+    switch (m.outcome) {
+        case MatchOutcome::Reindexed:
+            return QObject::tr("%1 re-indexed: %2 -> %3 (same position)")
+                .arg(pointName(m.id), where(m.oldSurface, m.oldVertex), where(m.newSurface, m.newVertex));
+        case MatchOutcome::PositionUpdated:
+            return QObject::tr("%1 position updated: vertex %2 has moved")
+                .arg(pointName(m.id), where(m.newSurface, m.newVertex));
+        case MatchOutcome::NeedsRepositioning:
+            return QObject::tr("%1 needs re-positioning: neither %2 nor its position fits the model")
+                .arg(pointName(m.id), where(m.oldSurface, m.oldVertex));
+        case MatchOutcome::Kept: break;
+    }
+    return {};
+}
+
+QString describe(const LipMatch& m)
+{
+    const QString list = m.upper ? QObject::tr("upper lip") : QObject::tr("lower lip");
+    const QString item = QObject::tr("%1 vertex %2").arg(list, where(m.oldSurface, m.oldVertex));
+    switch (m.outcome) {
+        case MatchOutcome::Reindexed:
+            return QObject::tr("%1 re-indexed -> %2").arg(item, where(m.newSurface, m.newVertex));
+        case MatchOutcome::PositionUpdated: return QObject::tr("%1 position updated").arg(item);
+        case MatchOutcome::NeedsRepositioning:
+            return QObject::tr("%1 not found in the model: removed from the list").arg(item);
+        case MatchOutcome::Kept: break;
+    }
+    return {};
+}
+
+}  // namespace
+
+PointsFileController::PointsFileController(Document* document, MessagesPanel* messages, QWidget* window)
+    : QObject(window), m_document(document), m_messages(messages), m_window(window)
+{}
+
+bool PointsFileController::openPoints(const QString& path)
+{
+    QString error;
+    if (!m_document->openPoints(path, &error)) {
+        m_messages->addError(error);
+        m_messages->parentWidget()->show();
+        QMessageBox::warning(m_window, tr("Open points"), error);
+        return false;
+    }
+    report(path);
+    emit pointsOpened(path);
+    return true;
+}
+
+void PointsFileController::report(const QString& path)
+{
+    const QString name = QFileInfo(path).fileName();
+    bool problems = false;
+    for (const FdpDiagnostic& d : m_document->lastReadDiagnostics()) {
+        m_messages->addMessage(QString::fromStdString(d.format()), d.severity == FdpDiagnostic::Severity::Error
+                                                                       ? MessagesPanel::Kind::Error
+                                                                       : MessagesPanel::Kind::Warning);
+        problems = true;
+    }
+    const RematchReport& rematch = m_document->lastRematch();
+    for (const PointMatch& m : rematch.points)
+        if (m.outcome != MatchOutcome::Kept)
+            m_messages->addMessage(name + ": " + describe(m), m.outcome == MatchOutcome::NeedsRepositioning
+                                                                  ? MessagesPanel::Kind::Error
+                                                                  : MessagesPanel::Kind::Warning);
+    for (const LipMatch& m : rematch.lips)
+        if (m.outcome != MatchOutcome::Kept)
+            m_messages->addMessage(name + ": " + describe(m), m.outcome == MatchOutcome::NeedsRepositioning
+                                                                  ? MessagesPanel::Kind::Error
+                                                                  : MessagesPanel::Kind::Warning);
+    if (!rematch.anyChanged() && !problems)
+        return;
+    m_messages->parentWidget()->show();
+    if (!rematch.anyChanged())
+        return;
+    // Not modal: the artist reads it while looking at the flagged points; nothing is saved until they save.
+    auto* box = new QMessageBox(QMessageBox::Information, tr("Points re-matched"),
+                                tr("The model has changed since %1 was saved.").arg(name), QMessageBox::Ok, m_window);
+    box->setObjectName("rematchSummary");
+    box->setInformativeText(QString::fromStdString(rematch.summary()) + "\n\n" +
+                            (rematch.anyFlagged() ? tr("Points that need re-positioning are listed first in the "
+                                                       "panel and marked red; the first one is current. ")
+                                                  : QString()) +
+                            tr("Changed points are marked in the panel. Nothing is written until you save."));
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+}
+
+void PointsFileController::openBesideModel()
+{
+    const QString beside = Document::defaultPointsPath(m_document->path());
+    if (!beside.isEmpty() && QFileInfo(beside).isFile())
+        openPoints(beside);
+}
+
+void PointsFileController::choosePointsFile()
+{
+    if (!m_document->model()) {
+        QMessageBox::information(m_window, tr("Open points"), tr("Open a model first."));
+        return;
+    }
+    if (!maybeSave())
+        return;
+    const QString dir = QFileInfo(m_document->path()).absolutePath();
+    const QString path = QFileDialog::getOpenFileName(m_window, tr("Open points"), dir, tr(kPointsFilter));
+    if (!path.isEmpty())
+        openPoints(path);
+}
+
+bool PointsFileController::save()
+{
+    if (m_document->pointsPath().isEmpty())
+        return saveAs();
+    return saveTo(m_document->pointsPath());
+}
+
+bool PointsFileController::saveAs()
+{
+    if (!m_document->model())
+        return false;
+    QString suggested = m_document->pointsPath();
+    if (suggested.isEmpty())
+        suggested = Document::defaultPointsPath(m_document->path());
+    const QString path = QFileDialog::getSaveFileName(m_window, tr("Save points"), suggested, tr(kPointsFilter));
+    if (path.isEmpty())
+        return false;
+    return saveTo(path);
+}
+
+bool PointsFileController::saveTo(const QString& path)
+{
+    QString error;
+    if (!m_document->savePoints(path, &error)) {
+        m_messages->addError(tr("Could not save %1: %2").arg(path, error));
+        QMessageBox::critical(m_window, tr("Save points"),
+                              tr("Could not save %1:\n%2\n\nThe file on disk is unchanged.").arg(path, error));
+        return false;
+    }
+    emit pointsSaved(path);
+    return true;
+}
+
+bool PointsFileController::maybeSave()
+{
+    if (!m_document->isModified())
+        return true;
+    const QString name = m_document->pointsPath().isEmpty() ? tr("the new feature points")
+                                                            : QFileInfo(m_document->pointsPath()).fileName();
+    QMessageBox box(QMessageBox::Warning, tr("Unsaved points"), tr("Save the changes to %1?").arg(name),
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, m_window);
+    box.setObjectName("unsavedPoints");
+    box.setInformativeText(tr("%n point(s) changed since the last save.", "", int(m_document->changedPoints().size())));
+    box.setDefaultButton(QMessageBox::Save);
+    switch (box.exec()) {
+        case QMessageBox::Save: return save();
+        case QMessageBox::Discard: return true;
+        default: return false;
+    }
+}
+
+}  // namespace fdp
