@@ -3,6 +3,7 @@
 add_library(fdp_fdp STATIC
   feature_points.cpp
   fdp_file.cpp
+  lip_classification.cpp
   model_geometry.cpp
   profile.cpp
   face_frame.cpp
