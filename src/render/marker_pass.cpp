@@ -35,6 +35,10 @@ glm::vec4 colorOf(const MarkerStyle& style, MarkerKind kind)
         case MarkerKind::Attention: return style.attention;
         case MarkerKind::Hover: return style.hover;
         case MarkerKind::Ghost: return style.ghost;
+        case MarkerKind::LipUpper: return style.lipUpper;
+        case MarkerKind::LipLower: return style.lipLower;
+        case MarkerKind::LipDoubtful: return style.lipDoubtful;
+        case MarkerKind::Selected: return style.selected;
     }
     return style.defined;
 }
@@ -43,6 +47,10 @@ glm::vec4 colorOf(const MarkerStyle& style, MarkerKind kind)
 int layer(MarkerKind kind)
 {
     switch (kind) {
+        case MarkerKind::LipUpper:
+        case MarkerKind::LipLower: return -2;
+        case MarkerKind::LipDoubtful: return -1;
+        case MarkerKind::Selected: return 6;
         case MarkerKind::Ghost: return 0;
         case MarkerKind::Defined: return 1;
         case MarkerKind::Attention: return 2;
@@ -63,6 +71,10 @@ float reach(MarkerKind kind, float radius, float dpr)
         case MarkerKind::Candidate: return radius * 1.25f + 1.1f * dpr + outline;
         case MarkerKind::Attention: return radius * 1.4f * 0.866f + outline;
         case MarkerKind::Hover: return radius * 1.5f + 0.75f * dpr + outline;
+        case MarkerKind::LipUpper:
+        case MarkerKind::LipLower: return radius * 0.55f + outline;
+        case MarkerKind::LipDoubtful: return radius * 0.8f + outline;
+        case MarkerKind::Selected: return radius * 1.0f + 1.0f * dpr + outline;
         default: return radius + outline;
     }
 }

@@ -26,6 +26,12 @@ enum class MarkerKind : std::uint8_t {
     Attention,  // needs the artist (flagged by re-matching, low confidence, ...)
     Hover,      // the vertex a click would pick
     Ghost,      // a suggestion
+    // Lip mode: the lip region's vertices, smaller than point markers, by class; doubtful ones are diamonds so
+    // that shape tells them apart as well as colour. Selected rings a vertex whatever its class.
+    LipUpper,
+    LipLower,
+    LipDoubtful,
+    Selected,
 };
 
 struct Marker {
@@ -41,6 +47,10 @@ struct MarkerStyle {
     glm::vec4 attention{1.00f, 0.25f, 0.25f, 1.0f};
     glm::vec4 hover{1.00f, 1.00f, 1.00f, 0.9f};
     glm::vec4 ghost{0.75f, 0.55f, 1.00f, 0.6f};
+    glm::vec4 lipUpper{0.25f, 0.60f, 1.00f, 1.0f};
+    glm::vec4 lipLower{1.00f, 0.45f, 0.20f, 1.0f};
+    glm::vec4 lipDoubtful{1.00f, 0.15f, 0.75f, 1.0f};
+    glm::vec4 selected{1.00f, 1.00f, 1.00f, 1.0f};
     float size = 9.0f;  // diameter in device-independent pixels
     bool labels = false;
 };

@@ -338,6 +338,8 @@ void main()
         reach = uRadius * 1.4 + 2.5 * uDpr + 1.0;
     else if (vKind == 4)
         reach = uRadius * 1.55 + 2.5 * uDpr + 1.0;
+    else if (vKind == 9)
+        reach = uRadius * 1.1 + 3.5 * uDpr + 1.0;
     vec4 anchor = screenAnchor(aCenter, markerPull(uRadius, uDpr));
     vOpacity = visibility(anchor);
     vec2 corner = vec2((gl_VertexID & 1) == 0 ? -1.0 : 1.0, (gl_VertexID & 2) == 0 ? -1.0 : 1.0);
@@ -400,6 +402,14 @@ void main()
         d = triangle(vLocal, r * 1.4);
     } else if (vKind == 4) {  // Hover: a thin ring around where a marker would sit
         d = abs(len - r * 1.5) - 0.75 * uDpr;
+        outline = 1.0 * uDpr;
+    } else if (vKind == 6 || vKind == 7) {  // LipUpper, LipLower: a small disc
+        d = len - r * 0.55;
+    } else if (vKind == 8) {  // LipDoubtful: a diamond, larger than the discs
+        vec2 q = abs(vLocal);
+        d = (q.x + q.y - r * 0.8 * 1.41421356) * 0.70710678;
+    } else if (vKind == 9) {  // Selected: a ring around the lip vertex
+        d = abs(len - r * 1.0) - 1.0 * uDpr;
         outline = 1.0 * uDpr;
     } else {  // Defined and Ghost: a disc
         d = len - r;

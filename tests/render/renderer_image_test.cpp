@@ -372,6 +372,24 @@ TEST_F(RendererImageTest, MarkersOfEveryKind)
     expectMatchesBaseline("markers_kinds", render(s, markers));
 }
 
+TEST_F(RendererImageTest, LipMarkersAreSmallAndDoubtfulOnesStandOut)
+{
+    load(headScene());
+    // A row of upper-lip discs, a row of lower-lip discs, doubtful diamonds between them, two of them selected.
+    std::vector<Marker> markers;
+    for (int i = 0; i < 9; ++i) {
+        const float x = -0.4f + 0.1f * float(i);
+        const auto at = [x](float y) { return glm::vec3(x, y, std::sqrt(1.0f - x * x - y * y)); };
+        markers.push_back({at(0.12f), MarkerKind::LipUpper, ""});
+        markers.push_back({at(-0.12f), MarkerKind::LipLower, ""});
+        if (i % 3 == 1)
+            markers.push_back({at(0.0f), MarkerKind::LipDoubtful, ""});
+        if (i == 4 || i == 1)
+            markers.push_back({at(0.0f), MarkerKind::Selected, ""});
+    }
+    expectMatchesBaseline("markers_lips", render(withMode(RenderMode::Solid), markers));
+}
+
 TEST_F(RendererImageTest, MarkersOnTexturedSkin)
 {
     load(headScene());
