@@ -6,6 +6,7 @@ add_executable(fdptool
   render_command.cpp
   rematch_command.cpp
   validate_command.cpp
+  lips_command.cpp
   json_writer.cpp
 )
 target_link_libraries(fdptool PRIVATE fdp_vrml fdp_fdp fdp_facegen fdp_render_headless fdp_sys)

@@ -14,5 +14,7 @@ int runMakeFace(std::span<const std::string_view> args, std::ostream& out, std::
 // rematch and validate report their verdict in the exit code instead: see their usage texts.
 int runRematch(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 int runValidate(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+// lips: 1 when lip mode cannot be admitted (points missing).
+int runLips(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
 }  // namespace fdp::cli

@@ -20,6 +20,7 @@ commands:
   rematch MODEL FDP -o OUT           re-match a .fdp against a re-modelled face; flags points to place again
   validate MODEL FDP [--profile FILE] [--json]
                                      check a .fdp against its model (missing points, sides, order, surfaces)
+  lips MODEL FDP [-o OUT.fdp]        upper and lower lip vertices: counts, the doubtful ones, the NUL/NLL lists
 
 Run 'fdptool COMMAND --help' for the options of one command.
 )";
@@ -59,6 +60,8 @@ int main(int argc, char** argv)
         return fdp::cli::runRematch(rest, std::cout, std::cerr);
     if (command == "validate")
         return fdp::cli::runValidate(rest, std::cout, std::cerr);
+    if (command == "lips")
+        return fdp::cli::runLips(rest, std::cout, std::cerr);
     std::cerr << "fdptool: unknown command '" << command << "'\n" << kUsage;
     return 2;
 }
