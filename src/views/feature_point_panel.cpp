@@ -395,7 +395,9 @@ void FeaturePointPanel::selectCurrentRow()
         m_tree->expand(index.parent());
         m_tree->selectionModel()->setCurrentIndex(index,
                                                   QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
-        m_tree->scrollTo(index, QAbstractItemView::EnsureVisible);
+        // A row already in view stays where it is; one scrolled off comes to the middle, among its neighbours.
+        if (!m_tree->viewport()->rect().contains(m_tree->visualRect(index)))
+            m_tree->scrollTo(index, QAbstractItemView::PositionAtCenter);
     } else {
         m_tree->selectionModel()->clearSelection();
     }

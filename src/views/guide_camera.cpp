@@ -24,6 +24,7 @@ FaceSide sideOf(const GuideShotInput& in, const glm::vec3& centre)
 float towards(FaceSide side, float degrees) { return side == FaceSide::Right ? -degrees : degrees; }
 
 bool isTeeth(FeaturePointId id) { return id.group == 9 && id.index >= 8 && id.index <= 11; }
+bool isInnerLip(FeaturePointId id) { return id.group == 2 && id.index >= 2 && id.index <= 9; }
 
 }  // namespace
 
@@ -114,6 +115,8 @@ GuideShot chooseGuideShot(const GuideShotInput& in)
     }
     shot.focus = inContext(0.25f);
     shot.radius = 0.14f * size;
+    // The inner lip contour lies where the closed lips meet, behind their outer surfaces from any side.
+    shot.xray = isInnerLip(id);
     return shot;
 }
 

@@ -30,14 +30,16 @@ struct GuideShot {
     glm::vec3 focus{0.0f};  // the camera's target
     float radius = 1.0f;    // as render::Camera::focus: fills about a third of the view's height
     int isolatedSurface = -1;
-    bool xray = false;  // the point lies inside the head (7.1): the guide draws see-through
+    // The point is hidden from every side (7.1 inside the neck, the inner lip contour between closed lips): the
+    // guide draws markers through the surfaces (RenderSettings::xray).
+    bool xray = false;
 };
 
 // Front, framed so the point sits in its facial context (the mouth around a lip point, both eyes around a pupil);
 // a side view of the ear for group 10 (Left shows the face's left, from +x); the head in profile for 11.6 (back
-// of skull) and 7.1 (top of spine, inside the neck, in x-ray); from above the forehead for 11.4/11.5; a
-// three-quarter view for the jaw corners and cheeks. Group 6 (tongue) and 9.8-9.11 (teeth) isolate the surface
-// the point lies on and frame it; 11.4 and 11.6 isolate theirs without reframing (the skull under the hair).
+// of skull) and 7.1 (top of spine, inside the neck, in x-ray, as are the inner lip points); from above the forehead
+// for 11.4/11.5; a three-quarter view for the jaw corners and cheeks. Group 6 (tongue) and 9.8-9.11 (teeth) isolate the
+// surface the point lies on and frame it; 11.4 and 11.6 isolate theirs without reframing (the skull under the hair).
 // Never fails: an unknown id gets the front rule.
 GuideShot chooseGuideShot(const GuideShotInput& input);
 

@@ -122,8 +122,8 @@ void GuideView::setGuideFace(const QString& wrlPath)
         return;
     }
     showMessage(tr("Loading the guide face %1…").arg(guideName()));
-    updateCaption();
     m_loader->start(wrlPath);
+    updateCaption();
 }
 
 void GuideView::onLoaded(std::shared_ptr<LoadedModel> model)
@@ -180,6 +180,8 @@ QString GuideView::caption() const { return m_caption->text(); }
 void GuideView::updateCaption()
 {
     QString text = m_path.isEmpty() ? tr("Guide: none") : tr("Guide: %1").arg(guideName());
+    if (!m_path.isEmpty() && !m_ready && !isLoading())
+        text += tr(" (not loaded)");
     if (m_point && !m_path.isEmpty()) {
         const FeaturePointInfo* info = findFeaturePoint(*m_point);
         text +=

@@ -41,7 +41,8 @@ TEST_P(GuideCameraTable, ChoosesTheView)
     EXPECT_EQ(shot.yawDegrees > 1.0f ? 1 : shot.yawDegrees < -1.0f ? -1 : 0, row.yawSign);
     EXPECT_EQ(shot.pitchDegrees > 1.0f ? 1 : shot.pitchDegrees < -1.0f ? -1 : 0, row.pitchSign);
     EXPECT_EQ(shot.isolatedSurface, row.isolates ? row.surface : -1);
-    EXPECT_EQ(shot.xray, std::string_view(row.id) == "7.1");
+    const std::string_view id = row.id;
+    EXPECT_EQ(shot.xray, id == "7.1" || id == "2.2" || id == "2.7");
 
     // Not the whole head, not too close: the framed radius is a fraction of the head's.
     const float head = 0.5f * glm::length(kMax - kMin);
@@ -64,6 +65,8 @@ TEST_P(GuideCameraTable, ChoosesTheView)
 
 INSTANTIATE_TEST_SUITE_P(Points, GuideCameraTable,
                          ::testing::Values(Row{"8.3", {0.025f, -0.06f, 0.1f}, 0, ViewPreset::Front, 0, 0, false},
+                                           Row{"2.2", {0.0f, -0.065f, 0.095f}, 0, ViewPreset::Front, 0, 0, false},
+                                           Row{"2.7", {-0.012f, -0.065f, 0.094f}, 0, ViewPreset::Front, 0, 0, false},
                                            Row{"2.1", {0.0f, -0.12f, 0.08f}, 0, ViewPreset::Front, 0, 0, false},
                                            Row{"3.5", {0.03f, 0.03f, 0.09f}, 1, ViewPreset::Front, 0, 0, false},
                                            Row{"3.6", {-0.03f, 0.03f, 0.09f}, 2, ViewPreset::Front, 0, 0, false},

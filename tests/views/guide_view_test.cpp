@@ -198,5 +198,22 @@ TEST_F(GuideViewTest, NeverPicksButStillOrbits)
     EXPECT_TRUE(picked.isEmpty());
 }
 
+TEST_F(GuideViewTest, EveryStandardPointOfTheShippedGuideComesIntoView)
+{
+    QSignalSpy loaded(guide.get(), &GuideView::guideLoaded);
+    guide->setGuideFace(QStringLiteral(FDP_GUIDE_FACES_DIR "/standard.wrl.gz"));
+    ASSERT_TRUE(loaded.wait(30000)) << guide->message().toStdString();
+    EXPECT_EQ(guide->guideName(), "standard");
+    for (const FeaturePointInfo& info : standardFeaturePoints()) {
+        const FeaturePoint* p = guide->document()->point(info.id);
+        ASSERT_NE(p, nullptr) << formatFeaturePointId(info.id);
+        guide->showPoint(info.id);
+        const QPointF at = guide->viewport()->screenPosition(p->surface, p->vertex);
+        EXPECT_TRUE(inside(at)) << formatFeaturePointId(info.id) << " at " << at.x() << ", " << at.y();
+        const int isolated = guide->document()->isolatedSurface();
+        EXPECT_TRUE(isolated < 0 || isolated == p->surface) << formatFeaturePointId(info.id);
+    }
+}
+
 }  // namespace
 }  // namespace fdp

@@ -17,6 +17,7 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QVBoxLayout>
 
 #include <gtest/gtest.h>
 
@@ -90,15 +91,41 @@ TEST(ViewScreenshots, PanelAndGuide)
     guide.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&guide));
     QSignalSpy loaded(&guide, &GuideView::guideLoaded);
-    guide.setGuideFace(dir.filePath("standard.wrl"));
+    guide.setGuideFace(QStringLiteral(FDP_GUIDE_FACES_DIR "/standard.wrl.gz"));
     ASSERT_TRUE(loaded.wait(30000)) << guide.message().toStdString();
-    for (const char* id : {"8.3", "2.1", "3.5", "4.3", "9.3", "10.1", "10.4", "6.1", "9.10", "9.9", "11.4", "11.6",
-                           "7.1", "2.13", "5.2", "11.2"}) {
-        guide.showPoint(*parseFeaturePointId(id));
-        QTest::qWait(80);
-        QString name = QString::fromLatin1(id).replace('.', '_');
+    for (const FeaturePointInfo& info : standardFeaturePoints()) {
+        guide.showPoint(info.id);
+        QTest::qWait(30);
+        const QString name = QString::fromStdString(formatFeaturePointId(info.id)).replace('.', '_');
         EXPECT_TRUE(guide.grab().save(shotDir() + "/guide-" + name + ".png"));
     }
+
+    // As the dock stack will hold them: the guide above the panel.
+    QWidget stack;
+    auto* layout = new QVBoxLayout(&stack);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(2);
+    auto* dockedGuide = new GuideView(&stack);
+    dockedGuide->setAnimationDuration(0);
+    dockedGuide->setMinimumHeight(280);
+    layout->addWidget(dockedGuide);
+    auto* dockedPanel = new FeaturePointPanel(&doc, &stack);
+    dockedPanel->setActions(&previous, &next, &accept, &clear);
+    layout->addWidget(dockedPanel, 1);
+    stack.resize(380, 1000);
+    stack.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&stack));
+    QSignalSpy dockedLoaded(dockedGuide, &GuideView::guideLoaded);
+    dockedGuide->setGuideFace(QStringLiteral(FDP_GUIDE_FACES_DIR "/standard.wrl.gz"));
+    ASSERT_TRUE(dockedLoaded.wait(30000));
+    doc.setCurrentPoint({3, 13});
+    dockedGuide->showPoint({3, 13});
+    QTest::qWait(50);
+    EXPECT_TRUE(stack.grab().save(shotDir() + "/guide-and-panel.png"));
+
+    dockedGuide->setGuideFace(dir.filePath("missing.wrl"));
+    QTest::qWait(20);
+    EXPECT_TRUE(dockedGuide->grab().save(shotDir() + "/guide-failed.png"));
 }
 
 }  // namespace
