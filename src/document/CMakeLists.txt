@@ -3,6 +3,7 @@ find_package(Qt6 REQUIRED COMPONENTS Core Gui)
 add_library(fdp_document STATIC
   document.cpp
   point_commands.cpp
+  lip_session.cpp
   model_loader.cpp
 )
 set_target_properties(fdp_document PROPERTIES AUTOMOC ON)

@@ -1,6 +1,7 @@
 #include "document.h"
 
 #include "fdp/model_geometry.h"
+#include "lip_session.h"
 #include "point_commands.h"
 
 #include <QDir>
@@ -29,9 +30,14 @@ FeaturePointId firstStandardPoint() { return standardFeaturePoints().front().id;
 }  // namespace
 
 Document::Document(QObject* parent)
-    : QObject(parent), m_undo(new QUndoStack(this)), m_current(firstStandardPoint()), m_order(standardOrder()),
+    : QObject(parent),
+      m_undo(new QUndoStack(this)),
+      m_lips(new LipSession(this)),
+      m_current(firstStandardPoint()),
+      m_order(standardOrder()),
       m_profile(PointProfile::allStandard())
-{}
+{
+}
 
 Document::~Document() = default;
 
@@ -173,6 +179,23 @@ bool Document::savePoints(const QString& path, QString* error)
     return true;
 }
 
+bool Document::restorePoints(FdpFile points, const QString& pointsPath)
+{
+    if (!m_model)
+        return false;
+    FdpFile onDisk;
+    if (!pointsPath.isEmpty() && QFileInfo(pointsPath).isFile())
+        if (ReadResult read = readFdpFile(pointsPath.toStdString()); read.loaded)
+            onDisk = std::move(read.file);
+    m_readDiagnostics.clear();
+    m_rematch = {};
+    m_openDroppedLines = false;
+    m_pointsPath = pointsPath;
+    emit pointsPathChanged(m_pointsPath);
+    resetPoints(std::move(points), std::move(onDisk));
+    return true;
+}
+
 bool Document::isModified() const { return m_modified; }
 
 // --- the points --------------------------------------------------------------------------------------------
@@ -265,6 +288,14 @@ void Document::applyPoint(FeaturePointId id, const std::optional<FeaturePoint>& 
         points.erase(it);
     }
     emit pointChanged(id);
+    updateModified();
+}
+
+void Document::applyLipLists(std::vector<LipVertex> upper, std::vector<LipVertex> lower)
+{
+    m_points.upperLip = std::move(upper);
+    m_points.lowerLip = std::move(lower);
+    emit lipListsChanged();
     updateModified();
 }
 

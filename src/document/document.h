@@ -17,6 +17,8 @@ class QUndoStack;
 
 namespace fdp {
 
+class LipSession;
+
 // A vertex of the model: `surface.vertex` as in a .fdp file.
 struct VertexRef {
     int surface = -1;
@@ -85,6 +87,11 @@ public:
     // state: nothing is Changed, the undo stack is clean. Flagged points are written position-only, so any
     // reader knows they need re-indexing. Returns false and sets `error` on failure; the document is unchanged.
     bool savePoints(const QString& path, QString* error);
+    // Puts recovered points in (an autosave after a crash, autosave.h): `points` become the set, `pointsPath`
+    // the points path, and the saved state is what that file holds on disk now (nothing when it does not exist
+    // or cannot be read), so the recovered edits show as Changed and the document is modified. Clears the undo
+    // stack. Returns false and changes nothing when there is no model.
+    bool restorePoints(FdpFile points, const QString& pointsPath);
     // Where the points were read from or last saved to; empty for a new set.
     QString pointsPath() const { return m_pointsPath; }
     // Whether the points differ from the last save or open (re-matching changes count as differences).
@@ -108,6 +115,9 @@ public:
     void definePoint(FeaturePointId id, VertexRef vertex);
     void clearPoint(FeaturePointId id);
     QUndoStack* undoStack() const { return m_undo; }
+
+    // Lip mode: the classification of the lip region and the artist's assignment (lip_session.h).
+    LipSession* lips() const { return m_lips; }
 
     // --- the workflow ------------------------------------------------------------------------------------
     // The point being placed. Always a catalogue id; starts at the first point of the step order.
@@ -153,9 +163,13 @@ signals:
     void pointsPathChanged(const QString& path);
     void profileChanged();
     void stepOrderChanged();
+    void lipListsChanged();
 
 private:
     friend class SetPointCommand;
+    friend class LipAssignmentCommand;
+    // Replaces the NUL/UL and NLL/LL lists without touching the undo stack. Emits lipListsChanged.
+    void applyLipLists(std::vector<LipVertex> upper, std::vector<LipVertex> lower);
     // Applies a point's new value (nullopt: undefined) without touching the undo stack.
     void applyPoint(FeaturePointId id, const std::optional<FeaturePoint>& value);
     void resetPoints(FdpFile points, FdpFile saved);
@@ -173,6 +187,7 @@ private:
     bool m_modified = false;
     bool m_openDroppedLines = false;  // the file as opened had lines the reader could not use
     QUndoStack* m_undo;
+    LipSession* m_lips;
 
     FeaturePointId m_current;
     std::optional<VertexRef> m_candidate;
