@@ -1,0 +1,57 @@
+#pragma once
+
+// Nearest-vertex look-ups over a model, built once per model and reused by every suggestion and mirror call: one
+// k-d tree over all its vertices and one per surface. Holds views into the model's positions, which must outlive
+// it. Building costs about 15 ms per 100k vertices. Plain C++20 + GLM.
+
+#include "assist/point_tree.h"
+#include "fdp/model_geometry.h"
+#include "fdp/vertex_grid.h"
+
+#include <glm/vec3.hpp>
+
+#include <functional>
+#include <vector>
+
+namespace fdp::assist {
+
+// A vertex of a model: (surface, vertex), as a .fdp file stores it.
+using VertexRef = ModelVertex;
+
+class MeshIndex {
+public:
+    explicit MeshIndex(const ModelGeometry& model);
+
+    const ModelGeometry& model() const { return m_model; }
+    std::size_t vertexCount() const { return m_refs.size(); }
+    // The finite vertex positions of all surfaces, in surface order, and what each one is.
+    const std::vector<glm::vec3>& positions() const { return m_positions; }
+    const std::vector<VertexRef>& refs() const { return m_refs; }
+    float diagonal() const { return m_diagonal; }
+
+    // Nearest vertex of any surface; surface -1 when the model has no finite vertex.
+    VertexRef nearest(const glm::vec3& p, float* distance = nullptr) const;
+    // Nearest vertex of `surface` for which `accept` (when given) is true; surface -1 when there is none.
+    VertexRef nearestOn(int surface, const glm::vec3& p, const std::function<bool(int vertex)>& accept = {},
+                        float* distance = nullptr) const;
+    // The position of a vertex; the caller makes sure it exists.
+    glm::vec3 position(const VertexRef& v) const
+    {
+        return m_model[std::size_t(v.surface)].positions[std::size_t(v.vertex)];
+    }
+    bool contains(const VertexRef& v) const;
+
+    // About `count` vertices spread over the model (or one surface), every k-th one; all when there are fewer.
+    std::vector<glm::vec3> sample(std::size_t count) const;
+    std::vector<glm::vec3> sampleSurface(int surface, std::size_t count) const;
+
+private:
+    const ModelGeometry& m_model;
+    std::vector<glm::vec3> m_positions;
+    std::vector<VertexRef> m_refs;
+    PointTree m_all;
+    std::vector<PointTree> m_surfaces;
+    float m_diagonal = 0.0f;
+};
+
+}  // namespace fdp::assist

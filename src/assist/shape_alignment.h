@@ -1,0 +1,28 @@
+#pragma once
+
+// The similarity that lays one model (the guide face) over another (the target) from their shapes alone, for
+// when too few points are accepted to fit it from pairs: the principal axes of both models give 24 candidate
+// orientations (every proper matching of axes and their signs, since a head's width and depth are too alike to
+// trust the order of the axes), each refined by trimmed, two-way ICP with scale; the one that fits best wins.
+// Robust to any pose of either model; about 0.3 s for a 100k-vertex target. Plain C++20 + GLM.
+
+#include "assist/mesh_index.h"
+#include "assist/similarity.h"
+
+namespace fdp::assist {
+
+struct ShapeAlignment {
+    Similarity transform;  // guide -> target
+    // Root mean square distance of the kept (closest 90%) ICP pairs after the fit, in target units; divide by
+    // the target's size for a quality figure.
+    double residual = 0.0;
+    bool ok = false;  // false: one of the models has fewer than 4 finite vertices
+};
+
+ShapeAlignment alignShapes(const MeshIndex& guide, const MeshIndex& target);
+
+// Refines `start` by trimmed two-way ICP with scale on about `samples` vertices of each model.
+ShapeAlignment refineAlignment(const MeshIndex& guide, const MeshIndex& target, const Similarity& start, int iterations,
+                               std::size_t samples);
+
+}  // namespace fdp::assist

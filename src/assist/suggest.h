@@ -1,0 +1,108 @@
+#pragma once
+
+// Assisted placement (issue 6): from a guide face whose feature points are known and the points the artist has
+// accepted on the target, a suggestion for every other point. The guide is laid over the target by a similarity
+// (fitted to the accepted pairs, or to the two meshes' shapes when fewer than 3 pairs fit one), bent through the
+// accepted pairs by a thin-plate spline, and each predicted point is snapped to the nearest free vertex of the
+// target surface its guide surface matches by position (a pupil on an eyeball, the tongue points on the tongue).
+// Plain C++20 + GLM, no Qt: the editor, fdptool suggest and the tests share it.
+
+#include "assist/mesh_index.h"
+#include "assist/shape_alignment.h"
+#include "assist/similarity.h"
+#include "assist/surface_matching.h"
+#include "assist/warp.h"
+#include "fdp/fdp_file.h"
+#include "fdp/model_geometry.h"
+
+#include <glm/vec3.hpp>
+
+#include <memory>
+#include <mutex>
+#include <vector>
+
+namespace fdp::assist {
+
+// A face whose points are known: its geometry (views into the caller's scene, which must outlive every user)
+// and its .fdp. Points whose surface.vertex the geometry lacks are used at the position the file stores.
+struct GuideFace {
+    ModelGeometry geometry;
+    FdpFile points;
+};
+
+struct SuggestOptions {
+    WarpOptions warp{.smoothing = 0.0, .affine = false};
+    // Below this confidence a suggestion is flagged lowConfidence.
+    float lowConfidenceBelow = 0.5f;
+    // Empty: every standard point the guide defines and `accepted` does not. Otherwise only these (still
+    // skipping accepted ones).
+    std::vector<FeaturePointId> only;
+};
+
+struct Suggestion {
+    FeaturePointId id;
+    VertexRef vertex;           // on the target
+    glm::vec3 position{0.0f};   // of `vertex`
+    glm::vec3 predicted{0.0f};  // where the aligned and warped guide point landed, before snapping
+    // 0..1, the product of the factors below; lowConfidence when under SuggestOptions::lowConfidenceBelow.
+    float confidence = 0.0f;
+    bool lowConfidence = true;
+    // What went into the confidence, distances in units of Suggestions::faceSize:
+    float warpShift = 0.0f;     // how far the warp moved the aligned guide point
+    float snapDistance = 0.0f;  // from `predicted` to `position`
+    float surfaceMatch = 0.0f;  // SurfaceMatch::score of the point's guide surface, 0..1
+    bool vertexShared = false;  // no free vertex was left on the surface: `vertex` is used by another point
+
+    // As a .fdp point at `position` on `vertex`.
+    FeaturePoint toFeaturePoint() const;
+};
+
+enum class AlignmentSource {
+    AcceptedPoints,  // a similarity fitted to 3 or more accepted pairs
+    Shapes,          // from the two meshes (alignShapes), fewer usable pairs
+    Failed,          // nothing to align (empty model); Suggestions::points is empty
+};
+
+struct Suggestions {
+    std::vector<Suggestion> points;  // catalogue order
+    AlignmentSource alignedFrom = AlignmentSource::Failed;
+    Similarity alignment;                // guide -> target, before the warp
+    int warpPairs = 0;                   // accepted pairs the warp passes through
+    float faceSize = 0.0f;               // |3.5 - 2.1| of the guide carried to the target: the unit above
+    std::vector<SurfaceMatch> surfaces;  // per guide surface, its target surface (only those points use)
+
+    // nullptr when `id` has no suggestion.
+    const Suggestion* find(FeaturePointId id) const;
+    std::size_t lowConfidenceCount() const;
+};
+
+// Holds what does not depend on the accepted points: nearest-vertex trees of both models and, computed on first
+// need and kept, the shape alignment. Construct it once per (guide, target) pair, then call suggest() after
+// every accepted point: that costs well under 100 ms at 100k target vertices (bench/suggest_bench.cpp), while
+// the first call without 3 accepted points adds the shape alignment (about 0.3 s at 100k). suggest() is const
+// and safe to call from several threads; the guide and target geometry must outlive the engine.
+class SuggestionEngine {
+public:
+    SuggestionEngine(const GuideFace& guide, const ModelGeometry& target);
+    ~SuggestionEngine();
+
+    // Never throws on bad input: accepted points on vertices the target lacks are used at their stored
+    // position; ids the guide lacks are ignored. alignedFrom is Failed only when a model has no vertices.
+    Suggestions suggest(const FdpFile& accepted, const SuggestOptions& options = {}) const;
+
+    const MeshIndex& target() const;
+    const MeshIndex& guide() const;
+    const GuideFace& guideFace() const;
+    // The guide-to-target alignment from shapes alone; computed on the first call, then kept.
+    const ShapeAlignment& shapeAlignment() const;
+
+private:
+    struct State;
+    std::unique_ptr<State> m_state;
+};
+
+// One-off form: builds an engine and asks it once.
+Suggestions suggest(const GuideFace& guide, const ModelGeometry& target, const FdpFile& accepted,
+                    const SuggestOptions& options = {});
+
+}  // namespace fdp::assist

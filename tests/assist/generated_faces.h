@@ -1,0 +1,60 @@
+#pragma once
+
+// Generated faces for the assist tests: the guide (the standard guide face, built in memory) and targets of other
+// variants, poses, scales and densities, each with its true points.
+
+#include "facegen/face_fdp.h"
+#include "facegen/face_generator.h"
+#include "fdp/fdp_file.h"
+#include "fdp/model_geometry.h"
+
+#include <glm/vec3.hpp>
+
+#include <string>
+#include <vector>
+
+namespace fdp::assist::testing {
+
+// A generated model with its geometry view and its answer.
+struct GeneratedFace {
+    explicit GeneratedFace(const facegen::FaceOptions& options)
+        : model(facegen::generateFace(options)), geometry(geometryOf(model)), truth(facegen::toFdpFile(model, "face"))
+    {}
+    GeneratedFace(const GeneratedFace&) = delete;
+
+    facegen::FaceModel model;
+    ModelGeometry geometry;
+    FdpFile truth;
+
+    glm::vec3 truePosition(FeaturePointId id) const
+    {
+        const FeaturePoint* p = truth.find(id);
+        return {p->position.x, p->position.y, p->position.z};
+    }
+    // Only these points of the answer.
+    FdpFile only(const std::vector<FeaturePointId>& ids) const
+    {
+        FdpFile out;
+        for (const FeaturePointId& id : ids)
+            if (const FeaturePoint* p = truth.find(id))
+                out.points.push_back(*p);
+        return out;
+    }
+};
+
+inline facegen::FaceOptions faceOptions(int variant, std::size_t vertices, float scale, glm::vec3 rotation)
+{
+    facegen::FaceOptions o;
+    o.variant = variant;
+    o.targetVertices = vertices;
+    o.scale = scale;
+    o.rotationDegrees = rotation;
+    o.normals = false;
+    o.texCoords = false;
+    return o;
+}
+
+// The standard guide face's options (scripts/make-guide-face).
+inline facegen::FaceOptions guideOptions() { return faceOptions(0, 14000, 1.0f, glm::vec3(0.0f)); }
+
+}  // namespace fdp::assist::testing
