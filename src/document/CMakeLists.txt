@@ -1,6 +1,7 @@
 # The document: the model being edited and the edit state. QtCore/QtGui only (QUndoStack is in QtGui since Qt 6).
 find_package(Qt6 REQUIRED COMPONENTS Core Gui)
 add_library(fdp_document STATIC
+  autosave.cpp
   document.cpp
   point_commands.cpp
   lip_session.cpp
