@@ -4,6 +4,7 @@
 #include "point_markers.h"
 #include "points_file_controller.h"
 
+#include "document/autosave.h"
 #include "document/document.h"
 #include "document/model_loader.h"
 #include "fdp/validate.h"
@@ -26,12 +27,15 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLockFile>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoStack>
@@ -60,6 +64,9 @@ MainWindow::MainWindow(QWidget* parent)
     setCentralWidget(m_viewport);
     createDocks();
     m_pointsFile = new PointsFileController(m_document, m_messages, this);
+    m_autosave = new Autosave(m_document);
+    connect(m_autosave, &Autosave::failed, this,
+            [this](const QString& message) { statusBar()->showMessage(tr("Autosave failed: %1").arg(message), 8000); });
     createMenus();
     createToolBar();
     createStatusBar();
@@ -85,6 +92,8 @@ MainWindow::MainWindow(QWidget* parent)
     restoreState(settings.value("window/state").toByteArray());
     if (!settings.contains("window/geometry"))
         resize(1440, 900);
+    // Once the window is up: a recovery file that no running editor owns is the work of one that crashed.
+    QTimer::singleShot(0, this, &MainWindow::offerRecovery);
 }
 
 MainWindow::~MainWindow() = default;
@@ -520,7 +529,9 @@ void MainWindow::onLoaded(std::shared_ptr<LoadedModel> model)
     m_document->setModel(std::move(model));
     addRecentFile(path);
     const QString pending = std::exchange(m_pendingPoints, QString());
-    if (!pending.isEmpty())
+    if (m_recovery && QFileInfo(path).absoluteFilePath() == m_recovery->modelPath)
+        restoreRecovery();
+    else if (!pending.isEmpty())
         m_pointsFile->openPoints(pending);
     else
         m_pointsFile->openBesideModel();
@@ -534,6 +545,12 @@ void MainWindow::onLoadFailed(const QString& message, bool cancelled)
     m_progress->hide();
     m_cancel->hide();
     m_modelLabel->setText(cancelled ? tr("Loading cancelled") : tr("Could not open the model"));
+    if (m_recovery) {
+        m_messages->addMessage(tr("The recovered points are kept and offered again at the next start."),
+                               MessagesPanel::Kind::Warning);
+        m_recovery.reset();
+        m_recoveryClaim.reset();
+    }
     if (!cancelled) {
         m_messages->addError(message);
         m_messages->parentWidget()->show();
@@ -662,6 +679,67 @@ void MainWindow::dropEvent(QDropEvent* event)
         openModel(path);
     }
     event->acceptProposedAction();
+}
+
+void MainWindow::offerRecovery()
+{
+    for (const QString& file : findOrphanedRecoveries(m_autosave->directory())) {
+        std::unique_ptr<QLockFile> claim = claimRecovery(file);
+        QString error;
+        std::optional<Recovery> recovery = claim ? readRecovery(file, &error) : std::nullopt;
+        if (!recovery) {
+            if (!error.isEmpty())
+                m_messages->addMessage(tr("Recovery: %1").arg(error), MessagesPanel::Kind::Warning);
+            continue;
+        }
+        m_recoveryClaim = std::move(claim);
+        m_recovery = std::make_unique<Recovery>(std::move(*recovery));
+        break;
+    }
+    if (!m_recovery)
+        return;
+    const Recovery& r = *m_recovery;
+    // Window-modal but not blocking: the window is usable behind it, and nothing waits on it.
+    auto* box = new QMessageBox(QMessageBox::Question, tr("Recover unsaved points"),
+                                tr("fdpedit did not close properly last time. Its unsaved feature points were kept."),
+                                QMessageBox::NoButton, this);
+    box->setObjectName("recoveryOffer");
+    box->setInformativeText(
+        tr("Model: %1\nPoints file: %2\nAutosaved: %3\n\nRestore opens the model with these points; you then save "
+           "them. Later asks again at the next start.")
+            .arg(r.modelPath, r.pointsPath.isEmpty() ? tr("(new points, not saved yet)") : r.pointsPath,
+                 QLocale().toString(r.time.toLocalTime(), QLocale::LongFormat)));
+    QPushButton* restore = box->addButton(tr("Restore"), QMessageBox::AcceptRole);
+    QPushButton* discard = box->addButton(tr("Discard"), QMessageBox::DestructiveRole);
+    box->addButton(tr("Later"), QMessageBox::RejectRole);
+    box->setDefaultButton(restore);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    connect(box, &QMessageBox::finished, this, [this, box, restore, discard] {
+        if (box->clickedButton() == restore && m_recovery) {
+            openModel(m_recovery->modelPath);
+            return;
+        }
+        if (box->clickedButton() == discard && m_recovery)
+            removeRecovery(m_recovery->file);
+        m_recovery.reset();
+        m_recoveryClaim.reset();
+    });
+    box->open();
+}
+
+void MainWindow::restoreRecovery()
+{
+    const std::unique_ptr<Recovery> r = std::move(m_recovery);
+    m_document->restorePoints(r->points, r->pointsPath);
+    m_document->setCurrentPoint(r->current);
+    // Ours now: written to this editor's recovery file before the old one goes.
+    if (m_autosave->saveNow())
+        removeRecovery(r->file);
+    m_recoveryClaim.reset();
+    m_messages->addMessage(tr("Restored the unsaved points autosaved %1; save them to keep them.")
+                               .arg(QLocale().toString(r->time.toLocalTime(), QLocale::ShortFormat)),
+                           MessagesPanel::Kind::Note);
+    statusBar()->showMessage(tr("Recovered points restored: save to keep them."), 8000);
 }
 
 }  // namespace fdp

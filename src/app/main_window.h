@@ -9,6 +9,7 @@ class QLabel;
 class QProgressBar;
 class QToolButton;
 class QMenu;
+class QLockFile;
 
 namespace fdp {
 
@@ -20,6 +21,8 @@ class MessagesPanel;
 class FeaturePointPanel;
 class GuideView;
 class PointsFileController;
+class Autosave;
+struct Recovery;
 struct EditorActions;
 struct LoadedModel;
 struct HoverInfo;
@@ -45,6 +48,7 @@ public:
     FeaturePointPanel* pointPanel() const { return m_pointPanel; }
     GuideView* guideView() const { return m_guide; }
     PointsFileController* pointsFile() const { return m_pointsFile; }
+    Autosave* autosave() const { return m_autosave; }
     // The guide face used when the preferences name none: guide_faces/standard.wrl.gz.
     static QString standardGuideFace();
 
@@ -83,6 +87,8 @@ private:
     void runValidation();
     void editStepOrder();
     void applyWorkflowPreferences();
+    void offerRecovery();
+    void restoreRecovery();
 
     Document* m_document;
     ModelLoader* m_loader;
@@ -94,6 +100,9 @@ private:
     GuideView* m_guide;
     PointsFileController* m_pointsFile;
     QString m_pendingPoints;  // to open when the model being loaded arrives
+    Autosave* m_autosave;
+    std::unique_ptr<Recovery> m_recovery;        // offered or being restored after a crash
+    std::unique_ptr<QLockFile> m_recoveryClaim;  // so no other editor offers it meanwhile
     QMenu* m_recentMenu = nullptr;
     QLabel* m_hoverLabel;
     QLabel* m_pointLabel;  // the current point, visible even with the points panel closed

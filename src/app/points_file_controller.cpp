@@ -1,11 +1,14 @@
 #include "points_file_controller.h"
 
+#include "document/autosave.h"
 #include "document/document.h"
 #include "views/messages_panel.h"
 
 #include <QFileDialog>
+#include <QFile>
 #include <QFileInfo>
 #include <QMessageBox>
+#include <QSet>
 #include <QSettings>
 
 namespace fdp {
@@ -13,6 +16,34 @@ namespace fdp {
 namespace {
 
 const char* const kPointsFilter = "Feature points (*.fdp);;All files (*)";
+
+// The files this editor has saved to since it started. The first save to a file in a session keeps the file
+// as it was before as `name.fdp~`; later saves leave that backup alone, so it holds the pre-session state.
+QSet<QString>& backedUpThisSession()
+{
+    static QSet<QString> paths;
+    return paths;
+}
+
+// Copies the existing `path` to `path~` once per session. An empty string on success (or nothing to keep),
+// else why the backup could not be made.
+QString keepBackup(const QString& path)
+{
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    if (backedUpThisSession().contains(absolute))
+        return {};
+    if (!QFileInfo(absolute).isFile()) {
+        backedUpThisSession().insert(absolute);  // nothing was there before this session
+        return {};
+    }
+    const QString backup = absolute + QLatin1Char('~');
+    QFile::remove(backup);
+    QFile source(absolute);
+    if (!source.copy(backup))
+        return source.errorString();
+    backedUpThisSession().insert(absolute);
+    return {};
+}
 
 QString pointName(FeaturePointId id) { return QString::fromStdString(formatFeaturePointId(id)); }
 
@@ -156,6 +187,9 @@ bool PointsFileController::saveAs()
 
 bool PointsFileController::saveTo(const QString& path)
 {
+    if (const QString problem = keepBackup(path); !problem.isEmpty())
+        m_messages->addMessage(tr("Could not keep the previous %1 as %1~: %2").arg(path, problem),
+                               MessagesPanel::Kind::Warning);
     QString error;
     if (!m_document->savePoints(path, &error)) {
         m_messages->addError(tr("Could not save %1: %2").arg(path, error));
@@ -180,7 +214,10 @@ bool PointsFileController::maybeSave()
     box.setDefaultButton(QMessageBox::Save);
     switch (box.exec()) {
         case QMessageBox::Save: return save();
-        case QMessageBox::Discard: return true;
+        case QMessageBox::Discard:
+            if (auto* autosave = m_document->findChild<Autosave*>())
+                autosave->discard();
+            return true;
         default: return false;
     }
 }
