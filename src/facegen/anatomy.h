@@ -30,6 +30,7 @@ struct Anatomy {
     float mouthY = -7.8f;        // the lip line (stomion)
     float mouthCornerX = 2.45f;  // outer lip corner (8.3)
     float lipGap = 0.1f;         // opening between the lips at the middle; 0 is closed
+    float mouthDip = 0.0f;       // how far the middle of the mouth is lowered (FaceOptions::upperLipDip)
 
     float occlusalY = -7.95f;     // where the upper teeth meet the lower teeth
     float incisorZ = 8.6f;        // front face of the upper incisors

@@ -92,7 +92,9 @@ const Landmark* FaceModel::landmark(const std::string& id) const
 
 FaceModel generateFace(const FaceOptions& options)
 {
-    const detail::Anatomy anatomy = detail::makeAnatomy(options.variant);
+    detail::Anatomy anatomy = detail::makeAnatomy(options.variant);
+    if (options.upperLipDip > 0.0f)
+        anatomy.mouthDip = std::min(options.upperLipDip, 1.0f);
     const detail::SkinShape shape(anatomy);
     const std::size_t target = std::clamp<std::size_t>(options.targetVertices, 600, 50'000'000);
 

@@ -32,6 +32,11 @@ struct FaceOptions {
     glm::vec3 rotationDegrees{0.0f};
     bool normals = true;    // false: FaceSurface::normals stays empty
     bool texCoords = true;  // false: FaceSurface::texCoords and texCoordFaces stay empty
+    // Lowers the middle of the mouth, both lips and their inner contours, by this much (centimetres of the head at
+    // scale 1, whose lips are about 1 cm high; clamped to [0, 1]), fading to nothing at the inner lip corners and
+    // a few millimetres above and below the mouth line: the upper lip then dips below the line through the
+    // corners, as in thesis figure 2.6, and FMC's lip rule misclassifies it. 0 (the default) is the face as before.
+    float upperLipDip = 0.0f;
 };
 
 struct FaceSurface {

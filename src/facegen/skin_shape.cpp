@@ -321,6 +321,13 @@ vec3 SkinShape::point(float theta, float phi, int lipSide) const
     const float r = castRay(m_a.rayOrigin, dir) + lipOffset(theta, phi);
     vec3 p = m_a.rayOrigin + r * dir;
     p.y += lipGapShift(theta, phi, lipSide);
+    if (m_a.mouthDip > 0.0f) {
+        // Both lips move together, so the cut and the gap stay as they are; gentle enough never to fold the rows.
+        const float s = theta / m_innerTheta;
+        const float v = (phi - m_mouthPhi) * m_mouthRadius;
+        if (std::abs(s) < 1.0f)
+            p.y -= m_a.mouthDip * (1.0f - s * s) * (1.0f - s * s) * gauss(v, 0.6f);
+    }
     p = applyEye(0, p);
     return applyEye(1, p);
 }

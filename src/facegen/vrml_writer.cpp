@@ -184,6 +184,8 @@ std::string generatorStamp(const FaceOptions& o)
     add(" ", o.rotationDegrees.y);
     add(" ", o.rotationDegrees.z);
     s += std::string("; normals ") + (o.normals ? "1" : "0") + "; texCoords " + (o.texCoords ? "1" : "0");
+    if (o.upperLipDip > 0.0f)
+        add("; upperLipDip ", o.upperLipDip);
     return s;
 }
 

@@ -458,14 +458,17 @@ LipClassificationResult classifyLips(const FdpFile& file, const ModelGeometry& m
         const float above = aboveMouthLine(c, g.projected[i]);
         const Lip bySide = above > 0.0f ? Lip::Upper : (above < 0.0f ? Lip::Lower : v.byFmcRule);
         const float difference = v.upperDistance - v.lowerDistance;  // NaN when neither front arrived
-        if (g.inCornerZone[i]) {
+        const float along = glm::dot(g.projected[i] - b0, b1 - b0) / glm::dot(b1 - b0, b1 - b0);
+        if (along < -1e-4f || along > 1.0f + 1e-4f) {
+            // Beyond the inner corners the lips have met and nothing parts them: what lies there is corner and
+            // cheek skin, which the continued mouth line divides as well as anything.
+            v.estimate = bySide;
+            v.ambiguous = std::isnan(difference) && !g.inCornerZone[i];
+        } else if (g.inCornerZone[i]) {
             v.ambiguous = std::fabs(above) <= ambiguity;
             v.estimate = bySide;
         } else if (!(std::fabs(difference) > ambiguity)) {
-            // Beyond the inner corners the lips have met: a tie there is cheek skin that either lip may take.
-            const float along = glm::dot(g.projected[i] - b0, b1 - b0) / glm::dot(b1 - b0, b1 - b0);
-            const bool betweenCorners = along >= -1e-4f && along <= 1.0f + 1e-4f;
-            v.ambiguous = betweenCorners || std::isnan(difference);
+            v.ambiguous = true;
             v.estimate = bySide;
         } else {
             v.estimate = difference < 0.0f ? Lip::Upper : Lip::Lower;

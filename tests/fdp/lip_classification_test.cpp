@@ -1,13 +1,16 @@
 // The lip classification on small hand-built mouths whose every vertex's true lip is known: cut apart and
 // welded across the opening, with the upper lip dipping below the corner line in the middle (thesis figure 2.6)
-// or not, upright, turned and z-up; the admission; the file's lists and reopening them.
+// or not, upright, turned and z-up; on generated faces whose mouth dips; the admission; the file's lists and
+// reopening them.
 
+#include "facegen/face_generator.h"
 #include "fdp/lip_classification.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -236,6 +239,111 @@ TEST_P(LipGolden, FindsExactlyWhatFmcGetsWrong)
         ASSERT_GE(index, 0) << corner;
         EXPECT_TRUE(lips.vertices[std::size_t(index)].ambiguous) << corner;
     }
+}
+
+// A generated face as the classification sees it: polygons fanned into triangles, the landmarks as points.
+struct GeneratedFace {
+    facegen::FaceModel face;
+    std::vector<std::vector<std::array<std::uint32_t, 3>>> triangles;
+    FdpFile file;
+
+    explicit GeneratedFace(const facegen::FaceOptions& options) : face(facegen::generateFace(options))
+    {
+        for (const facegen::FaceSurface& s : face.surfaces) {
+            auto& t = triangles.emplace_back();
+            for (const auto& polygon : s.faces)
+                for (std::size_t k = 2; k < polygon.size(); ++k)
+                    t.push_back({polygon[0], polygon[k - 1], polygon[k]});
+        }
+        for (const facegen::Landmark& l : face.landmarks) {
+            const FeaturePointId id = *parseFeaturePointId(l.id);
+            file.points.push_back(
+                {id.group, id.index, {l.position.x, l.position.y, l.position.z}, l.surface, l.vertex});
+        }
+    }
+    ModelGeometry model() const
+    {
+        ModelGeometry g;
+        for (std::size_t i = 0; i < face.surfaces.size(); ++i)
+            g.push_back({face.surfaces[i].name, face.surfaces[i].positions, TriangleView::of(triangles[i])});
+        return g;
+    }
+};
+
+struct GeneratedCase {
+    const char* name;
+    float dip;
+    glm::vec3 rotation;
+};
+
+class LipGoldenGenerated : public ::testing::TestWithParam<GeneratedCase> {};
+
+INSTANTIATE_TEST_SUITE_P(Faces, LipGoldenGenerated,
+                         ::testing::Values(GeneratedCase{"Level", 0.0f, {}}, GeneratedCase{"Dipping", 0.6f, {}},
+                                           GeneratedCase{"DippingTurned", 0.6f, {15.0f, -35.0f, 10.0f}},
+                                           GeneratedCase{"DippingZUp", 0.6f, {-90.0f, 0.0f, 0.0f}}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+// The truth comes from the skin's layout (facegen/skin_mesh.cpp): vertex 0 is the crown, then rows of `columns`
+// vertices from the top down, the copies of the mouth line for the lower lip after the rows. The mouth row is the
+// row of 2.2 (the upper lip's copy); every vertex before it is upper lip or above, every one after it (the lower
+// copies too) lower lip or below; on the mouth row only the vertices between the inner corners are the upper lip's
+// (beyond them the row is where the lips meet). The ears come last, far outside the lip region.
+TEST_P(LipGoldenGenerated, FindsExactlyWhatFmcGetsWrong)
+{
+    const GeneratedCase& c = GetParam();
+    facegen::FaceOptions options;
+    options.targetVertices = 6000;
+    options.upperLipDip = c.dip;
+    options.rotationDegrees = c.rotation;
+    const GeneratedFace face(options);
+    const auto& skinFaces = face.face.surfaces[0].faces;
+    const int columns = int(std::count_if(skinFaces.begin(), skinFaces.end(),
+                                          [](const auto& f) { return std::find(f.begin(), f.end(), 0u) != f.end(); }));
+    ASSERT_GT(columns, 8);
+    const int mouthRowStart = 1 + (face.file.find({2, 2})->vertex - 1) / columns * columns;
+
+    const LipClassificationResult result = classifyLips(face.file, face.model());
+    const LipClassification& lips = result.classification.value();
+    EXPECT_FALSE(lips.lipsJoinedAcrossOpening);
+    EXPECT_EQ(lips.surfaces, std::vector<int>{0});
+    const glm::vec2 corner[2] = {lips.baseLine[0], lips.baseLine[1]};
+    int wrongUpper = 0, atCorners = 0;
+    for (const LipVertexClass& v : lips.vertices) {
+        const glm::vec3 p = face.face.surfaces[0].positions[std::size_t(v.vertex)];
+        const glm::vec2 q = lips.frame.project(p);
+        const float along =
+            glm::dot(q - corner[0], corner[1] - corner[0]) / glm::dot(corner[1] - corner[0], corner[1] - corner[0]);
+        if (along < 0.0f || along > 1.0f) {
+            // Beyond the inner corners the lips have met; what lies there is corner and cheek skin, where the editor
+            // follows FMC's rule and doubts nothing.
+            EXPECT_FALSE(v.doubtful()) << "vertex " << v.vertex;
+            continue;
+        }
+        if (v.vertex >= mouthRowStart && v.vertex < mouthRowStart + columns && (along < 1e-3f || along > 1.0f - 1e-3f))
+            continue;  // an inner corner, on the row where the lips meet
+        const Lip truth = v.vertex < mouthRowStart + columns ? Lip::Upper : Lip::Lower;
+        const bool nearCorner =
+            std::min(glm::length(q - corner[0]), glm::length(q - corner[1])) < 0.15f * lips.frame.mouthWidth;
+        if (v.byFmcRule != truth) {
+            // Found: doubtful, and starting on the right lip unless it is a corner's, which the artist decides.
+            EXPECT_TRUE(v.doubtful()) << "vertex " << v.vertex;
+            EXPECT_TRUE(v.estimate == truth || (v.ambiguous && nearCorner)) << "vertex " << v.vertex;
+            wrongUpper += truth == Lip::Upper;
+        } else if (v.doubtful()) {
+            EXPECT_TRUE(v.ambiguous && nearCorner) << "vertex " << v.vertex;
+            ++atCorners;
+        }
+        if (!v.ambiguous) {
+            EXPECT_EQ(v.estimate, truth) << "vertex " << v.vertex;
+        }
+    }
+    // Thesis figure 2.6: with the dip, upper lip vertices lie below the corner line and FMC's rule calls them lower.
+    if (c.dip > 0.0f)
+        EXPECT_GE(wrongUpper, 10);
+    else
+        EXPECT_EQ(wrongUpper, 0);
+    EXPECT_LE(atCorners, 16);
 }
 
 TEST(LipClassification, TheRegionIsTheFrontOfTheLipSurfacesBetweenNoseAndChin)
