@@ -1,5 +1,8 @@
 #include "mesh_index.h"
 
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -31,6 +34,37 @@ std::vector<glm::vec3> strided(std::span<const glm::vec3> points, std::size_t co
     return out;
 }
 
+// The point of triangle abc closest to p (Ericson, Real-Time Collision Detection, 5.1.5).
+glm::vec3 closestOnTriangle(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c)
+{
+    const glm::vec3 ab = b - a, ac = c - a, ap = p - a;
+    const float d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+    if (d1 <= 0.0f && d2 <= 0.0f)
+        return a;
+    const glm::vec3 bp = p - b;
+    const float d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+    if (d3 >= 0.0f && d4 <= d3)
+        return b;
+    const float vc = d1 * d4 - d3 * d2;
+    if (vc <= 0.0f && d1 >= 0.0f && d3 <= 0.0f)
+        return a + ab * (d1 / (d1 - d3));
+    const glm::vec3 cp = p - c;
+    const float d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+    if (d6 >= 0.0f && d5 <= d6)
+        return c;
+    const float vb = d5 * d2 - d1 * d6;
+    if (vb <= 0.0f && d2 >= 0.0f && d6 <= 0.0f)
+        return a + ac * (d2 / (d2 - d6));
+    const float va = d3 * d6 - d5 * d4;
+    if (va <= 0.0f && (d4 - d3) >= 0.0f && (d5 - d6) >= 0.0f)
+        return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+    const float denom = va + vb + vc;
+    if (!(std::abs(denom) > 0.0f))
+        return a;  // degenerate
+    const float v = vb / denom, w = vc / denom;
+    return a + ab * v + ac * w;
+}
+
 }  // namespace
 
 MeshIndex::MeshIndex(const ModelGeometry& model) : m_model(model)
@@ -46,6 +80,65 @@ MeshIndex::MeshIndex(const ModelGeometry& model) : m_model(model)
     for (const SurfaceGeometry& surface : model)
         m_surfaces.emplace_back(surface.positions);
     m_diagonal = boundingDiagonal(model);
+    for (const SurfaceGeometry& surface : model) {
+        Box box{glm::vec3(std::numeric_limits<float>::max()), glm::vec3(std::numeric_limits<float>::lowest())};
+        for (const glm::vec3& p : surface.positions)
+            if (finite(p)) {
+                box.lo = glm::min(box.lo, p);
+                box.hi = glm::max(box.hi, p);
+            }
+        m_boxes.push_back(box);
+        // Counting sort of the corners by vertex.
+        const std::size_t n = surface.positions.size();
+        std::vector<std::uint32_t> first, triangles;
+        if (!surface.triangles.empty()) {
+            first.assign(n + 1, 0);
+            for (std::size_t t = 0; t < surface.triangles.size(); ++t)
+                for (std::uint32_t v : surface.triangles[t])
+                    if (v < n)
+                        ++first[v + 1];
+            for (std::size_t v = 0; v < n; ++v)
+                first[v + 1] += first[v];
+            triangles.resize(first[n]);
+            std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+            for (std::size_t t = 0; t < surface.triangles.size(); ++t) {
+                const auto tri = surface.triangles[t];
+                if (tri[0] < n && tri[1] < n && tri[2] < n)
+                    for (std::uint32_t v : tri)
+                        triangles[fill[v]++] = std::uint32_t(t);
+            }
+        }
+        m_firstTriangle.push_back(std::move(first));
+        m_triangles.push_back(std::move(triangles));
+    }
+}
+
+float MeshIndex::surfaceDistance(int surface, int near, const glm::vec3& p) const
+{
+    const SurfaceGeometry& g = m_model[std::size_t(surface)];
+    float best = glm::length(g.positions[std::size_t(near)] - p);
+    const std::vector<std::uint32_t>& first = m_firstTriangle[std::size_t(surface)];
+    if (first.empty())
+        return best;
+    const std::vector<std::uint32_t>& triangles = m_triangles[std::size_t(surface)];
+    for (std::uint32_t i = first[std::size_t(near)]; i < first[std::size_t(near) + 1]; ++i) {
+        const auto t = g.triangles[triangles[i]];
+        if (t[0] < g.positions.size() && t[1] < g.positions.size() && t[2] < g.positions.size())
+            best = std::min(
+                best, glm::length(closestOnTriangle(p, g.positions[t[0]], g.positions[t[1]], g.positions[t[2]]) - p));
+    }
+    return best;
+}
+
+std::vector<int> MeshIndex::surfacesWithin(const glm::vec3& p, float radius) const
+{
+    std::vector<int> out;
+    for (std::size_t s = 0; s < m_boxes.size(); ++s) {
+        const glm::vec3 d = glm::max(glm::vec3(0.0f), glm::max(m_boxes[s].lo - p, p - m_boxes[s].hi));
+        if (glm::length(d) <= radius)
+            out.push_back(int(s));
+    }
+    return out;
 }
 
 VertexRef MeshIndex::nearest(const glm::vec3& p, float* distance) const

@@ -10,6 +10,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -41,6 +42,12 @@ public:
     }
     bool contains(const VertexRef& v) const;
 
+    // The distance from `p` to `surface` near its vertex `near` (nearest to p): to the closest of the triangles
+    // around `near` when the surface has triangles, else to `near` itself.
+    float surfaceDistance(int surface, int near, const glm::vec3& p) const;
+    // The surfaces whose bounding box lies within `radius` of `p`.
+    std::vector<int> surfacesWithin(const glm::vec3& p, float radius) const;
+
     // About `count` vertices spread over the model (or one surface), every k-th one; all when there are fewer.
     std::vector<glm::vec3> sample(std::size_t count) const;
     std::vector<glm::vec3> sampleSurface(int surface, std::size_t count) const;
@@ -51,6 +58,14 @@ private:
     std::vector<VertexRef> m_refs;
     PointTree m_all;
     std::vector<PointTree> m_surfaces;
+    struct Box {
+        glm::vec3 lo, hi;
+    };
+    std::vector<Box> m_boxes;
+    // Per surface, the triangles around each vertex (compressed rows: vertex v's are
+    // m_triangles[s][m_firstTriangle[s][v] .. m_firstTriangle[s][v + 1])); empty without triangles.
+    std::vector<std::vector<std::uint32_t>> m_firstTriangle;
+    std::vector<std::vector<std::uint32_t>> m_triangles;
     float m_diagonal = 0.0f;
 };
 

@@ -3,6 +3,7 @@
 #include "linear_algebra.h"
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -128,43 +129,65 @@ MirrorPlane refineMirrorPlane(const MeshIndex& model, const MirrorPlane& start, 
     const std::vector<glm::vec3> samples = model.sample(2000);
     if (samples.size() < 3)
         return plane;
-    struct Pair {
-        glm::dvec3 p, q;
-        double distance;
-    };
-    std::vector<Pair> pairs;
+    // The mirror image M(x) = linear x + shift, first the start's reflection, improved by rigid ICP of the
+    // reflected samples onto the model: the nearest vertex of a badly reflected point is no mirror partner, but
+    // the best rigid correction of all of them together is.
+    glm::dmat3 linear = glm::dmat3(1.0) - 2.0 * glm::outerProduct(start.normal, start.normal);
+    glm::dvec3 shift = 2.0 * start.offset * start.normal;
+    std::vector<glm::dvec3> from, to;
+    std::vector<double> distances, weights;
     for (int i = 0; i <= iterations; ++i) {
-        pairs.clear();
-        for (const glm::vec3& s : samples) {
-            const glm::dvec3 p(s);
+        from.clear();
+        to.clear();
+        distances.clear();
+        for (const glm::vec3& p : samples) {
+            const glm::dvec3 image = linear * glm::dvec3(p) + shift;
             float d = 0.0f;
-            const VertexRef v = model.nearest(glm::vec3(plane.reflect(p)), &d);
-            if (v.surface >= 0)
-                pairs.push_back({p, glm::dvec3(model.position(v)), d});
+            const VertexRef v = model.nearest(glm::vec3(image), &d);
+            if (v.surface < 0)
+                continue;
+            from.push_back(image);
+            to.push_back(glm::dvec3(model.position(v)));
+            distances.push_back(d);
         }
-        std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.distance < b.distance; });
-        pairs.resize(std::max<std::size_t>(3, std::size_t(double(pairs.size()) * kKeptFraction)));
-        double sum = 0.0;
-        for (const Pair& pair : pairs)
-            sum += pair.distance * pair.distance;
-        plane.residual = std::sqrt(sum / double(pairs.size()));
+        std::vector<double> sorted = distances;
+        const std::size_t keep = std::max<std::size_t>(3, std::size_t(double(sorted.size()) * kKeptFraction));
+        std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(std::min(keep, sorted.size() - 1)),
+                         sorted.end());
+        const double limit = sorted[std::min(keep, sorted.size() - 1)];
+        weights.assign(distances.size(), 0.0);
+        double sum = 0.0, count = 0.0;
+        for (std::size_t k = 0; k < distances.size(); ++k)
+            if (distances[k] <= limit) {
+                weights[k] = 1.0;
+                sum += distances[k] * distances[k];
+                count += 1.0;
+            }
+        plane.residual = count > 0.0 ? std::sqrt(sum / count) : 0.0;
         if (i == iterations)
             break;
-        // p and its match q are mirror images: p - q lies along the normal, their midpoint on the plane. Longer
-        // pairs tell the direction better, so the directions are summed unnormalised.
-        glm::dvec3 direction(0.0);
-        for (const Pair& pair : pairs) {
-            const glm::dvec3 u = pair.p - pair.q;
-            direction += glm::dot(u, plane.normal) >= 0.0 ? u : -u;
-        }
-        if (!(glm::length(direction) > 0.0))
+        const std::optional<Similarity> step = fitRigid(from, to, weights);
+        if (!step)
             break;
-        plane.normal = glm::normalize(direction);
-        double offset = 0.0;
-        for (const Pair& pair : pairs)
-            offset += glm::dot(plane.normal, (pair.p + pair.q) * 0.5);
-        plane.offset = offset / double(pairs.size());
+        linear = step->rotation * linear;
+        shift = step->rotation * shift + step->translation;
     }
+    // The plane of M: its normal is the direction M reverses (the symmetric part's eigenvalue near -1), and the
+    // midpoint of a point and its image lies on it.
+    const glm::dmat3 symmetric = 0.5 * (linear + glm::transpose(linear));
+    std::vector<double> m(9), vectors;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+            m[std::size_t(r * 3 + c)] = symmetric[c][r];
+    symmetricEigen(m, 3, &vectors);
+    glm::dvec3 normal(vectors[6], vectors[7], vectors[8]);
+    if (glm::dot(normal, start.normal) < 0.0)
+        normal = -normal;
+    plane.normal = glm::normalize(normal);
+    double offset = 0.0;
+    for (const glm::vec3& p : samples)
+        offset += glm::dot(plane.normal, (glm::dvec3(p) + linear * glm::dvec3(p) + shift) * 0.5);
+    plane.offset = offset / double(samples.size());
     return plane;
 }
 

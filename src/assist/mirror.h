@@ -42,7 +42,7 @@ std::optional<MirrorPlane> mirrorPlaneFromPoints(const std::map<FeaturePointId, 
 
 // Improves `start` from the mesh's own symmetry: vertices are reflected, matched to their nearest vertex, and
 // the plane is refitted to those pairs (trimmed), `iterations` times. Keeps `start`'s side as the left.
-MirrorPlane refineMirrorPlane(const MeshIndex& model, const MirrorPlane& start, int iterations = 15);
+MirrorPlane refineMirrorPlane(const MeshIndex& model, const MirrorPlane& start, int iterations = 40);
 
 // The target's plane: from the accepted points when at least 2 pairs or 1 pair and 2 midline points are
 // accepted; otherwise from the mesh, started from the guide's own plane (from all its points) carried over by

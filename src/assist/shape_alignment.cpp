@@ -117,7 +117,7 @@ double trim(Round& round, std::vector<double>& weights)
 }
 
 ShapeAlignment icp(const MeshIndex& guide, const MeshIndex& target, const std::vector<glm::vec3>& guideSamples,
-                   const std::vector<glm::vec3>& targetSamples, Similarity t, int iterations)
+                   const std::vector<glm::vec3>& targetSamples, Similarity t, int iterations, const Anchors& anchors)
 {
     ShapeAlignment result;
     std::vector<double> weights;
@@ -125,6 +125,16 @@ ShapeAlignment icp(const MeshIndex& guide, const MeshIndex& target, const std::v
     for (int i = 0; i < iterations; ++i) {
         Round round = pairUp(guide, target, guideSamples, targetSamples, t);
         residual = trim(round, weights);
+        if (!anchors.from.empty() && anchors.from.size() == anchors.to.size() && anchors.share > 0.0 &&
+            anchors.share < 1.0) {
+            double kept = 0.0;
+            for (double w : weights)
+                kept += w;
+            const double each = kept * anchors.share / (1.0 - anchors.share) / double(anchors.from.size());
+            round.from.insert(round.from.end(), anchors.from.begin(), anchors.from.end());
+            round.to.insert(round.to.end(), anchors.to.begin(), anchors.to.end());
+            weights.insert(weights.end(), anchors.from.size(), each);
+        }
         const std::optional<Similarity> next = fitSimilarity(round.from, round.to, weights);
         if (!next)
             break;
@@ -140,12 +150,13 @@ ShapeAlignment icp(const MeshIndex& guide, const MeshIndex& target, const std::v
 
 }  // namespace
 
-ShapeAlignment refineAlignment(const MeshIndex& guide, const MeshIndex& target, const Similarity& start, int iterations,
-                               std::size_t samples)
+ShapeAlignment refineAlignment(const MeshIndex& guide, const MeshIndex& target,
+                               const std::vector<glm::vec3>& guideSamples, const std::vector<glm::vec3>& targetSamples,
+                               const Similarity& start, int iterations, const Anchors& anchors)
 {
-    if (guide.vertexCount() < 4 || target.vertexCount() < 4)
+    if (guideSamples.size() < 4 || targetSamples.size() < 4)
         return {};
-    return icp(guide, target, guide.sample(samples), target.sample(samples), start, iterations);
+    return icp(guide, target, guideSamples, targetSamples, start, iterations, anchors);
 }
 
 ShapeAlignment alignShapes(const MeshIndex& guide, const MeshIndex& target)
@@ -165,14 +176,14 @@ ShapeAlignment alignShapes(const MeshIndex& guide, const MeshIndex& target)
         start.scale = scale;
         start.rotation = rotation;
         start.translation = t.centre - scale * (rotation * g.centre);
-        candidates.push_back(icp(guide, target, guideCoarse, targetCoarse, start, 10));
+        candidates.push_back(icp(guide, target, guideCoarse, targetCoarse, start, 10, {}));
     }
     std::sort(candidates.begin(), candidates.end(),
               [](const ShapeAlignment& a, const ShapeAlignment& b) { return a.residual < b.residual; });
     const std::vector<glm::vec3> guideFine = guide.sample(1500), targetFine = target.sample(1500);
     ShapeAlignment best;
     for (std::size_t i = 0; i < std::min<std::size_t>(3, candidates.size()); ++i) {
-        const ShapeAlignment refined = icp(guide, target, guideFine, targetFine, candidates[i].transform, 25);
+        const ShapeAlignment refined = icp(guide, target, guideFine, targetFine, candidates[i].transform, 25, {});
         if (!best.ok || refined.residual < best.residual)
             best = refined;
     }

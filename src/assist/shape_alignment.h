@@ -9,6 +9,16 @@
 #include "assist/mesh_index.h"
 #include "assist/similarity.h"
 
+#include <glm/vec3.hpp>
+
+#include <span>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include <span>
+#include <vector>
+
 namespace fdp::assist {
 
 struct ShapeAlignment {
@@ -21,8 +31,17 @@ struct ShapeAlignment {
 
 ShapeAlignment alignShapes(const MeshIndex& guide, const MeshIndex& target);
 
-// Refines `start` by trimmed two-way ICP with scale on about `samples` vertices of each model.
-ShapeAlignment refineAlignment(const MeshIndex& guide, const MeshIndex& target, const Similarity& start, int iterations,
-                               std::size_t samples);
+// Point pairs that an ICP refinement must honour (the accepted points), with their share of the total weight
+// (the ICP pairs have the rest).
+struct Anchors {
+    std::span<const glm::dvec3> from, to;  // guide, target
+    double share = 0.5;
+};
+
+// Refines `start` by trimmed two-way ICP with scale, `iterations` rounds over the given vertex samples of each
+// model (MeshIndex::sample), held to `anchors` when there are any.
+ShapeAlignment refineAlignment(const MeshIndex& guide, const MeshIndex& target,
+                               const std::vector<glm::vec3>& guideSamples, const std::vector<glm::vec3>& targetSamples,
+                               const Similarity& start, int iterations, const Anchors& anchors = {});
 
 }  // namespace fdp::assist

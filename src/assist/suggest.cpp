@@ -17,6 +17,9 @@ constexpr float kHalfShapeResidual = 0.03f;
 // A surface whose votes are at least this share is matched beyond doubt.
 constexpr float kSureSurfaceShare = 0.6f;
 
+// Vertices of each model that refine an alignment from accepted points.
+constexpr std::size_t kRefineSamples = 800;
+
 bool finite(const glm::dvec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 float falloff(float value, float half) { return 1.0f / (1.0f + (value / half) * (value / half)); }
@@ -85,13 +88,16 @@ struct SuggestionEngine::State {
         std::sort(guidePoints.begin(), guidePoints.end(),
                   [](const GuidePoint& a, const GuidePoint& b) { return a.id < b.id; });
         faceSize = guideFaceSize(guidePoints, guideIndex);
+        guideSamples = guideIndex.sample(kRefineSamples);
+        targetSamples = targetIndex.sample(kRefineSamples);
     }
 
     const GuideFace& guide;
     MeshIndex guideIndex;
     MeshIndex targetIndex;
     std::vector<GuidePoint> guidePoints;
-    float faceSize = 0.0f;  // in guide units
+    float faceSize = 0.0f;                               // in guide units
+    std::vector<glm::vec3> guideSamples, targetSamples;  // for refining an alignment from accepted points
     std::once_flag shapeOnce;
     ShapeAlignment shape;
 };
@@ -141,6 +147,14 @@ Suggestions SuggestionEngine::suggest(const FdpFile& accepted, const SuggestOpti
     if (std::optional<Similarity> fitted = fitSimilarity(from, to)) {
         result.alignment = *fitted;
         result.alignedFrom = AlignmentSource::AcceptedPoints;
+        if (options.refineIterations > 0) {
+            // The accepted points say little about the parts far from them (ears, skull): the shapes do.
+            const ShapeAlignment refined =
+                refineAlignment(s.guideIndex, s.targetIndex, s.guideSamples, s.targetSamples, *fitted,
+                                options.refineIterations, {from, to, options.acceptedShare});
+            if (refined.ok)
+                result.alignment = refined.transform;
+        }
     } else {
         const ShapeAlignment& shape = shapeAlignment();
         if (!shape.ok)
@@ -166,9 +180,12 @@ Suggestions SuggestionEngine::suggest(const FdpFile& accepted, const SuggestOpti
         if (!options.only.empty() && std::find(options.only.begin(), options.only.end(), g.id) == options.only.end())
             continue;
         wanted.push_back(&g);
+    }
+    // Every surface that holds guide points takes part, so one whose points are all accepted still claims its
+    // target surface.
+    for (const GuidePoint& g : s.guidePoints)
         if (g.surface >= 0 && std::find(guideSurfaces.begin(), guideSurfaces.end(), g.surface) == guideSurfaces.end())
             guideSurfaces.push_back(g.surface);
-    }
     result.surfaces = matchSurfaces(s.guideIndex, s.targetIndex, map, guideSurfaces);
 
     struct Pending {

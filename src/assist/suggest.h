@@ -32,6 +32,10 @@ struct GuideFace {
 
 struct SuggestOptions {
     WarpOptions warp{.smoothing = 0.0, .affine = false};
+    // Rounds of ICP that refine the similarity fitted to the accepted points, held to them with
+    // `acceptedShare` of the weight; 0: the accepted points alone.
+    int refineIterations = 8;
+    double acceptedShare = 0.5;
     // Below this confidence a suggestion is flagged lowConfidence.
     float lowConfidenceBelow = 0.5f;
     // Empty: every standard point the guide defines and `accepted` does not. Otherwise only these (still

@@ -19,8 +19,9 @@ struct SurfaceMatch {
     float score = 0.0f;  // the share of the guide surface's votes that went to `target`, 0..1
 };
 
-// One entry per guide surface; surfaces not listed in `wanted` (when it is not empty) are left unmatched.
-// `map` carries a guide position to the target. `samples` vertices vote per surface.
+// One entry per guide surface, one to one where the votes allow (see the .cpp); surfaces not listed in `wanted` (when
+// it is not empty) are left unmatched. `map` carries a guide position to the target. `samples` vertices vote per
+// surface.
 std::vector<SurfaceMatch> matchSurfaces(const MeshIndex& guide, const MeshIndex& target,
                                         const std::function<glm::dvec3(const glm::dvec3&)>& map,
                                         std::span<const int> wanted = {}, std::size_t samples = 200);

@@ -10,19 +10,30 @@
 
 #include <glm/vec3.hpp>
 
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace fdp::assist::testing {
 
-// A generated model with its geometry view and its answer.
+// A generated model with its geometry view (with triangles, as a VRML scene has them) and its answer.
 struct GeneratedFace {
     explicit GeneratedFace(const facegen::FaceOptions& options)
         : model(facegen::generateFace(options)), geometry(geometryOf(model)), truth(facegen::toFdpFile(model, "face"))
-    {}
+    {
+        triangles.resize(model.surfaces.size());
+        for (std::size_t s = 0; s < model.surfaces.size(); ++s) {
+            for (const std::vector<std::uint32_t>& face : model.surfaces[s].faces)
+                for (std::size_t k = 2; k < face.size(); ++k)
+                    triangles[s].push_back({face[0], face[k - 1], face[k]});
+            geometry[s].triangles = TriangleView::of(triangles[s]);
+        }
+    }
     GeneratedFace(const GeneratedFace&) = delete;
 
     facegen::FaceModel model;
+    std::vector<std::vector<std::array<std::uint32_t, 3>>> triangles;
     ModelGeometry geometry;
     FdpFile truth;
 
@@ -56,5 +67,19 @@ inline facegen::FaceOptions faceOptions(int variant, std::size_t vertices, float
 
 // The standard guide face's options (scripts/make-guide-face).
 inline facegen::FaceOptions guideOptions() { return faceOptions(0, 14000, 1.0f, glm::vec3(0.0f)); }
+
+// Built once per test program, on first use.
+inline const GeneratedFace& standardGuide()
+{
+    static const GeneratedFace guide(guideOptions());
+    return guide;
+}
+
+// A target unlike the guide in every respect: variant, density, scale and pose.
+inline const GeneratedFace& turnedTarget()
+{
+    static const GeneratedFace target(faceOptions(6, 8000, 1.6f, glm::vec3(-12.0f, 28.0f, 6.0f)));
+    return target;
+}
 
 }  // namespace fdp::assist::testing

@@ -84,6 +84,7 @@ protected:
             for (const Suggestion& p : s.points) {
                 const double e = 100.0 * glm::length(p.position - target.truePosition(p.id)) / unit;
                 face.push_back(e);
+                // FDP_ASSIST_DEBUG=1 lists the points off by more than 3%.
                 if (std::getenv("FDP_ASSIST_DEBUG") && e > 3.0)
                     std::printf("  %s %.1f%% conf %.2f warp %.3f snap %.3f surf %d/%.2f\n",
                                 formatFeaturePointId(p.id).c_str(), e, p.confidence, p.warpShift, p.snapDistance,
