@@ -88,6 +88,16 @@ MeshIndex::MeshIndex(const ModelGeometry& model) : m_model(model)
                 box.hi = glm::max(box.hi, p);
             }
         m_boxes.push_back(box);
+        std::vector<float> gaps;
+        const PointTree& tree = m_surfaces[m_boxes.size() - 1];
+        const std::size_t step = std::max<std::size_t>(1, surface.positions.size() / 101);
+        for (std::size_t v = step / 2; v < surface.positions.size(); v += step) {
+            const PointTree::Hit hit = tree.nearest(surface.positions[v], [v](int i) { return std::size_t(i) != v; });
+            if (hit.found())
+                gaps.push_back(hit.distance);
+        }
+        std::nth_element(gaps.begin(), gaps.begin() + std::ptrdiff_t(gaps.size() / 2), gaps.end());
+        m_spacing.push_back(gaps.empty() ? 0.0f : gaps[gaps.size() / 2]);
         // Counting sort of the corners by vertex.
         const std::size_t n = surface.positions.size();
         std::vector<std::uint32_t> first, triangles;

@@ -45,6 +45,9 @@ public:
     // The distance from `p` to `surface` near its vertex `near` (nearest to p): to the closest of the triangles
     // around `near` when the surface has triangles, else to `near` itself.
     float surfaceDistance(int surface, int near, const glm::vec3& p) const;
+    // The typical distance between neighbouring vertices of `surface` (the median over a sample of the distance
+    // to the nearest other vertex); 0 for a surface with fewer than 2 vertices.
+    float spacing(int surface) const { return m_spacing[std::size_t(surface)]; }
     // The surfaces whose bounding box lies within `radius` of `p`.
     std::vector<int> surfacesWithin(const glm::vec3& p, float radius) const;
 
@@ -62,6 +65,7 @@ private:
         glm::vec3 lo, hi;
     };
     std::vector<Box> m_boxes;
+    std::vector<float> m_spacing;
     // Per surface, the triangles around each vertex (compressed rows: vertex v's are
     // m_triangles[s][m_firstTriangle[s][v] .. m_firstTriangle[s][v + 1])); empty without triangles.
     std::vector<std::vector<std::uint32_t>> m_firstTriangle;

@@ -10,8 +10,9 @@
 namespace fdp::assist {
 namespace {
 
-// Distances at which a confidence factor has fallen to one half, in units of the face size (|3.5 - 2.1|).
-constexpr float kHalfSnap = 0.03f;
+// Distances at which a confidence factor has fallen to one half, in units of the face size (|3.5 - 2.1|); the
+// snap's is what exceeds the mesh's vertex spacing.
+constexpr float kHalfSnap = 0.02f;
 constexpr float kHalfWarp = 0.08f;
 constexpr float kHalfShapeResidual = 0.03f;
 // A surface whose votes are at least this share is matched beyond doubt.
@@ -250,8 +251,10 @@ Suggestions SuggestionEngine::suggest(const FdpFile& accepted, const SuggestOpti
         out.position = s.targetIndex.position(v);
         out.warpShift = float(glm::length(p.predicted - p.aligned)) / size;
         out.snapDistance = distance / size;
+        // Up to one vertex spacing is what any snap costs on that mesh; only the rest speaks against the point.
+        const float excessSnap = std::max(0.0f, distance - s.targetIndex.spacing(v.surface)) / size;
         out.surfaceMatch = p.match;
-        out.confidence = std::min(1.0f, p.match / kSureSurfaceShare) * falloff(out.snapDistance, kHalfSnap) *
+        out.confidence = std::min(1.0f, p.match / kSureSurfaceShare) * falloff(excessSnap, kHalfSnap) *
                          falloff(out.warpShift, kHalfWarp) * alignFactor * (out.vertexShared ? 0.5f : 1.0f);
         out.lowConfidence = out.confidence < options.lowConfidenceBelow;
         result.points.push_back(out);

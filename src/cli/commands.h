@@ -16,5 +16,7 @@ int runRematch(std::span<const std::string_view> args, std::ostream& out, std::o
 int runValidate(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 // lips: 1 when lip mode cannot be admitted (points missing).
 int runLips(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+// suggest: 1 when nothing could be suggested, 2 for wrong arguments and unreadable inputs.
+int runSuggest(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
 }  // namespace fdp::cli

@@ -21,6 +21,8 @@ commands:
   validate MODEL FDP [--profile FILE] [--json]
                                      check a .fdp against its model (missing points, sides, order, surfaces)
   lips MODEL FDP [-o OUT.fdp]        upper and lower lip vertices: counts, the doubtful ones, the NUL/NLL lists
+  suggest MODEL [--guide GUIDE.wrl] [--fdp PARTIAL.fdp] -o OUT.fdp
+                                     suggest every point not yet placed, from a guide face
 
 Run 'fdptool COMMAND --help' for the options of one command.
 )";
@@ -62,6 +64,8 @@ int main(int argc, char** argv)
         return fdp::cli::runValidate(rest, std::cout, std::cerr);
     if (command == "lips")
         return fdp::cli::runLips(rest, std::cout, std::cerr);
+    if (command == "suggest")
+        return fdp::cli::runSuggest(rest, std::cout, std::cerr);
     std::cerr << "fdptool: unknown command '" << command << "'\n" << kUsage;
     return 2;
 }

@@ -1,0 +1,181 @@
+#include "commands.h"
+
+#include "assist/suggest.h"
+#include "fdp/fdp_file.h"
+#include "fdp/model_geometry.h"
+#include "vrml/loader.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+namespace fdp::cli {
+
+namespace {
+
+constexpr const char* kSuggestUsage = R"(usage: fdptool suggest MODEL [--guide GUIDE.wrl] [--fdp PARTIAL.fdp] -o OUT.fdp
+
+Suggests every feature point of MODEL that PARTIAL does not define, from a guide face whose points are known
+(docs/assisted-placement.md): the guide is aligned to the accepted points (3 or more; else to the model's
+shape), bent through them, and each point snapped to the nearest free vertex of the matching surface. Writes
+the accepted points and the suggestions to OUT (atomically; OUT may be PARTIAL) and lists the suggestions of
+low confidence, which want a look.
+
+  --guide GUIDE.wrl   a guide face with GUIDE.fdp beside it; default: the standard guide face
+  --fdp PARTIAL.fdp   points already placed (kept as they are); default: none
+
+Exit status: 0 written, 1 nothing could be suggested, 2 wrong arguments or an input that cannot be read (the
+messages name file, line and column).
+)";
+
+// As the editor finds it: installed beside the executable's share folder, else in the source tree it was built from.
+std::string standardGuideFace()
+{
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        const std::filesystem::path installed =
+            exe.parent_path() / ".." / "share" / "fdpedit" / "guide_faces" / "standard.wrl.gz";
+        if (std::filesystem::exists(installed, ec))
+            return std::filesystem::weakly_canonical(installed, ec).string();
+    }
+    return FDP_SOURCE_GUIDE_FACES "/standard.wrl.gz";
+}
+
+// NAME.fdp beside NAME.wrl or NAME.wrl.gz.
+std::string fdpBeside(const std::string& model)
+{
+    std::filesystem::path p(model);
+    if (p.extension() == ".gz")
+        p.replace_extension();
+    p.replace_extension(".fdp");
+    return p.string();
+}
+
+std::string percent(float fraction)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f%%", double(fraction) * 100.0);
+    return buf;
+}
+
+std::string fixed(float value)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f", double(value));
+    return buf;
+}
+
+const char* alignmentText(assist::AlignmentSource source)
+{
+    switch (source) {
+        case assist::AlignmentSource::AcceptedPoints: return "aligned to the accepted points";
+        case assist::AlignmentSource::Shapes: return "aligned by shape (fewer than 3 accepted points fit)";
+        case assist::AlignmentSource::Failed: return "not aligned";
+    }
+    return "";
+}
+
+}  // namespace
+
+int runSuggest(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
+{
+    std::string model, guidePath, partialPath, output;
+    const auto wrong = [&](const std::string& message) {
+        err << "fdptool suggest: " << message << "\n" << kSuggestUsage;
+        return 2;
+    };
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string_view a = args[i];
+        if (a == "--help" || a == "-h") {
+            out << kSuggestUsage;
+            return 0;
+        }
+        if (a == "-o" || a == "--output" || a == "--guide" || a == "--fdp") {
+            if (i + 1 >= args.size())
+                return wrong("option '" + std::string(a) + "' needs a value");
+            std::string& value = a == "--guide" ? guidePath : a == "--fdp" ? partialPath : output;
+            value = std::string(args[++i]);
+        } else if (a.starts_with("-") && a != "-") {
+            return wrong("unknown option '" + std::string(a) + "'");
+        } else if (model.empty()) {
+            model = std::string(a);
+        } else {
+            return wrong("'" + std::string(a) + "' is extra: give one model");
+        }
+    }
+    if (model.empty())
+        return wrong("give a model");
+    if (output.empty())
+        return wrong("no output file given (-o OUT.fdp)");
+    if (guidePath.empty())
+        guidePath = standardGuideFace();
+
+    const auto loadModel = [&](const std::string& path) {
+        vrml::LoadResult loaded = vrml::loadFile(path);
+        if (!loaded.ok())
+            for (const vrml::Diagnostic& d : loaded.diagnostics)
+                err << d.format() << '\n';
+        return loaded;
+    };
+    const auto readPoints = [&](const std::string& path, FdpFile& file) {
+        const ReadResult read = readFdpFile(path);
+        for (const FdpDiagnostic& d : read.diagnostics)
+            err << d.format() << '\n';
+        if (!read.loaded || read.hasErrors()) {
+            err << "fdptool suggest: " << path << " has errors; nothing written\n";
+            return false;
+        }
+        file = read.file;
+        return true;
+    };
+    const vrml::LoadResult target = loadModel(model);
+    if (!target.ok())
+        return 2;
+    const vrml::LoadResult guideScene = loadModel(guidePath);
+    if (!guideScene.ok())
+        return 2;
+    assist::GuideFace guide;
+    guide.geometry = geometryOf(*guideScene.scene);
+    if (!readPoints(fdpBeside(guidePath), guide.points))
+        return 2;
+    FdpFile partial;
+    if (!partialPath.empty() && !readPoints(partialPath, partial))
+        return 2;
+
+    const ModelGeometry geometry = geometryOf(*target.scene);
+    const assist::Suggestions suggestions = assist::suggest(guide, geometry, partial);
+    if (suggestions.points.empty()) {
+        err << "fdptool suggest: nothing could be suggested (" << alignmentText(suggestions.alignedFrom)
+            << "; the guide has " << guide.points.points.size() << " points, " << partial.points.size()
+            << " are accepted)\n";
+        return 1;
+    }
+    for (const assist::Suggestion& s : suggestions.points) {
+        if (!s.lowConfidence)
+            continue;
+        const FeaturePointInfo* info = findFeaturePoint(s.id);
+        out << "low confidence " << formatFeaturePointId(s.id) << " (" << (info ? info->description : "") << ") at "
+            << s.vertex.surface << '.' << s.vertex.vertex << ": " << fixed(s.confidence) << " (snap "
+            << percent(s.snapDistance) << ", warp " << percent(s.warpShift) << ", surface match "
+            << percent(s.surfaceMatch) << (s.vertexShared ? ", vertex shared" : "") << ")\n";
+    }
+
+    FdpFile result = partial;
+    for (const assist::Suggestion& s : suggestions.points)
+        result.points.push_back(s.toFeaturePoint());
+    result.surfaces = surfaceRecords(geometry);
+    if (result.headerRest.empty())
+        result.headerRest = std::filesystem::path(model).filename().string() + " 0 0 0 0 0 0";
+    std::string error;
+    if (!writeFdpFile(result, output, &error)) {
+        err << "fdptool suggest: " << error << '\n';
+        return 2;
+    }
+    out << "suggested " << suggestions.points.size() << " points (" << suggestions.lowConfidenceCount()
+        << " of low confidence) from " << partial.points.size() << " accepted, "
+        << alignmentText(suggestions.alignedFrom) << "\nwrote " << output << '\n';
+    return 0;
+}
+
+}  // namespace fdp::cli
