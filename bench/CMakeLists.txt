@@ -12,3 +12,7 @@ if(TARGET fdp_render)
   add_executable(pick_bench pick_bench.cpp)
   target_link_libraries(pick_bench PRIVATE fdp_render benchmark::benchmark)
 endif()
+
+# Assisted placement: the update after an accepted point on a 100k-vertex target against one nearest-vertex pass.
+add_executable(suggest_bench suggest_bench.cpp)
+target_link_libraries(suggest_bench PRIVATE fdp_assist fdp_facegen benchmark::benchmark)

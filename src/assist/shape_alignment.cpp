@@ -163,7 +163,7 @@ ShapeAlignment alignShapes(const MeshIndex& guide, const MeshIndex& target)
 {
     if (guide.vertexCount() < 4 || target.vertexCount() < 4)
         return {};
-    const std::vector<glm::vec3> guideCoarse = guide.sample(300), targetCoarse = target.sample(300);
+    const std::vector<glm::vec3> guideCoarse = guide.sample(200), targetCoarse = target.sample(200);
     const Frame g = principalFrame(guide.sample(4000)), t = principalFrame(target.sample(4000));
     const double scale = g.radius > 0.0 ? t.radius / g.radius : 1.0;
     std::vector<ShapeAlignment> candidates;
@@ -176,14 +176,14 @@ ShapeAlignment alignShapes(const MeshIndex& guide, const MeshIndex& target)
         start.scale = scale;
         start.rotation = rotation;
         start.translation = t.centre - scale * (rotation * g.centre);
-        candidates.push_back(icp(guide, target, guideCoarse, targetCoarse, start, 10, {}));
+        candidates.push_back(icp(guide, target, guideCoarse, targetCoarse, start, 8, {}));
     }
     std::sort(candidates.begin(), candidates.end(),
               [](const ShapeAlignment& a, const ShapeAlignment& b) { return a.residual < b.residual; });
-    const std::vector<glm::vec3> guideFine = guide.sample(1500), targetFine = target.sample(1500);
+    const std::vector<glm::vec3> guideFine = guide.sample(1000), targetFine = target.sample(1000);
     ShapeAlignment best;
     for (std::size_t i = 0; i < std::min<std::size_t>(3, candidates.size()); ++i) {
-        const ShapeAlignment refined = icp(guide, target, guideFine, targetFine, candidates[i].transform, 25, {});
+        const ShapeAlignment refined = icp(guide, target, guideFine, targetFine, candidates[i].transform, 20, {});
         if (!best.ok || refined.residual < best.residual)
             best = refined;
     }

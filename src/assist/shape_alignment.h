@@ -4,7 +4,8 @@
 // when too few points are accepted to fit it from pairs: the principal axes of both models give 24 candidate
 // orientations (every proper matching of axes and their signs, since a head's width and depth are too alike to
 // trust the order of the axes), each refined by trimmed, two-way ICP with scale; the one that fits best wins.
-// Robust to any pose of either model; about 0.3 s for a 100k-vertex target. Plain C++20 + GLM.
+// Robust to any pose of either model; about 1 s for a 100k-vertex target (docs/assisted-placement.md). Plain
+// C++20 + GLM.
 
 #include "assist/mesh_index.h"
 #include "assist/similarity.h"
