@@ -8,6 +8,7 @@ add_library(fdp_app STATIC
   editor_actions.cpp
   point_markers.cpp
   points_file_controller.cpp
+  lip_mode_controller.cpp
   ${FDP_RESOURCES})
 set_target_properties(fdp_app PROPERTIES AUTOMOC ON)
 target_include_directories(fdp_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -69,6 +69,27 @@ EditorActions::EditorActions(QObject* parent)
                     {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_V)}, "validate");
     stepOrder = make(parent, QObject::tr("Step &order..."), QObject::tr("Your own order of the points"), {});
 
+    lipMode =
+        make(parent, QObject::tr("Check &lips"),
+             QObject::tr("Lip mode: the upper and lower lip vertices FMC would move, the doubtful ones to decide"),
+             {QKeySequence(Qt::CTRL | Qt::Key_L)}, "lips");
+    lipMode->setCheckable(true);
+    assignUpper = make(parent, QObject::tr("Assign to &upper lip"),
+                       QObject::tr("Put the selected vertices on the upper lip"), {QKeySequence(Qt::Key_U)});
+    assignLower = make(parent, QObject::tr("Assign to lo&wer lip"),
+                       QObject::tr("Put the selected vertices on the lower lip"), {QKeySequence(Qt::Key_L)});
+    selectUndecided = make(parent, QObject::tr("Select &doubtful"),
+                           QObject::tr("Select the doubtful vertices not decided yet"), {QKeySequence(Qt::Key_D)});
+    clearSelection = make(parent, QObject::tr("Select &none"), QObject::tr("Clear the selection"),
+                          {QKeySequence(Qt::ALT | Qt::Key_A)});
+    frameMouth = make(parent, QObject::tr("Frame &mouth"), QObject::tr("Fit the lip region in the view"),
+                      {QKeySequence(Qt::Key_M)});
+    isolateLips = make(parent, QObject::tr("Isolate &lip surface"),
+                       QObject::tr("Show only the surface the lips are on, to reach the inner contour"),
+                       {QKeySequence(Qt::SHIFT | Qt::Key_Slash)});
+    for (QAction* a : {assignUpper, assignLower, selectUndecided, clearSelection, frameMouth, isolateLips})
+        a->setEnabled(false);
+
     modes = new QActionGroup(parent);
     textured = make(parent, QObject::tr("&Textured"), QObject::tr("Materials, lighting and textures"),
                     {QKeySequence(Qt::Key_6)}, "mode-textured");

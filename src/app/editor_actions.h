@@ -33,6 +33,14 @@ struct EditorActions {
     QAction* validate;
     QAction* stepOrder;
 
+    QAction* lipMode;
+    QAction* assignUpper;
+    QAction* assignLower;
+    QAction* selectUndecided;
+    QAction* clearSelection;
+    QAction* frameMouth;
+    QAction* isolateLips;
+
     QActionGroup* modes;
     QAction* textured;
     QAction* solid;

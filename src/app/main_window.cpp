@@ -1,6 +1,7 @@
 #include "main_window.h"
 
 #include "editor_actions.h"
+#include "lip_mode_controller.h"
 #include "point_markers.h"
 #include "points_file_controller.h"
 
@@ -10,6 +11,8 @@
 #include "fdp/validate.h"
 #include "views/feature_point_panel.h"
 #include "views/guide_view.h"
+#include "views/lip_panel.h"
+#include "document/lip_session.h"
 #include "views/messages_panel.h"
 #include "views/preferences_dialog.h"
 #include "views/shortcut_sheet.h"
@@ -112,10 +115,18 @@ void MainWindow::createDocks()
 {
     // As in the thesis: the guide face top right, the point controls under it; the surfaces on the left.
     m_guide = new GuideView(this);
-    auto* guideDock = new QDockWidget(tr("Guide face"), this);
-    guideDock->setObjectName("guideDock");
-    guideDock->setWidget(m_guide);
-    addDockWidget(Qt::RightDockWidgetArea, guideDock);
+    m_guideDock = new QDockWidget(tr("Guide face"), this);
+    m_guideDock->setObjectName("guideDock");
+    m_guideDock->setWidget(m_guide);
+    addDockWidget(Qt::RightDockWidgetArea, m_guideDock);
+
+    // Lip mode takes the guide's place (thesis 5.3: in this mode there is no use for a guide face).
+    m_lipPanel = new LipPanel(m_document->lips(), this);
+    m_lipDock = new QDockWidget(tr("Lips"), this);
+    m_lipDock->setObjectName("lipsDock");
+    m_lipDock->setWidget(m_lipPanel);
+    addDockWidget(Qt::RightDockWidgetArea, m_lipDock);
+    m_lipDock->hide();
 
     m_pointPanel = new FeaturePointPanel(m_document, this);
     auto* pointDock = new QDockWidget(tr("Feature points"), this);
@@ -172,6 +183,12 @@ void MainWindow::createMenus()
     points->addAction(a.stepOrder);
     points->addSeparator();
     points->addAction(a.validate);
+    points->addSeparator();
+    points->addAction(a.lipMode);
+    QMenu* lips = points->addMenu(tr("&Lips"));
+    for (QAction* action :
+         {a.assignUpper, a.assignLower, a.selectUndecided, a.clearSelection, a.frameMouth, a.isolateLips})
+        lips->addAction(action);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     for (QAction* mode : a.modes->actions())
@@ -231,6 +248,7 @@ void MainWindow::createToolBar()
     bar->addAction(a.showAll);
     bar->addSeparator();
     bar->addAction(a.validate);
+    bar->addAction(a.lipMode);
     bar->addAction(a.screenshot);
 }
 
@@ -369,6 +387,19 @@ void MainWindow::connectPointActions()
     connect(a.stepOrder, &QAction::triggered, this, &MainWindow::editStepOrder);
     m_pointPanel->setActions(a.previousPoint, a.nextPoint, a.acceptPoint, a.clearPoint);
 
+    m_lipMode = new LipModeController(m_document, m_viewport, a, m_guideDock, m_lipDock, this);
+    m_lipPanel->setActions(
+        {a.assignUpper, a.assignLower, a.selectUndecided, a.clearSelection, a.frameMouth, a.isolateLips, a.lipMode});
+    connect(m_lipMode, &LipModeController::markersChanged, this, &MainWindow::updateMarkers);
+    connect(m_document, &Document::pointChanged, this, [this] {
+        const bool all = m_document->requiredDefinedCount() == m_document->requiredCount();
+        if (all && !m_allRequiredDefined && !m_document->undoStack()->isClean() && m_document->model())
+            m_lipMode->offerLipCheck();
+        m_allRequiredDefined = all;
+    });
+    connect(m_document, &Document::pointsReset, this,
+            [this] { m_allRequiredDefined = m_document->requiredDefinedCount() == m_document->requiredCount(); });
+
     for (auto signal : {&Document::pointsReset, &Document::candidateChanged})
         connect(m_document, signal, this, &MainWindow::updateMarkers);
     connect(m_document, &Document::pointChanged, this, &MainWindow::updateMarkers);
@@ -439,7 +470,10 @@ void MainWindow::updatePointLabel()
                  hint.isEmpty() ? QString() : QStringLiteral(" &mdash; ") + hint.toHtmlEscaped()));
 }
 
-void MainWindow::updateMarkers() { m_viewport->setMarkers(pointMarkers(*m_document)); }
+void MainWindow::updateMarkers()
+{
+    m_viewport->setMarkers(m_document->lips()->isActive() ? lipMarkers(*m_document) : pointMarkers(*m_document));
+}
 
 void MainWindow::updateTitle()
 {

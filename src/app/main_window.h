@@ -9,6 +9,7 @@ class QLabel;
 class QProgressBar;
 class QToolButton;
 class QMenu;
+class QDockWidget;
 class QLockFile;
 
 namespace fdp {
@@ -21,6 +22,8 @@ class MessagesPanel;
 class FeaturePointPanel;
 class GuideView;
 class PointsFileController;
+class LipModeController;
+class LipPanel;
 class Autosave;
 struct Recovery;
 struct EditorActions;
@@ -48,6 +51,8 @@ public:
     FeaturePointPanel* pointPanel() const { return m_pointPanel; }
     GuideView* guideView() const { return m_guide; }
     PointsFileController* pointsFile() const { return m_pointsFile; }
+    LipModeController* lipMode() const { return m_lipMode; }
+    LipPanel* lipPanel() const { return m_lipPanel; }
     Autosave* autosave() const { return m_autosave; }
     // The guide face used when the preferences name none: guide_faces/standard.wrl.gz.
     static QString standardGuideFace();
@@ -99,7 +104,12 @@ private:
     FeaturePointPanel* m_pointPanel;
     GuideView* m_guide;
     PointsFileController* m_pointsFile;
-    QString m_pendingPoints;  // to open when the model being loaded arrives
+    LipModeController* m_lipMode = nullptr;
+    LipPanel* m_lipPanel = nullptr;
+    QDockWidget* m_guideDock = nullptr;
+    QDockWidget* m_lipDock = nullptr;
+    bool m_allRequiredDefined = false;  // to offer the lip check once, when the last required point is accepted
+    QString m_pendingPoints;            // to open when the model being loaded arrives
     Autosave* m_autosave;
     std::unique_ptr<Recovery> m_recovery;        // offered or being restored after a crash
     std::unique_ptr<QLockFile> m_recoveryClaim;  // so no other editor offers it meanwhile

@@ -1,6 +1,7 @@
 #include "point_markers.h"
 
 #include "document/document.h"
+#include "document/lip_session.h"
 
 namespace fdp {
 
@@ -31,6 +32,29 @@ std::vector<render::Marker> pointMarkers(const Document& document)
         if (const std::optional<Position> at = document.vertexPosition(*candidate))
             markers.push_back({toVec(*at), render::MarkerKind::Candidate, formatFeaturePointId(current)});
     }
+    return markers;
+}
+
+std::vector<render::Marker> lipMarkers(const Document& document)
+{
+    std::vector<render::Marker> markers;
+    const LipSession* lips = document.lips();
+    const LipClassification* c = lips->classification();
+    const vrml::Scene* scene = document.scene();
+    if (!lips->isActive() || !c || !scene)
+        return markers;
+    const auto positionOf = [scene](const LipVertexClass& v) {
+        return scene->surfaces[std::size_t(v.surface)].positions[std::size_t(v.vertex)];
+    };
+    markers.reserve(c->vertices.size() + lips->selection().size());
+    for (std::size_t i = 0; i < c->vertices.size(); ++i) {
+        const render::MarkerKind kind = lips->isUndecided(int(i))             ? render::MarkerKind::LipDoubtful
+                                        : lips->assignment()[i] == Lip::Upper ? render::MarkerKind::LipUpper
+                                                                              : render::MarkerKind::LipLower;
+        markers.push_back({positionOf(c->vertices[i]), kind, {}});
+    }
+    for (int i : lips->selection())
+        markers.push_back({positionOf(c->vertices[std::size_t(i)]), render::MarkerKind::Selected, {}});
     return markers;
 }
 

@@ -13,4 +13,8 @@ class Document;
 // the candidate vertex (Candidate). Labels are the point ids.
 std::vector<render::Marker> pointMarkers(const Document& document);
 
+// Lip mode: every lip region vertex by its assignment (LipUpper, LipLower), the doubtful ones the artist has not
+// decided yet as LipDoubtful, and a Selected ring on each selected vertex. Empty outside lip mode.
+std::vector<render::Marker> lipMarkers(const Document& document);
+
 }  // namespace fdp

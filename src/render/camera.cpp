@@ -135,6 +135,21 @@ void Camera::setPreset(ViewPreset preset)
     m_orientation = fromYawPitch(yaw, pitch);
 }
 
+void Camera::lookAlong(const glm::vec3& direction, const glm::vec3& up)
+{
+    const float length = glm::length(direction);
+    if (!(length > 0.0f) || !std::isfinite(length))
+        return;
+    const glm::vec3 z = -direction / length;  // the camera looks down its own -z
+    const glm::vec3 y0 = up - glm::dot(up, z) * z;
+    const float upLength = glm::length(y0);
+    if (!(upLength > 1e-6f * glm::length(up)) || !std::isfinite(upLength))
+        return;
+    const glm::vec3 y = y0 / upLength;
+    const glm::vec3 x = glm::cross(y, z);
+    m_orientation = glm::normalize(glm::quat_cast(glm::mat3(x, y, z)));
+}
+
 void Camera::orbit(const glm::vec2& from, const glm::vec2& to, const Viewport& viewport)
 {
     if (m_navigation == NavigationStyle::Turntable) {

@@ -53,6 +53,9 @@ public:
     void focus(const glm::vec3& point, float radius);
     // Sets the viewing direction only; target and distance stay.
     void setPreset(ViewPreset preset);
+    // Looks along `direction` with `up` as near the screen's up as it can be (the face frame of a turned or z-up
+    // model). Target and distance stay. A zero direction, or an up parallel to it, leaves the camera unchanged.
+    void lookAlong(const glm::vec3& direction, const glm::vec3& up);
 
     // Mouse drags, in device pixels. Turntable: half a turn per viewport height, about world +y and the camera's
     // x axis; it removes any roll a trackball drag left and stops half a degree short of the poles (a preset

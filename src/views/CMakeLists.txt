@@ -13,6 +13,7 @@ add_library(fdp_views STATIC
   step_order_dialog.cpp
   guide_camera.cpp
   guide_view.cpp
+  lip_panel.cpp
 )
 set_target_properties(fdp_views PROPERTIES AUTOMOC ON)
 target_include_directories(fdp_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -5,6 +5,7 @@
 
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QPainter>
 #include <QWheelEvent>
 
 #include <cmath>
@@ -14,6 +15,31 @@ namespace fdp {
 namespace {
 
 constexpr float kDragThreshold = 4.0f;  // logical pixels a press may move and still be a click
+
+// Draws the selection box or lasso over the 3D view; mouse events pass through it to the view.
+class SelectionOverlay : public QWidget {
+public:
+    SelectionOverlay(const QPolygonF* shape, QWidget* parent) : QWidget(parent), m_shape(shape)
+    {
+        setAttribute(Qt::WA_TransparentForMouseEvents);
+        setAttribute(Qt::WA_NoSystemBackground);
+    }
+
+protected:
+    void paintEvent(QPaintEvent*) override
+    {
+        if (m_shape->size() < 2)
+            return;
+        QPainter painter(this);
+        painter.setRenderHint(QPainter::Antialiasing);
+        painter.setBrush(QColor(120, 170, 255, 40));
+        painter.setPen(QPen(QColor(235, 240, 255, 230), 1.0, Qt::DashLine));
+        painter.drawPolygon(*m_shape);
+    }
+
+private:
+    const QPolygonF* m_shape;
+};
 
 glm::vec3 toGlm(const QColor& c) { return {float(c.redF()), float(c.greenF()), float(c.blueF())}; }
 
@@ -111,6 +137,9 @@ void ViewportWidget::onSceneReplaced()
     m_sceneDirty = true;
     m_hover = {};
     m_hasPicked = false;
+    m_subsetActive = false;  // its vertex numbers belonged to the old model
+    m_subsetIndices.clear();
+    m_subsetPositions.clear();
     m_settings.isolatedSurface = -1;
     m_settings.hiddenSurfaces.clear();
     frameAll();
@@ -239,10 +268,7 @@ render::PickResult ViewportWidget::pickAt(const QPointF& position)
     const vrml::Scene* scene = m_document->scene();
     if (!scene || !m_renderer)
         return {};
-    std::vector<render::PickSurface> surfaces;
-    surfaces.reserve(scene->surfaces.size());
-    for (std::size_t i = 0; i < scene->surfaces.size(); ++i)
-        surfaces.push_back({scene->surfaces[i].positions, m_document->isSurfaceVisible(int(i))});
+    const std::vector<render::PickSurface> surfaces = pickSurfaces();
     render::PickQuery query;
     query.cursor = devicePoint(position);
     query.radius = m_pickRadius * float(devicePixelRatioF());
@@ -250,10 +276,120 @@ render::PickResult ViewportWidget::pickAt(const QPointF& position)
     makeCurrent();
     const unsigned fbo = defaultFramebufferObject();
     const render::DepthSampler sampler = [this, fbo](int x, int y) { return m_renderer->readDepth(x, y, fbo); };
-    const render::PickResult result =
+    render::PickResult result =
         render::pickVertex(m_camera, viewport(), surfaces, query, query.occlusion ? &sampler : nullptr);
     doneCurrent();
+    if (result)
+        result.vertex = subsetVertex(result.surface, result.vertex);
     return result;
+}
+
+std::vector<render::PickSurface> ViewportWidget::pickSurfaces() const
+{
+    std::vector<render::PickSurface> surfaces;
+    const vrml::Scene* scene = m_document->scene();
+    if (!scene)
+        return surfaces;
+    surfaces.reserve(scene->surfaces.size());
+    for (std::size_t i = 0; i < scene->surfaces.size(); ++i) {
+        const bool visible = m_document->isSurfaceVisible(int(i));
+        if (!m_subsetActive)
+            surfaces.push_back({scene->surfaces[i].positions, visible});
+        else if (i < m_subsetPositions.size())
+            surfaces.push_back({m_subsetPositions[i], visible});
+        else
+            surfaces.push_back({{}, false});
+    }
+    return surfaces;
+}
+
+int ViewportWidget::subsetVertex(int surface, int index) const
+{
+    if (!m_subsetActive)
+        return index;
+    return m_subsetIndices[std::size_t(surface)][std::size_t(index)];
+}
+
+void ViewportWidget::setPickSubset(std::vector<std::vector<int>> perSurface)
+{
+    m_subsetActive = !perSurface.empty();
+    m_subsetIndices = std::move(perSurface);
+    m_subsetPositions.assign(m_subsetIndices.size(), {});
+    const vrml::Scene* scene = m_document->scene();
+    for (std::size_t s = 0; s < m_subsetIndices.size(); ++s) {
+        std::vector<int>& indices = m_subsetIndices[s];
+        const std::size_t count = scene && s < scene->surfaces.size() ? scene->surfaces[s].positions.size() : 0;
+        // Indices the model lacks are dropped here, so the picker never reads past a surface.
+        std::erase_if(indices, [count](int v) { return v < 0 || std::size_t(v) >= count; });
+        for (int v : indices)
+            m_subsetPositions[s].push_back(scene->surfaces[s].positions[std::size_t(v)]);
+    }
+    setHover({});
+}
+
+void ViewportWidget::setSelectionTool(bool on)
+{
+    m_selectionTool = on;
+    if (!on && (m_drag == Drag::Box || m_drag == Drag::Lasso || m_drag == Drag::PendingSelect)) {
+        m_drag = Drag::None;
+        m_selectionShape.clear();
+        showSelectionShape();
+    }
+}
+
+std::vector<std::pair<int, int>> ViewportWidget::verticesInside(const QPolygonF& polygon)
+{
+    std::vector<std::pair<int, int>> inside;
+    const vrml::Scene* scene = m_document->scene();
+    if (!scene || !m_renderer || polygon.size() < 3)
+        return inside;
+    const std::vector<render::PickSurface> surfaces = pickSurfaces();
+    const render::Viewport vp = viewport();
+    const qreal dpr = devicePixelRatioF();
+    const bool occlusion = occlusionPicking();
+    const QRectF bounds = polygon.boundingRect();
+    makeCurrent();
+    const unsigned fbo = defaultFramebufferObject();
+    render::PickQuery tolerance;
+    for (std::size_t s = 0; s < surfaces.size(); ++s) {
+        if (!surfaces[s].pickable)
+            continue;
+        for (std::size_t i = 0; i < surfaces[s].positions.size(); ++i) {
+            bool visible = false;
+            const glm::vec3 p = m_camera.worldToScreen(surfaces[s].positions[i], vp, &visible);
+            const QPointF logical(p.x / dpr, p.y / dpr);
+            if (!visible || !bounds.contains(logical) || !polygon.containsPoint(logical, Qt::OddEvenFill))
+                continue;
+            if (p.x < 0 || p.y < 0 || p.x >= float(vp.width) || p.y >= float(vp.height))
+                continue;
+            if (occlusion) {
+                // As the picker: visible when not behind the rendered depth at its pixel or one around it.
+                bool seen = false;
+                for (int dy = -1; dy <= 1 && !seen; ++dy)
+                    for (int dx = -1; dx <= 1 && !seen; ++dx) {
+                        const int x = std::clamp(int(p.x) + dx, 0, vp.width - 1);
+                        const int y = std::clamp(int(p.y) + dy, 0, vp.height - 1);
+                        seen = p.z <= m_renderer->readDepth(x, y, fbo) + tolerance.depthTolerance;
+                    }
+                if (!seen)
+                    continue;
+            }
+            inside.emplace_back(int(s), subsetVertex(int(s), int(i)));
+        }
+    }
+    doneCurrent();
+    std::sort(inside.begin(), inside.end());
+    return inside;
+}
+
+void ViewportWidget::showSelectionShape()
+{
+    if (!m_selectionOverlay)
+        m_selectionOverlay = new SelectionOverlay(&m_selectionShape, this);
+    m_selectionOverlay->setGeometry(rect());
+    m_selectionOverlay->setVisible(!m_selectionShape.isEmpty());
+    m_selectionOverlay->raise();
+    m_selectionOverlay->update();
 }
 
 QPointF ViewportWidget::screenPosition(int surface, int vertex) const
@@ -303,7 +439,7 @@ void ViewportWidget::mousePressEvent(QMouseEvent* event)
     const bool shift = event->modifiers() & Qt::ShiftModifier;
     const bool ctrl = event->modifiers() & Qt::ControlModifier;
     switch (event->button()) {
-        case Qt::LeftButton: m_drag = alt ? Drag::Orbit : Drag::Pending; break;
+        case Qt::LeftButton: m_drag = alt ? Drag::Orbit : m_selectionTool ? Drag::PendingSelect : Drag::Pending; break;
         case Qt::MiddleButton: m_drag = shift || alt ? Drag::Pan : ctrl ? Drag::Zoom : Drag::Orbit; break;
         case Qt::RightButton: m_drag = alt ? Drag::Zoom : Drag::Pan; break;
         default: m_drag = Drag::None; break;
@@ -323,6 +459,21 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* event)
             return;
         m_drag = Drag::Orbit;
     }
+    if (m_drag == Drag::PendingSelect) {
+        if (QLineF(position, m_pressPosition).length() < kDragThreshold)
+            return;
+        m_drag = event->modifiers() & Qt::ControlModifier ? Drag::Lasso : Drag::Box;
+        m_selectionShape = {m_pressPosition};
+    }
+    if (m_drag == Drag::Box || m_drag == Drag::Lasso) {
+        if (m_drag == Drag::Box)
+            m_selectionShape = QPolygonF(QRectF(m_pressPosition, position).normalized());
+        else if (QLineF(position, m_selectionShape.back()).length() >= 2.0)
+            m_selectionShape << position;
+        m_lastPosition = position;
+        showSelectionShape();
+        return;
+    }
     const render::Viewport vp = viewport();
     const glm::vec2 from = devicePoint(m_lastPosition), to = devicePoint(position);
     switch (m_drag) {
@@ -341,9 +492,17 @@ void ViewportWidget::mouseReleaseEvent(QMouseEvent* event)
 {
     if (event->button() != m_pressButton)
         return;
-    const bool click = m_drag == Drag::Pending && m_pickingEnabled;
+    const bool click = (m_drag == Drag::Pending || m_drag == Drag::PendingSelect) && m_pickingEnabled;
+    const bool selected = m_drag == Drag::Box || m_drag == Drag::Lasso;
     m_drag = Drag::None;
     m_pressButton = Qt::NoButton;
+    if (selected) {
+        const QPolygonF shape = m_selectionShape;
+        m_selectionShape.clear();
+        showSelectionShape();
+        if (shape.size() >= 3)
+            emit selectionDragged(shape, event->modifiers());
+    }
     if (click) {
         const render::PickResult pick = pickAt(event->position());
         if (pick) {
@@ -353,6 +512,7 @@ void ViewportWidget::mouseReleaseEvent(QMouseEvent* event)
             m_hasPicked = true;
             emit vertexPicked(pick.surface, pick.vertex);
         }
+        emit clicked(pick.surface, pick.vertex, event->modifiers());
     }
     updateHover(event->position());
 }

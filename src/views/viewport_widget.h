@@ -6,6 +6,7 @@
 
 #include <QElapsedTimer>
 #include <QOpenGLWidget>
+#include <QPolygonF>
 #include <QTimer>
 #include <QVector3D>
 
@@ -56,6 +57,17 @@ public:
     // working. On by default.
     void setPickingEnabled(bool on);
     bool pickingEnabled() const { return m_pickingEnabled; }
+    // Lip mode: only these vertices (per surface, ascending) can be picked, hovered or selected. Empty
+    // `perSurface` lifts the restriction.
+    void setPickSubset(std::vector<std::vector<int>> perSurface);
+    bool hasPickSubset() const { return m_subsetActive; }
+    // The selection tool: a left drag draws a box (Ctrl+left drag: a lasso) and emits selectionDragged instead
+    // of orbiting; Alt+left, the middle and the right button still navigate.
+    void setSelectionTool(bool on);
+    bool selectionTool() const { return m_selectionTool; }
+    // The pickable vertices whose projection lies inside `polygon` (logical pixels): in solid and textured
+    // modes only those not hidden behind the surface, as for picking. Ordered by surface, then vertex.
+    std::vector<std::pair<int, int>> verticesInside(const QPolygonF& polygon);
     // Markers to draw over the model (feature points); the hover marker is added by the view itself.
     void setMarkers(std::vector<render::Marker> markers);
 
@@ -80,6 +92,10 @@ public:
 
 signals:
     void vertexPicked(int surface, int vertex);
+    // Every click, with the keys held: on a vertex (surface -1 when the click hit nothing pickable).
+    void clicked(int surface, int vertex, Qt::KeyboardModifiers modifiers);
+    // The selection tool's box or lasso, closed, in logical pixels, when the drag ends.
+    void selectionDragged(const QPolygonF& polygon, Qt::KeyboardModifiers modifiers);
     void hoverChanged(const fdp::HoverInfo& hover);
     void glFailed(const QString& message);
 
@@ -94,7 +110,7 @@ protected:
     void leaveEvent(QEvent* event) override;
 
 private:
-    enum class Drag { None, Pending, Orbit, Pan, Zoom };
+    enum class Drag { None, Pending, Orbit, Pan, Zoom, PendingSelect, Box, Lasso };
 
     void onSceneReplaced();
     void onVisibilityChanged();
@@ -102,6 +118,10 @@ private:
     void updateHover(const QPointF& position);
     void setHover(const HoverInfo& hover);
     glm::vec2 devicePoint(const QPointF& logical) const;
+    // The surfaces as the picker sees them (the pick subset when active) and the map back to vertex numbers.
+    std::vector<render::PickSurface> pickSurfaces() const;
+    int subsetVertex(int surface, int index) const;
+    void showSelectionShape();
 
     Document* m_document;
     std::unique_ptr<render::Renderer> m_renderer;
@@ -117,6 +137,13 @@ private:
     bool m_framePending = true;
     QString m_glDescription;
     QMetaObject::Connection m_contextConnection;
+
+    bool m_subsetActive = false;
+    std::vector<std::vector<int>> m_subsetIndices;
+    std::vector<std::vector<glm::vec3>> m_subsetPositions;
+    bool m_selectionTool = false;
+    QPolygonF m_selectionShape;
+    QWidget* m_selectionOverlay = nullptr;
 
     Drag m_drag = Drag::None;
     QPointF m_pressPosition;

@@ -552,3 +552,37 @@ TEST_P(CameraProjection, FocusFillsAboutAThirdOfTheView)
 
 }  // namespace
 }  // namespace fdp::render
+
+namespace fdp::render {
+namespace {
+
+TEST(CameraLookAlong, LooksAlongTheDirectionWithUpOnTop)
+{
+    Camera camera;
+    camera.frame({-1, -1, -1}, {1, 1, 1});
+    // A z-up face looking along -y: the camera looks along +y at it, z is up on screen.
+    camera.lookAlong({0, 1, 0}, {0, 0, 1});
+    const glm::vec3 eye = camera.eye(), target = camera.target();
+    const glm::vec3 along = glm::normalize(target - eye);
+    EXPECT_NEAR(along.x, 0.0f, 1e-5f);
+    EXPECT_NEAR(along.y, 1.0f, 1e-5f);
+    EXPECT_NEAR(along.z, 0.0f, 1e-5f);
+    const Viewport vp{400, 300, 1.0f};
+    const glm::vec3 above = camera.worldToScreen(target + glm::vec3(0, 0, 0.5f), vp);
+    const glm::vec3 centre = camera.worldToScreen(target, vp);
+    EXPECT_LT(above.y, centre.y) << "+z is up on the screen";
+    const glm::vec3 right = camera.worldToScreen(target + glm::vec3(0.5f, 0, 0), vp);
+    EXPECT_GT(right.x, centre.x) << "looking along +y with z up, +x is on the right (right-handed)";
+}
+
+TEST(CameraLookAlong, DegenerateInputLeavesTheCamera)
+{
+    Camera camera;
+    const glm::quat before = camera.orientation();
+    camera.lookAlong({0, 0, 0}, {0, 1, 0});
+    camera.lookAlong({0, 1, 0}, {0, 2, 0});
+    EXPECT_EQ(camera.orientation(), before);
+}
+
+}  // namespace
+}  // namespace fdp::render

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <QObject>
+#include <QPolygonF>
+
+class QDockWidget;
+class QWidget;
+
+namespace fdp {
+
+class Document;
+class ViewportWidget;
+struct EditorActions;
+
+// Lip mode in the window (thesis 5.3): entering closes the guide view and opens the lip panel, the main view
+// shows and picks only the lip region's vertices and selects with click, Shift+click, box and lasso; U and L
+// assign. Leaving puts the view back as it was.
+class LipModeController : public QObject {
+    Q_OBJECT
+public:
+    LipModeController(Document* document, ViewportWidget* view, const EditorActions& actions, QDockWidget* guideDock,
+                      QDockWidget* lipDock, QWidget* window);
+
+    // Opens lip mode, or says in a message box what is missing. True when lip mode is on afterwards.
+    bool enter();
+    void leave();
+    // After the last required point is accepted: asks (without blocking) whether to check the lips now.
+    void offerLipCheck();
+
+signals:
+    void markersChanged();
+
+private:
+    void onActiveChanged(bool active);
+    void onClicked(int surface, int vertex, Qt::KeyboardModifiers modifiers);
+    void onSelectionDragged(const QPolygonF& polygon, Qt::KeyboardModifiers modifiers);
+    void frameMouth();
+    void isolateLipSurface();
+
+    Document* m_document;
+    ViewportWidget* m_view;
+    const EditorActions& m_actions;
+    QDockWidget* m_guideDock;
+    QDockWidget* m_lipDock;
+    QWidget* m_window;
+    bool m_guideWasVisible = true;
+};
+
+}  // namespace fdp
