@@ -76,9 +76,10 @@ std::size_t Suggestions::lowConfidenceCount() const
 }
 
 struct SuggestionEngine::State {
-    State(const GuideFace& g, const ModelGeometry& t) : guide(g), guideIndex(g.geometry), targetIndex(t)
+    State(const GuideFace& g, const ModelGeometry& t)
+        : guide(g), target(t), guideIndex(guide.geometry), targetIndex(target)
     {
-        for (const FeaturePoint& p : g.points.points) {
+        for (const FeaturePoint& p : guide.points.points) {
             const FeaturePointInfo* info = findFeaturePoint(p.id());
             const glm::dvec3 position = positionOn(guideIndex, p);
             if (!info || !info->standard || !finite(position))
@@ -93,7 +94,10 @@ struct SuggestionEngine::State {
         targetSamples = targetIndex.sample(kRefineSamples);
     }
 
-    const GuideFace& guide;
+    // Copies (views and the guide's points), so the caller's GuideFace and ModelGeometry may be temporaries; the
+    // indexes below refer to these.
+    const GuideFace guide;
+    const ModelGeometry target;
     MeshIndex guideIndex;
     MeshIndex targetIndex;
     std::vector<GuidePoint> guidePoints;

@@ -84,7 +84,8 @@ struct Suggestions {
 // need and kept, the shape alignment. Construct it once per (guide, target) pair, then call suggest() after
 // every accepted point: that costs well under 100 ms at 100k target vertices (bench/suggest_bench.cpp), while
 // the first call without 3 accepted points adds the shape alignment (about 1 s at 100k). suggest() is const
-// and safe to call from several threads; the guide and target geometry must outlive the engine.
+// and safe to call from several threads. The engine keeps its own copies of `guide` and `target` (views), so
+// they may be temporaries; the scenes they view must outlive the engine.
 class SuggestionEngine {
 public:
     SuggestionEngine(const GuideFace& guide, const ModelGeometry& target);

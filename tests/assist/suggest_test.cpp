@@ -106,23 +106,33 @@ TEST(Suggest, OnlyTheAskedPoints)
     EXPECT_EQ(s.points[1].id, (FeaturePointId{6, 1}));
 }
 
-TEST(Suggest, ConfidenceFallsWithTheSnapAndFlagsDoubtfulPoints)
+TEST(Suggest, AMisplacedAcceptedPointMakesItsNeighboursDoubtful)
 {
-    const Suggestions s = suggest(guideFace(), turnedTarget().geometry, turnedTarget().only(kSix));
-    for (const Suggestion& p : s.points) {
+    const SuggestionEngine engine(guideFace(), turnedTarget().geometry);
+    FdpFile accepted = turnedTarget().only(kSix);
+    const Suggestions good = engine.suggest(accepted);
+    for (const Suggestion& p : good.points) {
         EXPECT_GE(p.confidence, 0.0f);
         EXPECT_LE(p.confidence, 1.0f);
         EXPECT_EQ(p.lowConfidence, p.confidence < 0.5f);
     }
-    // A suggestion far from the true point is among the flagged ones more often than not: the flag is useful.
-    const double unit = glm::length(turnedTarget().truePosition({3, 5}) - turnedTarget().truePosition({2, 1}));
-    int farAndFlagged = 0, far = 0;
-    for (const Suggestion& p : s.points)
-        if (glm::length(p.position - turnedTarget().truePosition(p.id)) / unit > 0.05) {
-            ++far;
-            farAndFlagged += p.lowConfidence;
-        }
-    EXPECT_GE(2 * farAndFlagged, far);
+    const std::vector<FeaturePointId> nose = {{9, 1}, {9, 2}, {9, 15}, {9, 12}};
+    for (const FeaturePointId& id : nose)
+        EXPECT_FALSE(good.find(id)->lowConfidence) << formatFeaturePointId(id);
+    // 9.3 (nose tip) clicked on the chin boss: the warp must bend far round the nose, and says so.
+    FeaturePoint& tip = *std::find_if(accepted.points.begin(), accepted.points.end(), [](const FeaturePoint& p) {
+        return p.id() == FeaturePointId{9, 3};
+    });
+    const FeaturePoint* chin = turnedTarget().truth.find({2, 10});
+    tip.position = chin->position;
+    tip.surface = chin->surface;
+    tip.vertex = chin->vertex;
+    const Suggestions bad = engine.suggest(accepted);
+    for (const FeaturePointId& id : nose) {
+        EXPECT_TRUE(bad.find(id)->lowConfidence) << formatFeaturePointId(id);
+        EXPECT_LT(bad.find(id)->confidence, good.find(id)->confidence) << formatFeaturePointId(id);
+        EXPECT_GT(bad.find(id)->warpShift, good.find(id)->warpShift) << formatFeaturePointId(id);
+    }
 }
 
 TEST(Suggest, EmptyTargetSuggestsNothing)
