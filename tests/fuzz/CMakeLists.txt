@@ -7,3 +7,7 @@ endfunction()
 
 fdp_add_fuzzer(vrml_parser_fuzz fdp_vrml)
 fdp_add_fuzzer(sgi_image_fuzz fdp_image)
+fdp_add_fuzzer(fdp_reader_fuzz fdp_fdp)
+fdp_add_fuzzer(png_image_fuzz fdp_image)
+fdp_add_fuzzer(gzip_vrml_fuzz fdp_vrml ZLIB::ZLIB)
+fdp_add_fuzzer(profile_reader_fuzz fdp_fdp)
