@@ -69,6 +69,23 @@ EditorActions::EditorActions(QObject* parent)
                     {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_V)}, "validate");
     stepOrder = make(parent, QObject::tr("Step &order..."), QObject::tr("Your own order of the points"), {});
 
+    suggest = make(parent, QObject::tr("&Suggest points"),
+                   QObject::tr("The guide face proposes every undefined point; Enter accepts the current one"),
+                   {QKeySequence(Qt::Key_G)}, "suggest");
+    suggest->setCheckable(true);
+    acceptAllSuggestions = make(parent, QObject::tr("Accept all su&ggestions"),
+                                QObject::tr("Define every undefined point at its suggestion (one undo step)"),
+                                {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Return)});
+    acceptGroupSuggestions = make(parent, QObject::tr("Accept suggestions of this &group"),
+                                  QObject::tr("Define the current group's undefined points at their suggestions"),
+                                  {QKeySequence(Qt::SHIFT | Qt::Key_Return)});
+    mirrorPoint = make(parent, QObject::tr("&Mirror point"),
+                       QObject::tr("Put the current point's mirror partner (8.3 to 8.4) at the mirrored vertex"),
+                       {QKeySequence(Qt::CTRL | Qt::Key_M)}, "mirror");
+    mirrorSide = make(parent, QObject::tr("Mirror this &side"),
+                      QObject::tr("Give every point of the current point's side its partner on the other side"),
+                      {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_M)});
+
     lipMode =
         make(parent, QObject::tr("Check &lips"),
              QObject::tr("Lip mode: the upper and lower lip vertices FMC would move, the doubtful ones to decide"),
@@ -151,11 +168,57 @@ EditorActions::EditorActions(QObject* parent)
 
 QList<QAction*> EditorActions::all() const
 {
-    return {open,       openPoints,  save,        saveAs,      screenshot,     quit,          preferences, undo,
-            redo,       acceptPoint, clearPoint,  nextPoint,   previousPoint,  nextOpenPoint, jumpToPoint, autoAccept,
-            validate,   stepOrder,   textured,    solid,       solidWireframe, wireframe,     points,      xray,
-            labels,     frameAll,    frameVertex, viewFront,   viewBack,       viewLeft,      viewRight,   viewTop,
-            viewBottom, projection,  isolate,     hideSurface, showAll,        shortcuts,     about};
+    return {open,
+            openPoints,
+            save,
+            saveAs,
+            screenshot,
+            quit,
+            preferences,
+            undo,
+            redo,
+            acceptPoint,
+            clearPoint,
+            nextPoint,
+            previousPoint,
+            nextOpenPoint,
+            jumpToPoint,
+            autoAccept,
+            validate,
+            stepOrder,
+            suggest,
+            acceptAllSuggestions,
+            acceptGroupSuggestions,
+            mirrorPoint,
+            mirrorSide,
+            lipMode,
+            assignUpper,
+            assignLower,
+            selectUndecided,
+            clearSelection,
+            frameMouth,
+            isolateLips,
+            textured,
+            solid,
+            solidWireframe,
+            wireframe,
+            points,
+            xray,
+            labels,
+            frameAll,
+            frameVertex,
+            viewFront,
+            viewBack,
+            viewLeft,
+            viewRight,
+            viewTop,
+            viewBottom,
+            projection,
+            isolate,
+            hideSurface,
+            showAll,
+            shortcuts,
+            about};
 }
 
 }  // namespace fdp

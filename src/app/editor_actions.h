@@ -33,6 +33,12 @@ struct EditorActions {
     QAction* validate;
     QAction* stepOrder;
 
+    QAction* suggest;
+    QAction* acceptAllSuggestions;
+    QAction* acceptGroupSuggestions;
+    QAction* mirrorPoint;
+    QAction* mirrorSide;
+
     QAction* lipMode;
     QAction* assignUpper;
     QAction* assignLower;

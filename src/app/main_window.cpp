@@ -2,6 +2,7 @@
 
 #include "editor_actions.h"
 #include "lip_mode_controller.h"
+#include "suggestion_controller.h"
 #include "point_markers.h"
 #include "points_file_controller.h"
 
@@ -182,6 +183,9 @@ void MainWindow::createMenus()
     points->addAction(a.autoAccept);
     points->addAction(a.stepOrder);
     points->addSeparator();
+    for (QAction* action : {a.suggest, a.acceptAllSuggestions, a.acceptGroupSuggestions, a.mirrorPoint, a.mirrorSide})
+        points->addAction(action);
+    points->addSeparator();
     points->addAction(a.validate);
     points->addSeparator();
     points->addAction(a.lipMode);
@@ -247,6 +251,8 @@ void MainWindow::createToolBar()
     bar->addAction(a.isolate);
     bar->addAction(a.showAll);
     bar->addSeparator();
+    bar->addAction(a.suggest);
+    bar->addAction(a.mirrorPoint);
     bar->addAction(a.validate);
     bar->addAction(a.lipMode);
     bar->addAction(a.screenshot);
@@ -387,6 +393,11 @@ void MainWindow::connectPointActions()
     connect(a.stepOrder, &QAction::triggered, this, &MainWindow::editStepOrder);
     m_pointPanel->setActions(a.previousPoint, a.nextPoint, a.acceptPoint, a.clearPoint);
 
+    m_suggestions = new SuggestionController(m_document, m_guide, a, this);
+    connect(m_suggestions, &SuggestionController::suggestionsChanged, this, &MainWindow::updateMarkers);
+    connect(m_suggestions, &SuggestionController::message, this,
+            [this](const QString& text) { statusBar()->showMessage(text, 8000); });
+
     m_lipMode = new LipModeController(m_document, m_viewport, a, m_guideDock, m_lipDock, this);
     m_lipPanel->setActions(
         {a.assignUpper, a.assignLower, a.selectUndecided, a.clearSelection, a.frameMouth, a.isolateLips, a.lipMode});
@@ -472,7 +483,15 @@ void MainWindow::updatePointLabel()
 
 void MainWindow::updateMarkers()
 {
-    m_viewport->setMarkers(m_document->lips()->isActive() ? lipMarkers(*m_document) : pointMarkers(*m_document));
+    if (m_document->lips()->isActive()) {
+        m_viewport->setMarkers(lipMarkers(*m_document));
+        return;
+    }
+    // Suggestions first: ghosts sit under the points.
+    std::vector<render::Marker> markers = m_suggestions ? m_suggestions->markers() : std::vector<render::Marker>{};
+    const std::vector<render::Marker> points = pointMarkers(*m_document);
+    markers.insert(markers.end(), points.begin(), points.end());
+    m_viewport->setMarkers(std::move(markers));
 }
 
 void MainWindow::updateTitle()

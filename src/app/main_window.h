@@ -23,6 +23,7 @@ class FeaturePointPanel;
 class GuideView;
 class PointsFileController;
 class LipModeController;
+class SuggestionController;
 class LipPanel;
 class Autosave;
 struct Recovery;
@@ -52,6 +53,7 @@ public:
     GuideView* guideView() const { return m_guide; }
     PointsFileController* pointsFile() const { return m_pointsFile; }
     LipModeController* lipMode() const { return m_lipMode; }
+    SuggestionController* suggestions() const { return m_suggestions; }
     LipPanel* lipPanel() const { return m_lipPanel; }
     Autosave* autosave() const { return m_autosave; }
     // The guide face used when the preferences name none: guide_faces/standard.wrl.gz.
@@ -105,6 +107,7 @@ private:
     GuideView* m_guide;
     PointsFileController* m_pointsFile;
     LipModeController* m_lipMode = nullptr;
+    SuggestionController* m_suggestions = nullptr;
     LipPanel* m_lipPanel = nullptr;
     QDockWidget* m_guideDock = nullptr;
     QDockWidget* m_lipDock = nullptr;
