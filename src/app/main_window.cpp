@@ -336,6 +336,7 @@ int MainWindow::surfaceForCommand() const
 void MainWindow::applyPreferences()
 {
     m_viewport->setMarkerStyle(m_preferences.markerStyle());
+    m_lipPanel->setColors(m_preferences.lipUpperColor, m_preferences.lipLowerColor, m_preferences.lipDoubtfulColor);
     m_viewport->setBackground(m_preferences.backgroundTop, m_preferences.backgroundBottom);
     m_viewport->setPickRadius(float(m_preferences.pickRadius));
     m_viewport->setPulseRate(float(m_preferences.pulseRate));

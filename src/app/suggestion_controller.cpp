@@ -177,7 +177,9 @@ std::vector<render::Marker> SuggestionController::markers() const
     for (const assist::Suggestion& s : m_suggestions.points) {
         if (s.id == m_document->currentPoint() || (m_document->point(s.id) && !m_document->needsAttention(s.id)))
             continue;
-        markers.push_back({s.position, render::MarkerKind::Ghost, formatFeaturePointId(s.id)});
+        // A low-confidence suggestion is flagged the way every "check this" is.
+        markers.push_back({s.position, s.lowConfidence ? render::MarkerKind::Attention : render::MarkerKind::Ghost,
+                           formatFeaturePointId(s.id)});
     }
     return markers;
 }

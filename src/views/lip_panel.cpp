@@ -12,11 +12,10 @@ namespace fdp {
 
 namespace {
 
-// A coloured swatch in rich text, matching the markers' default colours.
-QString swatch(const char* color, const char* shape = "&#9679;")
+// A coloured swatch in rich text, matching the markers.
+QString swatch(const QColor& color, const char* shape = "&#9679;")
 {
-    return QStringLiteral("<span style='color:%1;font-size:14px'>%2</span>")
-        .arg(QLatin1String(color), QLatin1String(shape));
+    return QStringLiteral("<span style='color:%1;font-size:14px'>%2</span>").arg(color.name(), QLatin1String(shape));
 }
 
 }  // namespace
@@ -66,6 +65,14 @@ void LipPanel::setActions(const QList<QAction*>& actions)
     }
 }
 
+void LipPanel::setColors(const QColor& upper, const QColor& lower, const QColor& doubtful)
+{
+    m_upper = upper;
+    m_lower = lower;
+    m_doubtful = doubtful;
+    update();
+}
+
 void LipPanel::update()
 {
     if (!m_session->isActive()) {
@@ -76,11 +83,11 @@ void LipPanel::update()
     }
     m_counts->setText(tr("%1 Upper lip <b>%2</b> &nbsp; %3 Lower lip <b>%4</b><br>%5 Doubtful <b>%6</b> "
                          "(%7 undecided)")
-                          .arg(swatch("#409aff"))
+                          .arg(swatch(m_upper))
                           .arg(m_session->count(Lip::Upper))
-                          .arg(swatch("#ff7333"))
+                          .arg(swatch(m_lower))
                           .arg(m_session->count(Lip::Lower))
-                          .arg(swatch("#ff26bf", "&#9670;"))
+                          .arg(swatch(m_doubtful, "&#9670;"))
                           .arg(m_session->doubtfulCount())
                           .arg(m_session->undecidedCount()));
     const int selected = int(m_session->selection().size());

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QColor>
 #include <QWidget>
 
 class QAction;
@@ -20,6 +21,9 @@ public:
     // frame the mouth, isolate the lip surface, leave lip mode.
     void setActions(const QList<QAction*>& actions);
 
+    // The marker colours, for the swatches next to the counts.
+    void setColors(const QColor& upper, const QColor& lower, const QColor& doubtful);
+
     QLabel* countsLabel() const { return m_counts; }
     QLabel* selectionLabel() const { return m_selection; }
 
@@ -30,6 +34,7 @@ private:
     QLabel* m_counts;
     QLabel* m_selection;
     QWidget* m_buttons;
+    QColor m_upper{64, 153, 255}, m_lower{255, 115, 51}, m_doubtful{255, 38, 191};
 };
 
 }  // namespace fdp

@@ -24,6 +24,9 @@ Preferences Preferences::load()
     p.currentColor = readColor(s, "markers/current", p.currentColor);
     p.candidateColor = readColor(s, "markers/candidate", p.candidateColor);
     p.attentionColor = readColor(s, "markers/attention", p.attentionColor);
+    p.lipUpperColor = readColor(s, "markers/lipUpper", p.lipUpperColor);
+    p.lipLowerColor = readColor(s, "markers/lipLower", p.lipLowerColor);
+    p.lipDoubtfulColor = readColor(s, "markers/lipDoubtful", p.lipDoubtfulColor);
     p.markerSize = std::clamp(s.value("markers/size", p.markerSize).toDouble(), 3.0, 40.0);
     p.pulseRate = std::clamp(s.value("markers/pulseRate", p.pulseRate).toDouble(), 0.0, 5.0);
     p.pickRadius = std::clamp(s.value("view/pickRadius", p.pickRadius).toDouble(), 2.0, 50.0);
@@ -44,6 +47,9 @@ void Preferences::save() const
     s.setValue("markers/current", currentColor.name());
     s.setValue("markers/candidate", candidateColor.name());
     s.setValue("markers/attention", attentionColor.name());
+    s.setValue("markers/lipUpper", lipUpperColor.name());
+    s.setValue("markers/lipLower", lipLowerColor.name());
+    s.setValue("markers/lipDoubtful", lipDoubtfulColor.name());
     s.setValue("markers/size", markerSize);
     s.setValue("markers/pulseRate", pulseRate);
     s.setValue("view/pickRadius", pickRadius);
@@ -63,6 +69,9 @@ render::MarkerStyle Preferences::markerStyle() const
     style.current = toVec4(currentColor);
     style.candidate = toVec4(candidateColor);
     style.attention = toVec4(attentionColor);
+    style.lipUpper = toVec4(lipUpperColor);
+    style.lipLower = toVec4(lipLowerColor);
+    style.lipDoubtful = toVec4(lipDoubtfulColor);
     style.size = float(markerSize);
     return style;
 }

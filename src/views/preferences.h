@@ -14,6 +14,9 @@ struct Preferences {
     QColor currentColor{255, 204, 26};
     QColor candidateColor{51, 191, 255};
     QColor attentionColor{255, 64, 64};
+    QColor lipUpperColor{64, 153, 255};
+    QColor lipLowerColor{255, 115, 51};
+    QColor lipDoubtfulColor{255, 38, 191};
     double markerSize = 9.0;   // device-independent pixels
     double pulseRate = 1.2;    // pulses per second of the current point
     double pickRadius = 10.0;  // device-independent pixels

@@ -81,6 +81,9 @@ PreferencesDialog::PreferencesDialog(const Preferences& p, QWidget* parent) : QD
     m_current = new ColorButton(p.currentColor, this);
     m_candidate = new ColorButton(p.candidateColor, this);
     m_attention = new ColorButton(p.attentionColor, this);
+    m_lipUpper = new ColorButton(p.lipUpperColor, this);
+    m_lipLower = new ColorButton(p.lipLowerColor, this);
+    m_lipDoubtful = new ColorButton(p.lipDoubtfulColor, this);
     m_markerSize = spin(p.markerSize, 3, 40, 1, tr(" px"));
     m_pulseRate = spin(p.pulseRate, 0, 5, 0.1, tr(" /s"));
     m_backgroundTop = new ColorButton(p.backgroundTop, this);
@@ -96,6 +99,9 @@ PreferencesDialog::PreferencesDialog(const Preferences& p, QWidget* parent) : QD
     mf->addRow(tr("Current"), m_current);
     mf->addRow(tr("Candidate"), m_candidate);
     mf->addRow(tr("Needs attention"), m_attention);
+    mf->addRow(tr("Upper lip"), m_lipUpper);
+    mf->addRow(tr("Lower lip"), m_lipLower);
+    mf->addRow(tr("Doubtful lip vertex"), m_lipDoubtful);
     mf->addRow(tr("Size"), m_markerSize);
     mf->addRow(tr("Pulse rate"), m_pulseRate);
     auto* view = new QGroupBox(tr("View"), this);
@@ -133,6 +139,9 @@ Preferences PreferencesDialog::preferences() const
     p.currentColor = m_current->color();
     p.candidateColor = m_candidate->color();
     p.attentionColor = m_attention->color();
+    p.lipUpperColor = m_lipUpper->color();
+    p.lipLowerColor = m_lipLower->color();
+    p.lipDoubtfulColor = m_lipDoubtful->color();
     p.markerSize = m_markerSize->value();
     p.pulseRate = m_pulseRate->value();
     p.backgroundTop = m_backgroundTop->color();

@@ -24,6 +24,9 @@ private:
     ColorButton* m_current;
     ColorButton* m_candidate;
     ColorButton* m_attention;
+    ColorButton* m_lipUpper;
+    ColorButton* m_lipLower;
+    ColorButton* m_lipDoubtful;
     ColorButton* m_backgroundTop;
     ColorButton* m_backgroundBottom;
     QDoubleSpinBox* m_markerSize;
