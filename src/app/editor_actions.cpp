@@ -104,7 +104,16 @@ EditorActions::EditorActions(QObject* parent)
     isolateLips = make(parent, QObject::tr("Isolate &lip surface"),
                        QObject::tr("Show only the surface the lips are on, to reach the inner contour"),
                        {QKeySequence(Qt::SHIFT | Qt::Key_Slash)});
-    for (QAction* a : {assignUpper, assignLower, selectUndecided, clearSelection, frameMouth, isolateLips})
+    hideUpperLip = make(parent, QObject::tr("Open mouth: hide &upper lip"),
+                        QObject::tr("Cut away everything above the mouth line, to reach the lower lip's inner contour"),
+                        {QKeySequence(Qt::SHIFT | Qt::Key_U)});
+    hideLowerLip = make(parent, QObject::tr("Open mouth: hide lo&wer lip"),
+                        QObject::tr("Cut away everything below the mouth line, to reach the upper lip's inner contour"),
+                        {QKeySequence(Qt::SHIFT | Qt::Key_L)});
+    hideUpperLip->setCheckable(true);
+    hideLowerLip->setCheckable(true);
+    for (QAction* a : {assignUpper, assignLower, selectUndecided, clearSelection, frameMouth, isolateLips, hideUpperLip,
+                       hideLowerLip})
         a->setEnabled(false);
 
     modes = new QActionGroup(parent);
@@ -198,6 +207,8 @@ QList<QAction*> EditorActions::all() const
             clearSelection,
             frameMouth,
             isolateLips,
+            hideUpperLip,
+            hideLowerLip,
             textured,
             solid,
             solidWireframe,

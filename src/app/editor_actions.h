@@ -46,6 +46,8 @@ struct EditorActions {
     QAction* clearSelection;
     QAction* frameMouth;
     QAction* isolateLips;
+    QAction* hideUpperLip;
+    QAction* hideLowerLip;
 
     QActionGroup* modes;
     QAction* textured;

@@ -37,6 +37,8 @@ LipModeController::LipModeController(Document* document, ViewportWidget* view, c
     connect(actions.clearSelection, &QAction::triggered, lips, [lips] { lips->setSelection({}); });
     connect(actions.frameMouth, &QAction::triggered, this, &LipModeController::frameMouth);
     connect(actions.isolateLips, &QAction::triggered, this, &LipModeController::isolateLipSurface);
+    connect(actions.hideUpperLip, &QAction::toggled, this, [this](bool on) { openMouth(on ? 1 : 0); });
+    connect(actions.hideLowerLip, &QAction::toggled, this, [this](bool on) { openMouth(on ? 2 : 0); });
 }
 
 bool LipModeController::enter()
@@ -58,8 +60,9 @@ void LipModeController::leave() { m_document->lips()->leave(); }
 void LipModeController::onActiveChanged(bool active)
 {
     m_actions.lipMode->setChecked(active);
-    for (QAction* a : {m_actions.assignUpper, m_actions.assignLower, m_actions.selectUndecided,
-                       m_actions.clearSelection, m_actions.frameMouth, m_actions.isolateLips})
+    for (QAction* a :
+         {m_actions.assignUpper, m_actions.assignLower, m_actions.selectUndecided, m_actions.clearSelection,
+          m_actions.frameMouth, m_actions.isolateLips, m_actions.hideUpperLip, m_actions.hideLowerLip})
         a->setEnabled(active);
     // Point editing does not apply in lip mode.
     for (QAction* a : {m_actions.acceptPoint, m_actions.clearPoint, m_actions.autoAccept})
@@ -69,19 +72,66 @@ void LipModeController::onActiveChanged(bool active)
         m_guideDock->hide();
         m_lipDock->show();
         m_lipDock->raise();
-        std::vector<std::vector<int>> subset(std::size_t(m_document->surfaceCount()));
-        for (const LipVertexClass& v : m_document->lips()->classification()->vertices)
-            subset[std::size_t(v.surface)].push_back(v.vertex);
-        m_view->setPickSubset(std::move(subset));
+        updatePickSubset();
         m_view->setSelectionTool(true);
         frameMouth();
     } else {
+        m_actions.hideUpperLip->setChecked(false);
+        m_actions.hideLowerLip->setChecked(false);
+        openMouth(0);
         m_view->setPickSubset({});
         m_view->setSelectionTool(false);
         m_lipDock->hide();
         if (m_guideWasVisible)
             m_guideDock->show();
     }
+    emit markersChanged();
+}
+
+bool LipModeController::isShown(const glm::vec3& p) const
+{
+    return m_clip.x * p.x + m_clip.y * p.y + m_clip.z * p.z + m_clip.w >= 0.0f;
+}
+
+void LipModeController::updatePickSubset()
+{
+    const LipClassification* c = m_document->lips()->classification();
+    const vrml::Scene* scene = m_document->scene();
+    if (!c || !scene)
+        return;
+    std::vector<std::vector<int>> subset(std::size_t(m_document->surfaceCount()));
+    for (const LipVertexClass& v : c->vertices)
+        if (isShown(scene->surfaces[std::size_t(v.surface)].positions[std::size_t(v.vertex)]))
+            subset[std::size_t(v.surface)].push_back(v.vertex);
+    m_view->setPickSubset(std::move(subset));
+}
+
+void LipModeController::openMouth(int hide)
+{
+    // One of the two at a time.
+    if (hide == 1 && m_actions.hideLowerLip->isChecked())
+        m_actions.hideLowerLip->setChecked(false);
+    if (hide == 2 && m_actions.hideUpperLip->isChecked())
+        m_actions.hideUpperLip->setChecked(false);
+    if (hide == 0 && (m_actions.hideUpperLip->isChecked() || m_actions.hideLowerLip->isChecked()))
+        return;  // the other one was switched on and is in charge now
+    const LipClassification* c = m_document->lips()->classification();
+    const vrml::Scene* scene = m_document->scene();
+    m_clip = {0.0f, 0.0f, 0.0f, 1.0f};
+    if (hide != 0 && c && scene) {
+        // The plane through the middle of the mouth opening (between 2.2 and 2.3), across the face frame's up.
+        glm::vec3 middle = c->frame.origin;
+        const FeaturePoint* top = m_document->point({2, 2});
+        const FeaturePoint* bottom = m_document->point({2, 3});
+        if (top && bottom)
+            middle = 0.5f * (glm::vec3(top->position.x, top->position.y, top->position.z) +
+                             glm::vec3(bottom->position.x, bottom->position.y, bottom->position.z));
+        const glm::vec3 keep = hide == 1 ? -c->frame.y : c->frame.y;  // the side that stays
+        m_clip = {keep.x, keep.y, keep.z, -(keep.x * middle.x + keep.y * middle.y + keep.z * middle.z)};
+    }
+    m_view->setClipPlane(m_clip);
+    if (m_document->lips()->isActive())
+        updatePickSubset();
     emit markersChanged();
 }
 

@@ -3,6 +3,9 @@
 #include <QObject>
 #include <QPolygonF>
 
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
 class QDockWidget;
 class QWidget;
 
@@ -26,6 +29,8 @@ public:
     void leave();
     // After the last required point is accepted: asks (without blocking) whether to check the lips now.
     void offerLipCheck();
+    // Whether a point is drawn and pickable with the mouth opened (true for everything when it is not).
+    bool isShown(const glm::vec3& p) const;
 
 signals:
     void markersChanged();
@@ -36,6 +41,9 @@ private:
     void onSelectionDragged(const QPolygonF& polygon, Qt::KeyboardModifiers modifiers);
     void frameMouth();
     void isolateLipSurface();
+    // Cuts away the other lip's half (above or below the mouth line in the face frame), or nothing.
+    void openMouth(int hide);  // 0 nothing, 1 the upper lip, 2 the lower lip
+    void updatePickSubset();
 
     Document* m_document;
     ViewportWidget* m_view;
@@ -44,6 +52,7 @@ private:
     QDockWidget* m_lipDock;
     QWidget* m_window;
     bool m_guideWasVisible = true;
+    glm::vec4 m_clip{0.0f, 0.0f, 0.0f, 1.0f};
 };
 
 }  // namespace fdp

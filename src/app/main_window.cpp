@@ -190,8 +190,8 @@ void MainWindow::createMenus()
     points->addSeparator();
     points->addAction(a.lipMode);
     QMenu* lips = points->addMenu(tr("&Lips"));
-    for (QAction* action :
-         {a.assignUpper, a.assignLower, a.selectUndecided, a.clearSelection, a.frameMouth, a.isolateLips})
+    for (QAction* action : {a.assignUpper, a.assignLower, a.selectUndecided, a.clearSelection, a.frameMouth,
+                            a.isolateLips, a.hideUpperLip, a.hideLowerLip})
         lips->addAction(action);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
@@ -400,8 +400,8 @@ void MainWindow::connectPointActions()
             [this](const QString& text) { statusBar()->showMessage(text, 8000); });
 
     m_lipMode = new LipModeController(m_document, m_viewport, a, m_guideDock, m_lipDock, this);
-    m_lipPanel->setActions(
-        {a.assignUpper, a.assignLower, a.selectUndecided, a.clearSelection, a.frameMouth, a.isolateLips, a.lipMode});
+    m_lipPanel->setActions({a.assignUpper, a.assignLower, a.selectUndecided, a.clearSelection, a.frameMouth,
+                            a.isolateLips, a.hideUpperLip, a.hideLowerLip, a.lipMode});
     connect(m_lipMode, &LipModeController::markersChanged, this, &MainWindow::updateMarkers);
     connect(m_document, &Document::pointChanged, this, [this] {
         const bool all = m_document->requiredDefinedCount() == m_document->requiredCount();
@@ -485,7 +485,7 @@ void MainWindow::updatePointLabel()
 void MainWindow::updateMarkers()
 {
     if (m_document->lips()->isActive()) {
-        m_viewport->setMarkers(lipMarkers(*m_document));
+        m_viewport->setMarkers(lipMarkers(*m_document, [this](const glm::vec3& p) { return m_lipMode->isShown(p); }));
         return;
     }
     // Suggestions first: ghosts sit under the points.

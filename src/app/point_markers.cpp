@@ -35,7 +35,7 @@ std::vector<render::Marker> pointMarkers(const Document& document)
     return markers;
 }
 
-std::vector<render::Marker> lipMarkers(const Document& document)
+std::vector<render::Marker> lipMarkers(const Document& document, const std::function<bool(const glm::vec3&)>& shown)
 {
     std::vector<render::Marker> markers;
     const LipSession* lips = document.lips();
@@ -48,13 +48,16 @@ std::vector<render::Marker> lipMarkers(const Document& document)
     };
     markers.reserve(c->vertices.size() + lips->selection().size());
     for (std::size_t i = 0; i < c->vertices.size(); ++i) {
+        if (shown && !shown(positionOf(c->vertices[i])))
+            continue;
         const render::MarkerKind kind = lips->isUndecided(int(i))             ? render::MarkerKind::LipDoubtful
                                         : lips->assignment()[i] == Lip::Upper ? render::MarkerKind::LipUpper
                                                                               : render::MarkerKind::LipLower;
         markers.push_back({positionOf(c->vertices[i]), kind, {}});
     }
     for (int i : lips->selection())
-        markers.push_back({positionOf(c->vertices[std::size_t(i)]), render::MarkerKind::Selected, {}});
+        if (!shown || shown(positionOf(c->vertices[std::size_t(i)])))
+            markers.push_back({positionOf(c->vertices[std::size_t(i)]), render::MarkerKind::Selected, {}});
     return markers;
 }
 

@@ -2,6 +2,7 @@
 
 #include "render/render_settings.h"
 
+#include <functional>
 #include <vector>
 
 namespace fdp {
@@ -15,6 +16,8 @@ std::vector<render::Marker> pointMarkers(const Document& document);
 
 // Lip mode: every lip region vertex by its assignment (LipUpper, LipLower), the doubtful ones the artist has not
 // decided yet as LipDoubtful, and a Selected ring on each selected vertex. Empty outside lip mode.
-std::vector<render::Marker> lipMarkers(const Document& document);
+// `shown`, when given, leaves out the vertices it rejects (the half cut away to open the mouth).
+std::vector<render::Marker> lipMarkers(const Document& document,
+                                       const std::function<bool(const glm::vec3&)>& shown = {});
 
 }  // namespace fdp

@@ -65,6 +65,9 @@ struct RenderSettings {
     bool showDecorations = true;
     // Markers over the mesh: never hidden by it.
     bool xray = false;
+    // A world-space plane (a, b, c, d): surfaces, edges and points where a*x + b*y + c*z + d < 0 are not drawn.
+    // Lip mode opens the mouth with it. The default keeps everything.
+    glm::vec4 clipPlane{0.0f, 0.0f, 0.0f, 1.0f};
     // 0..1, advanced by the caller: drives the current marker's pulse.
     float pulsePhase = 0.0f;
     MarkerStyle markers;

@@ -403,6 +403,7 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
         gl.UniformMatrix4fv(d.flat.location(gl, "uViewProjection"), 1, GL_FALSE, glm::value_ptr(f.viewProjection));
         gl.UniformMatrix4fv(d.flat.location(gl, "uView"), 1, GL_FALSE, glm::value_ptr(f.view));
         gl.Uniform2fv(d.flat.location(gl, "uCueRange"), 1, glm::value_ptr(f.cueRange));
+        gl.Uniform4fv(d.flat.location(gl, "uClipPlane"), 1, glm::value_ptr(settings.clipPlane));
     };
     // Lines and points of decorations carry their own colour (Color node, else emissive, else diffuse).
     const auto decorationColor = [](const Item& item) {
@@ -415,8 +416,10 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
 
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LESS);
+    gl.Enable(GL_CLIP_DISTANCE0);
     if (drawSurfaces) {
         gl.UseProgram(d.mesh.id());
+        gl.Uniform4fv(d.mesh.location(gl, "uClipPlane"), 1, glm::value_ptr(settings.clipPlane));
         gl.UniformMatrix4fv(d.mesh.location(gl, "uViewProjection"), 1, GL_FALSE, glm::value_ptr(f.viewProjection));
         gl.UniformMatrix4fv(d.mesh.location(gl, "uView"), 1, GL_FALSE, glm::value_ptr(f.view));
         gl.Uniform1i(d.mesh.location(gl, "uOrtho"), f.ortho);

@@ -172,12 +172,14 @@ layout(location = 2) in vec2 aTexCoord;
 layout(location = 3) in vec4 aColor;
 uniform mat4 uViewProjection;
 uniform mat4 uView;
+uniform vec4 uClipPlane;  // world space; geometry where dot(plane, p) < 0 is cut away
 out vec3 vViewPos;
 out vec3 vNormal;
 out vec2 vTexCoord;
 out vec4 vColor;
 void main()
 {
+    gl_ClipDistance[0] = dot(uClipPlane, vec4(aPosition, 1.0));
     vViewPos = (uView * vec4(aPosition, 1.0)).xyz;
     vNormal = mat3(uView) * aNormal;  // the view is a rigid motion
     vTexCoord = aTexCoord;
@@ -283,9 +285,11 @@ uniform bool uUseColor;
 uniform vec2 uCueRange;  // view distances where the depth cue starts and ends
 uniform float uCue;      // 0: none; otherwise how much of the alpha fades towards uCueRange.y
 uniform float uPointSize;
+uniform vec4 uClipPlane;  // as for meshes
 out vec4 vColor;
 void main()
 {
+    gl_ClipDistance[0] = dot(uClipPlane, vec4(aPosition, 1.0));
     float depth = -(uView * vec4(aPosition, 1.0)).z;
     float t = clamp((depth - uCueRange.x) / max(uCueRange.y - uCueRange.x, 1e-9), 0.0, 1.0);
     vColor = uUseColor ? vec4(aColor.rgb, aColor.a * uColor.a) : uColor;

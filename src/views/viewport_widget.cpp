@@ -236,6 +236,14 @@ void ViewportWidget::setBackground(const QColor& top, const QColor& bottom)
     update();
 }
 
+void ViewportWidget::setClipPlane(const glm::vec4& plane)
+{
+    m_settings.clipPlane = plane;
+    update();
+}
+
+void ViewportWidget::clearClipPlane() { setClipPlane({0.0f, 0.0f, 0.0f, 1.0f}); }
+
 void ViewportWidget::setPickingEnabled(bool on)
 {
     m_pickingEnabled = on;

@@ -48,6 +48,10 @@ public:
     void setXray(bool on);
     bool xray() const { return m_settings.xray; }
     void setLabels(bool on);
+    // Cuts away what lies on the negative side of a world-space plane (render::RenderSettings::clipPlane);
+    // clearClipPlane draws everything again.
+    void setClipPlane(const glm::vec4& plane);
+    void clearClipPlane();
     void setMarkerStyle(const render::MarkerStyle& style);
     void setBackground(const QColor& top, const QColor& bottom);
     void setPickRadius(float deviceIndependentPixels) { m_pickRadius = deviceIndependentPixels; }

@@ -390,6 +390,15 @@ TEST_F(RendererImageTest, LipMarkersAreSmallAndDoubtfulOnesStandOut)
     expectMatchesBaseline("markers_lips", render(withMode(RenderMode::Solid), markers));
 }
 
+TEST_F(RendererImageTest, ClipPlaneCutsAwayTheUpperHalf)
+{
+    load(headScene());
+    RenderSettings s = withMode(RenderMode::SolidWireframe);
+    s.clipPlane = {0.0f, -1.0f, 0.0f, 0.1f};  // keeps y < 0.1
+    const Image clipped = render(s);
+    expectMatchesBaseline("clip_plane", clipped);
+}
+
 TEST_F(RendererImageTest, MarkersOnTexturedSkin)
 {
     load(headScene());

@@ -143,6 +143,27 @@ TEST_F(LipModeTest, BoxSelectsTheVerticesInsideAndShiftAdds)
     EXPECT_EQ(lips->selection().size(), boxed.size() + 1) << "Shift+click adds";
 }
 
+TEST_F(LipModeTest, OpeningTheMouthCutsAwayTheOtherLip)
+{
+    enterLipMode();
+    const auto [index, at] = visibleVertexOn(Lip::Upper);
+    ASSERT_GE(index, 0);
+    const LipVertexClass v = lips->classification()->vertices[std::size_t(index)];
+    window->actions().hideUpperLip->setChecked(true);
+    view->update();
+    QTest::qWait(80);
+    const render::PickResult hidden = view->pickAt(at);
+    EXPECT_FALSE(hidden.surface == v.surface && hidden.vertex == v.vertex) << "the upper lip is cut away";
+    window->actions().hideLowerLip->setChecked(true);
+    EXPECT_FALSE(window->actions().hideUpperLip->isChecked()) << "one half at a time";
+    window->actions().hideLowerLip->setChecked(false);
+    view->update();
+    QTest::qWait(80);
+    const render::PickResult back = view->pickAt(at);
+    EXPECT_EQ(back.surface, v.surface);
+    EXPECT_EQ(back.vertex, v.vertex);
+}
+
 TEST_F(LipModeTest, TheAssignmentIsSavedAndComesBack)
 {
     enterLipMode();
