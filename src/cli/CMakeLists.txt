@@ -8,6 +8,8 @@ add_executable(fdptool
   validate_command.cpp
   lips_command.cpp
   suggest_command.cpp
+  export_command.cpp
+  import_command.cpp
   json_writer.cpp
 )
 target_link_libraries(fdptool PRIVATE fdp_vrml fdp_fdp fdp_facegen fdp_render_headless fdp_sys fdp_assist)

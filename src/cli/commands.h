@@ -18,5 +18,8 @@ int runValidate(std::span<const std::string_view> args, std::ostream& out, std::
 int runLips(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 // suggest: 1 when nothing could be suggested, 2 for wrong arguments and unreadable inputs.
 int runSuggest(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+// export, import: the points in other tools' formats (docs/point-formats.md).
+int runExport(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+int runImport(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
 }  // namespace fdp::cli

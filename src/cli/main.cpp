@@ -23,6 +23,10 @@ commands:
   lips MODEL FDP [-o OUT.fdp]        upper and lower lip vertices: counts, the doubtful ones, the NUL/NLL lists
   suggest MODEL [--guide GUIDE.wrl] [--fdp PARTIAL.fdp] -o OUT.fdp
                                      suggest every point not yet placed, from a guide face
+  export MODEL FDP --format json|csv|pp|ljson|xface -o OUT
+                                     the points in a format other tools read (docs/point-formats.md)
+  import MODEL IN --format json|csv|pp -o OUT.fdp
+                                     points from another tool, snapped to MODEL's vertices
 
 Run 'fdptool COMMAND --help' for the options of one command.
 )";
@@ -66,6 +70,10 @@ int main(int argc, char** argv)
         return fdp::cli::runLips(rest, std::cout, std::cerr);
     if (command == "suggest")
         return fdp::cli::runSuggest(rest, std::cout, std::cerr);
+    if (command == "export")
+        return fdp::cli::runExport(rest, std::cout, std::cerr);
+    if (command == "import")
+        return fdp::cli::runImport(rest, std::cout, std::cerr);
     std::cerr << "fdptool: unknown command '" << command << "'\n" << kUsage;
     return 2;
 }

@@ -1,0 +1,112 @@
+#include "commands.h"
+
+#include "fdp/fdp_file.h"
+#include "fdp/model_geometry.h"
+#include "fdp/point_formats.h"
+#include "vrml/loader.h"
+
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fdp::cli {
+
+namespace {
+
+constexpr const char* kExportUsage = R"(usage: fdptool export MODEL FDP --format FORMAT -o OUT
+
+Writes the feature points of FDP in a format other tools read (docs/point-formats.md). MODEL gives the surface
+names. FORMAT is one of:
+
+  json    fdpedit's documented JSON (ids, positions, surface index and name, vertex)
+  csv     id,x,y,z,surface,surface_name,vertex
+  pp      MeshLab PickPoints (positions and ids only)
+  ljson   landmarker.io LJSON v2 (positions only; the 84 points in catalogue order, undefined ones null)
+  xface   Xface's XML FDP, file version 0.2 (control vertex and submesh name; no positions)
+
+'-o -' writes to standard output. Exit status: 0 written, 1 an input could not be read or OUT not written,
+2 wrong arguments.
+)";
+
+}  // namespace
+
+int runExport(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
+{
+    std::vector<std::string> inputs;
+    std::string output;
+    std::optional<PointFormat> format;
+    const auto wrong = [&](const std::string& message) {
+        err << "fdptool export: " << message << "\n" << kExportUsage;
+        return 2;
+    };
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string_view a = args[i];
+        if (a == "--help" || a == "-h") {
+            out << kExportUsage;
+            return 0;
+        }
+        if (a == "--format" || a == "-o") {
+            if (i + 1 >= args.size())
+                return wrong("option '" + std::string(a) + "' needs a value");
+            const std::string_view v = args[++i];
+            if (a == "-o") {
+                output = std::string(v);
+            } else if (!(format = parsePointFormat(v))) {
+                return wrong("unknown format '" + std::string(v) + "'");
+            }
+        } else if (a.starts_with("-") && a != "-") {
+            return wrong("unknown option '" + std::string(a) + "'");
+        } else if (inputs.size() < 2) {
+            inputs.emplace_back(a);
+        } else {
+            return wrong("'" + std::string(a) + "' is extra: give one model and one .fdp file");
+        }
+    }
+    if (inputs.size() < 2)
+        return wrong("give a model and a .fdp file");
+    if (!format)
+        return wrong("give --format json|csv|pp|ljson|xface");
+    if (output.empty())
+        return wrong("give the output file with -o");
+
+    const vrml::LoadResult loaded = vrml::loadFile(inputs[0]);
+    if (!loaded.ok()) {
+        for (const vrml::Diagnostic& d : loaded.diagnostics)
+            err << d.format() << '\n';
+        return 1;
+    }
+    const ReadResult read = readFdpFile(inputs[1]);
+    for (const FdpDiagnostic& d : read.diagnostics)
+        err << d.format() << '\n';
+    if (!read.loaded || read.hasErrors()) {
+        err << "fdptool export: " << inputs[1] << " has errors; nothing written\n";
+        return 1;
+    }
+    const std::vector<FdpFile::SurfaceRecord> surfaces = surfaceRecords(geometryOf(*loaded.scene));
+    const std::string text =
+        exportPoints(read.file, *format, surfaces, std::filesystem::path(inputs[0]).filename().string());
+    if (output == "-") {
+        out << text;
+        return 0;
+    }
+    std::ofstream file(output, std::ios::binary);
+    file << text;
+    file.close();
+    if (!file) {
+        err << "fdptool export: cannot write " << output << '\n';
+        return 1;
+    }
+    std::size_t skipped = 0;
+    if (*format == PointFormat::Xface)
+        for (const FeaturePoint& p : read.file.points)
+            skipped += p.positionOnly() ? 1 : 0;
+    out << "wrote " << read.file.points.size() - skipped << " points to " << output << " (" << pointFormatName(*format)
+        << ")\n";
+    if (skipped)
+        out << skipped << " position-only points left out: Xface needs a vertex\n";
+    return 0;
+}
+
+}  // namespace fdp::cli
