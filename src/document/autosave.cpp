@@ -161,6 +161,7 @@ Autosave::Autosave(Document* document, const QString& directory)
     connect(document, &Document::modifiedChanged, this, &Autosave::schedule);
     connect(document, &Document::currentPointChanged, this, &Autosave::schedule);
     connect(document, &Document::pointsPathChanged, this, &Autosave::schedule);
+    connect(document, &Document::lipListsChanged, this, &Autosave::schedule);  // lip assignments
 }
 
 Autosave::~Autosave() { removeRecovery(m_path); }

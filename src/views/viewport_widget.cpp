@@ -59,6 +59,9 @@ ViewportWidget::ViewportWidget(Document* document, QWidget* parent) : QOpenGLWid
 
 ViewportWidget::~ViewportWidget()
 {
+    // ~QOpenGLWidget destroys the context after this part of the object is gone: its aboutToBeDestroyed must not
+    // reach the lambda below any more (UBSan caught the call into the half-destroyed widget).
+    disconnect(m_contextConnection);
     if (m_renderer && context()) {
         makeCurrent();
         releaseGL();

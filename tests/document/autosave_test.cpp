@@ -103,6 +103,15 @@ TEST_F(AutosaveTest, LipListsAndThePointsPathAreKept)
     EXPECT_EQ(r->points.lowerLip[0].vertex, 9);
 }
 
+TEST_F(AutosaveTest, ALipAssignmentAfterTheFirstEditIsWrittenToo)
+{
+    document.definePoint(k8_3, {0, 5});
+    ASSERT_TRUE(waitForSave());
+    // A lip assignment changes only the lists (the document was modified already): it must still be saved.
+    emit document.lipListsChanged();
+    EXPECT_TRUE(waitForSave()) << "lip edits reschedule the autosave";
+}
+
 TEST_F(AutosaveTest, ABurstOfEditsIsWrittenOnce)
 {
     autosave->setDelay(200);
