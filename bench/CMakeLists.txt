@@ -16,3 +16,7 @@ endif()
 # Assisted placement: the update after an accepted point on a 100k-vertex target against one nearest-vertex pass.
 add_executable(suggest_bench suggest_bench.cpp)
 target_link_libraries(suggest_bench PRIVATE fdp_assist fdp_facegen benchmark::benchmark)
+
+# Re-matching a .fdp after vertices were added, against one pass over the model's vertices.
+add_executable(rematch_bench rematch_bench.cpp)
+target_link_libraries(rematch_bench PRIVATE fdp_fdp benchmark::benchmark)

@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -400,8 +399,8 @@ TEST(RematchReport, Summary)
     EXPECT_EQ(outcomeName(O::PositionUpdated), "position updated");
 }
 
-// 100k vertices and 200 items re-indexed after vertices were added: the grid keeps it far from N x M.
-TEST(Rematch, LargeModelIsFast)
+// 100k vertices and 200 items re-indexed after vertices were added (its speed: bench/rematch_bench.cpp).
+TEST(Rematch, LargeModelReindexesEveryItem)
 {
     Mesh big{"Skin", {}};
     for (int i = 0; i < 100'000; ++i)
@@ -414,14 +413,9 @@ TEST(Rematch, LargeModelIsFast)
         places.push_back({k % 2 ? "UL" : "LL", 0, 501 * k + 7});
     const FdpFile file = fileOn({big}, places, true);
     const Mesh after = withFront(big, 50);
-    const auto start = std::chrono::steady_clock::now();
     const RematchResult r = rematch(file, view({after}));
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     EXPECT_EQ(r.report.count(O::Reindexed), 200);
     EXPECT_EQ(r.file.find({2, 4})->vertex, 997 * 3 + 13 + 50);
-    EXPECT_LT(ms, 2000.0);
-    RecordProperty("rematch_ms", std::to_string(ms));
-    std::printf("rematch of 200 items on 100k vertices: %.1f ms\n", ms);
 }
 
 }  // namespace
