@@ -43,7 +43,7 @@ struct PointMatch {
     MatchOutcome outcome = MatchOutcome::Kept;
     int oldSurface = -1, oldVertex = -1;  // as in the file (-1 for a position-only point)
     int newSurface = -1, newVertex = -1;  // -1 when flagged
-    Position oldPosition, newPosition;
+    Position oldPosition{}, newPosition{};
 };
 
 struct LipMatch {
@@ -52,7 +52,7 @@ struct LipMatch {
     MatchOutcome outcome = MatchOutcome::Kept;
     int oldSurface = -1, oldVertex = -1;
     int newSurface = -1, newVertex = -1;
-    Position oldPosition, newPosition;
+    Position oldPosition{}, newPosition{};
 };
 
 struct RematchReport {
