@@ -269,13 +269,16 @@ struct JsonValue {
     bool boolean = false;
     std::string string;
     std::vector<JsonValue> items;
-    std::vector<std::pair<std::string, JsonValue>> members;
+    // An object's members as two parallel lists: a std::pair holding the type being defined does not compile
+    // with clang and libstdc++ 12 (the fuzz build).
+    std::vector<std::string> memberNames;
+    std::vector<JsonValue> memberValues;
 
     const JsonValue* member(std::string_view name) const
     {
-        for (const auto& [key, value] : members)
-            if (key == name)
-                return &value;
+        for (std::size_t i = 0; i < memberNames.size(); ++i)
+            if (memberNames[i] == name)
+                return &memberValues[i];
         return nullptr;
     }
 };
@@ -404,7 +407,8 @@ private:
                 JsonValue member;
                 if (!parseValue(member, depth + 1))
                     return false;
-                value.members.emplace_back(std::move(key), std::move(member));
+                value.memberNames.push_back(std::move(key));
+                value.memberValues.push_back(std::move(member));
                 skipSpace();
                 if (m_pos < m_text.size() && m_text[m_pos] == ',') {
                     ++m_pos;
