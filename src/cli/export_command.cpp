@@ -1,5 +1,7 @@
 #include "commands.h"
 
+#include "command_inputs.h"
+
 #include "fdp/fdp_file.h"
 #include "fdp/model_geometry.h"
 #include "fdp/point_formats.h"
@@ -71,22 +73,15 @@ int runExport(std::span<const std::string_view> args, std::ostream& out, std::os
     if (output.empty())
         return wrong("give the output file with -o");
 
-    const vrml::LoadResult loaded = vrml::loadFile(inputs[0]);
-    if (!loaded.ok()) {
-        for (const vrml::Diagnostic& d : loaded.diagnostics)
-            err << d.format() << '\n';
+    const std::optional<vrml::Scene> scene = loadModel(inputs[0], err);
+    if (!scene)
         return 1;
-    }
-    const ReadResult read = readFdpFile(inputs[1]);
-    for (const FdpDiagnostic& d : read.diagnostics)
-        err << d.format() << '\n';
-    if (!read.loaded || read.hasErrors()) {
-        err << "fdptool export: " << inputs[1] << " has errors; nothing written\n";
+    const std::optional<FdpFile> points = readPoints(inputs[1], "export", "nothing written", err);
+    if (!points)
         return 1;
-    }
-    const std::vector<FdpFile::SurfaceRecord> surfaces = surfaceRecords(geometryOf(*loaded.scene));
+    const std::vector<FdpFile::SurfaceRecord> surfaces = surfaceRecords(geometryOf(*scene));
     const std::string text =
-        exportPoints(read.file, *format, surfaces, std::filesystem::path(inputs[0]).filename().string());
+        exportPoints(*points, *format, surfaces, std::filesystem::path(inputs[0]).filename().string());
     if (output == "-") {
         out << text;
         return 0;
@@ -100,9 +95,9 @@ int runExport(std::span<const std::string_view> args, std::ostream& out, std::os
     }
     std::size_t skipped = 0;
     if (*format == PointFormat::Xface)
-        for (const FeaturePoint& p : read.file.points)
+        for (const FeaturePoint& p : points->points)
             skipped += p.positionOnly() ? 1 : 0;
-    out << "wrote " << read.file.points.size() - skipped << " points to " << output << " (" << pointFormatName(*format)
+    out << "wrote " << points->points.size() - skipped << " points to " << output << " (" << pointFormatName(*format)
         << ")\n";
     if (skipped)
         out << skipped << " position-only points left out: Xface needs a vertex\n";

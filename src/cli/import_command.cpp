@@ -1,5 +1,7 @@
 #include "commands.h"
 
+#include "command_inputs.h"
+
 #include "fdp/fdp_file.h"
 #include "fdp/model_geometry.h"
 #include "fdp/point_formats.h"
@@ -67,12 +69,9 @@ int runImport(std::span<const std::string_view> args, std::ostream& out, std::os
     if (output.empty())
         return wrong("give the output .fdp with -o");
 
-    const vrml::LoadResult loaded = vrml::loadFile(inputs[0]);
-    if (!loaded.ok()) {
-        for (const vrml::Diagnostic& d : loaded.diagnostics)
-            err << d.format() << '\n';
+    const std::optional<vrml::Scene> scene = loadModel(inputs[0], err);
+    if (!scene)
         return 2;
-    }
     std::ifstream in(inputs[1], std::ios::binary);
     if (!in) {
         err << inputs[1] << ": error: cannot open the file\n";
@@ -87,7 +86,7 @@ int runImport(std::span<const std::string_view> args, std::ostream& out, std::os
         err << "fdptool import: " << inputs[1] << " has errors; nothing written\n";
         return 1;
     }
-    const SnapResult snapped = snapToModel(imported.points, geometryOf(*loaded.scene));
+    const SnapResult snapped = snapToModel(imported.points, geometryOf(*scene));
     for (const std::string& note : snapped.notes)
         out << note << '\n';
     std::string error;

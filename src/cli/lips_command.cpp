@@ -1,5 +1,7 @@
 #include "commands.h"
 
+#include "command_inputs.h"
+
 #include "fdp/fdp_file.h"
 #include "fdp/lip_classification.h"
 #include "fdp/model_geometry.h"
@@ -58,28 +60,21 @@ int runLips(std::span<const std::string_view> args, std::ostream& out, std::ostr
     if (inputs.size() < 2)
         return wrong("give a model and a .fdp file");
 
-    const vrml::LoadResult loaded = vrml::loadFile(inputs[0]);
-    if (!loaded.ok()) {
-        for (const vrml::Diagnostic& d : loaded.diagnostics)
-            err << d.format() << '\n';
+    const std::optional<vrml::Scene> scene = loadModel(inputs[0], err);
+    if (!scene)
         return 2;
-    }
-    const ReadResult read = readFdpFile(inputs[1]);
-    for (const FdpDiagnostic& d : read.diagnostics)
-        err << d.format() << '\n';
-    if (!read.loaded || read.hasErrors()) {
-        err << "fdptool lips: " << inputs[1] << " has errors; not classified\n";
+    const std::optional<FdpFile> points = readPoints(inputs[1], "lips", "not classified", err);
+    if (!points)
         return 2;
-    }
 
-    const ModelGeometry model = geometryOf(*loaded.scene);
-    const LipClassificationResult result = classifyLips(read.file, model);
+    const ModelGeometry model = geometryOf(*scene);
+    const LipClassificationResult result = classifyLips(*points, model);
     if (!result.classification) {
         err << "fdptool lips: " << result.admission.message << '\n';
         return 1;
     }
     const LipClassification& lips = *result.classification;
-    const RestoredLipAssignment restored = restoreLipAssignment(lips, read.file);
+    const RestoredLipAssignment restored = restoreLipAssignment(lips, *points);
     int upper = 0, ambiguous = 0;
     for (std::size_t i = 0; i < lips.vertices.size(); ++i) {
         upper += restored.assignment[i] == Lip::Upper;
@@ -107,7 +102,7 @@ int runLips(std::span<const std::string_view> args, std::ostream& out, std::ostr
     }
 
     if (!output.empty()) {
-        FdpFile file = read.file;
+        FdpFile file = *points;
         storeLipAssignment(lips, restored.assignment, model, file);
         std::string error;
         if (!writeFdpFile(file, output, &error)) {

@@ -1,5 +1,7 @@
 #include "commands.h"
 
+#include "command_inputs.h"
+
 #include "fdp/fdp_file.h"
 #include "fdp/model_geometry.h"
 #include "fdp/rematch.h"
@@ -91,21 +93,14 @@ int runRematch(std::span<const std::string_view> args, std::ostream& out, std::o
     if (output.empty())
         return wrong("no output file given (-o OUT.fdp)");
 
-    const vrml::LoadResult loaded = vrml::loadFile(inputs[0]);
-    if (!loaded.ok()) {
-        for (const vrml::Diagnostic& d : loaded.diagnostics)
-            err << d.format() << '\n';
+    const std::optional<vrml::Scene> scene = loadModel(inputs[0], err);
+    if (!scene)
         return 2;
-    }
-    const ReadResult read = readFdpFile(inputs[1]);
-    for (const FdpDiagnostic& d : read.diagnostics)
-        err << d.format() << '\n';
-    if (!read.loaded || read.hasErrors()) {
-        err << "fdptool rematch: " << inputs[1] << " has errors; nothing written\n";
+    const std::optional<FdpFile> points = readPoints(inputs[1], "rematch", "nothing written", err);
+    if (!points)
         return 2;
-    }
 
-    const RematchResult result = rematch(read.file, geometryOf(*loaded.scene));
+    const RematchResult result = rematch(*points, geometryOf(*scene));
     for (const PointMatch& m : result.report.points) {
         const std::string line = describe(formatFeaturePointId(m.id), m, "place it again");
         if (!line.empty())

@@ -1,5 +1,7 @@
 #include "commands.h"
 
+#include "command_inputs.h"
+
 #include "assist/suggest.h"
 #include "fdp/fdp_file.h"
 #include "fdp/model_geometry.h"
@@ -111,39 +113,27 @@ int runSuggest(std::span<const std::string_view> args, std::ostream& out, std::o
     if (guidePath.empty())
         guidePath = standardGuideFace();
 
-    const auto loadModel = [&](const std::string& path) {
-        vrml::LoadResult loaded = vrml::loadFile(path);
-        if (!loaded.ok())
-            for (const vrml::Diagnostic& d : loaded.diagnostics)
-                err << d.format() << '\n';
-        return loaded;
-    };
-    const auto readPoints = [&](const std::string& path, FdpFile& file) {
-        const ReadResult read = readFdpFile(path);
-        for (const FdpDiagnostic& d : read.diagnostics)
-            err << d.format() << '\n';
-        if (!read.loaded || read.hasErrors()) {
-            err << "fdptool suggest: " << path << " has errors; nothing written\n";
-            return false;
-        }
-        file = read.file;
-        return true;
-    };
-    const vrml::LoadResult target = loadModel(model);
-    if (!target.ok())
+    const std::optional<vrml::Scene> target = loadModel(model, err);
+    if (!target)
         return 2;
-    const vrml::LoadResult guideScene = loadModel(guidePath);
-    if (!guideScene.ok())
+    const std::optional<vrml::Scene> guideScene = loadModel(guidePath, err);
+    if (!guideScene)
         return 2;
     assist::GuideFace guide;
-    guide.geometry = geometryOf(*guideScene.scene);
-    if (!readPoints(fdpBeside(guidePath), guide.points))
+    guide.geometry = geometryOf(*guideScene);
+    std::optional<FdpFile> guidePoints = readPoints(fdpBeside(guidePath), "suggest", "nothing written", err);
+    if (!guidePoints)
         return 2;
+    guide.points = std::move(*guidePoints);
     FdpFile partial;
-    if (!partialPath.empty() && !readPoints(partialPath, partial))
-        return 2;
+    if (!partialPath.empty()) {
+        std::optional<FdpFile> read = readPoints(partialPath, "suggest", "nothing written", err);
+        if (!read)
+            return 2;
+        partial = std::move(*read);
+    }
 
-    const ModelGeometry geometry = geometryOf(*target.scene);
+    const ModelGeometry geometry = geometryOf(*target);
     const assist::Suggestions suggestions = assist::suggest(guide, geometry, partial);
     if (suggestions.points.empty()) {
         err << "fdptool suggest: nothing could be suggested (" << alignmentText(suggestions.alignedFrom)

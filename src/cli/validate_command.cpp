@@ -1,4 +1,6 @@
 #include "commands.h"
+
+#include "command_inputs.h"
 #include "json_writer.h"
 
 #include "fdp/fdp_file.h"
@@ -113,21 +115,14 @@ int runValidate(std::span<const std::string_view> args, std::ostream& out, std::
             return 2;
         profile = read.profile;
     }
-    const vrml::LoadResult loaded = vrml::loadFile(inputs[0]);
-    if (!loaded.ok()) {
-        for (const vrml::Diagnostic& d : loaded.diagnostics)
-            err << d.format() << '\n';
+    const std::optional<vrml::Scene> scene = loadModel(inputs[0], err);
+    if (!scene)
         return 2;
-    }
-    const ReadResult read = readFdpFile(inputs[1]);
-    for (const FdpDiagnostic& d : read.diagnostics)
-        err << d.format() << '\n';
-    if (!read.loaded || read.hasErrors()) {
-        err << "fdptool validate: " << inputs[1] << " has errors; not validated\n";
+    const std::optional<FdpFile> points = readPoints(inputs[1], "validate", "not validated", err);
+    if (!points)
         return 2;
-    }
 
-    const ValidationReport report = validate(read.file, geometryOf(*loaded.scene), profile);
+    const ValidationReport report = validate(*points, geometryOf(*scene), profile);
     if (asJson) {
         writeJson(inputs[0], inputs[1], profile, report, out);
     } else {

@@ -1,0 +1,24 @@
+#pragma once
+
+// What most fdptool commands read first: a model and a .fdp file, each with its diagnostics printed to the
+// error stream in the file:line:column form. The exit code for a failure is the caller's (see commands.h).
+
+#include "fdp/fdp_file.h"
+#include "vrml/loader.h"
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <string_view>
+
+namespace fdp::cli {
+
+// The scene of `path`; nullopt, after printing why, when it cannot be read.
+std::optional<vrml::Scene> loadModel(const std::string& path, std::ostream& err);
+
+// The points of `path`; nullopt when the file cannot be read or has damaged lines (a command never acts on a
+// file that silently lost lines): prints the diagnostics and "fdptool COMMAND: PATH has errors; CONSEQUENCE".
+std::optional<FdpFile> readPoints(const std::string& path, std::string_view command, std::string_view consequence,
+                                  std::ostream& err);
+
+}  // namespace fdp::cli
