@@ -43,6 +43,7 @@ find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(src)
+add_subdirectory(resources)
 
 if(FDP_BUILD_TESTS)
   enable_testing()
@@ -54,3 +55,23 @@ endif()
 if(FDP_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# `cpack` makes a Debian package of what `cmake --install` puts in place (binaries stripped); its Depends line
+# comes from dpkg-shlibdeps, so it names exactly the Debian 12 libraries the binaries link.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME fdpedit)
+set(CPACK_PACKAGE_VENDOR "fdpedit")
+set(CPACK_PACKAGE_CONTACT "fdpedit developers <fdpedit@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Editor for MPEG-4 facial feature points on 3D face models")
+set(CPACK_PACKAGE_DESCRIPTION "fdpedit marks the 84 MPEG-4 facial feature points on a VRML97, OBJ, glTF or FBX
+face model, classifies the lip vertices and saves them as an .fdp file for Facial Motion Cloning.
+It includes fdptool, the command-line companion (information, rendering, validation, conversion).")
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# The toolbar icons are SVG, drawn by the SVG plugins of libqt6svg6, which no binary links directly; the GL
+# views need a Mesa driver when the machine has no other.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libqt6svg6")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1-mesa-dri, shared-mime-info, desktop-file-utils")
+include(CPack)

@@ -19,3 +19,6 @@ target_compile_definitions(fdp_app PRIVATE FDP_SOURCE_GUIDE_FACES="${PROJECT_SOU
 add_executable(fdpedit main.cpp)
 target_compile_definitions(fdpedit PRIVATE FDP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(fdpedit PRIVATE fdp_app fdp_sys)
+
+include(GNUInstallDirs)
+install(TARGETS fdpedit RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -16,3 +16,6 @@ add_executable(fdptool
 target_link_libraries(fdptool PRIVATE fdp_vrml fdp_fdp fdp_facegen fdp_render_headless fdp_sys fdp_assist)
 # fdptool suggest's default guide face when no installed copy sits beside the executable.
 target_compile_definitions(fdptool PRIVATE FDP_SOURCE_GUIDE_FACES="${PROJECT_SOURCE_DIR}/guide_faces")
+
+include(GNUInstallDirs)
+install(TARGETS fdptool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

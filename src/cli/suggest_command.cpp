@@ -164,7 +164,8 @@ int runSuggest(std::span<const std::string_view> args, std::ostream& out, std::o
     }
     out << "suggested " << suggestions.points.size() << " points (" << suggestions.lowConfidenceCount()
         << " of low confidence) from " << partial.points.size() << " accepted, "
-        << alignmentText(suggestions.alignedFrom) << "\nwrote " << output << '\n';
+        << alignmentText(suggestions.alignedFrom) << "\nguide face " << guidePath << "\nwrote " << output
+        << '\n';
     return 0;
 }
 

@@ -87,6 +87,8 @@ TEST_F(FdptoolSuggest, WithoutPartialPointsAlignsByShapeWithTheStandardGuide)
     ASSERT_EQ(r.exitCode, 0) << r.out;
     EXPECT_NE(r.out.find("suggested 84 points"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("aligned by shape"), std::string::npos) << r.out;
+    // Not installed: the guide face of the source tree this build came from.
+    EXPECT_NE(r.out.find("guide face " FDP_SOURCE_DIR "/guide_faces/standard.wrl.gz"), std::string::npos) << r.out;
     const ReadResult out = readFdpFile((dir / "none.fdp").string());
     EXPECT_EQ(out.file.points.size(), 84u);
     EXPECT_NE(out.file.headerRest.find("face.wrl"), std::string::npos);
