@@ -1,5 +1,7 @@
 #include "main_window.h"
 
+#include "document/document.h"
+
 #include "sys/memory_tuning.h"
 #include "views/theme.h"
 
@@ -30,7 +32,8 @@ int main(int argc, char** argv)
     parser.setApplicationDescription("Marks MPEG-4 facial feature points on VRML97 face models.");
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addPositionalArgument("model", "A VRML97 face model (.wrl, .wrl.gz).", "[MODEL.wrl");
+    parser.addPositionalArgument("model", "A face model (.wrl, .wrl.gz, .obj, .gltf, ...), or only a .fdp file: the model "
+                                          "it names, or of its name, beside it.", "[MODEL");
     parser.addPositionalArgument("points", "Feature points to open with it (default: the .fdp beside it).",
                                  "[POINTS.fdp]]");
     parser.process(app);
@@ -40,9 +43,19 @@ int main(int argc, char** argv)
         return 2;
     }
 
+    QString model = args.value(0);
+    QString points = args.value(1);
+    if (args.size() == 1 && model.endsWith(QLatin1String(".fdp"), Qt::CaseInsensitive)) {
+        points = model;
+        model = fdp::Document::modelForPoints(points);
+        if (model.isEmpty())
+            std::cerr << "fdpedit: no model for " << qPrintable(points)
+                      << " beside it (the one its header names, or one of its name); open the model first\n";
+    }
+
     fdp::MainWindow window;
     window.show();
-    if (!args.isEmpty())
-        window.openModel(args.front(), args.size() == 2 ? args[1] : QString());
+    if (!model.isEmpty())
+        window.openModel(model, points);
     return app.exec();
 }

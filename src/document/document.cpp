@@ -126,6 +126,53 @@ QString Document::defaultPointsPath(const QString& modelPath)
     return info.dir().filePath(info.completeBaseName() + QStringLiteral(".fdp"));
 }
 
+namespace {
+
+// Suffixes of the models fdpedit opens, most specific first.
+constexpr const char* kModelSuffixes[] = {".wrl.gz", ".wrz", ".wrl", ".vrml.gz", ".vrml", ".obj", ".gltf",
+                                          ".glb",    ".fbx", ".dae", ".ply",      ".stl"};
+
+QString existingModel(const QDir& dir, const QString& name)
+{
+    if (name.isEmpty())
+        return {};
+    if (QFileInfo(dir.filePath(name)).isFile() && !name.endsWith(QLatin1String(".fdp"), Qt::CaseInsensitive))
+        return QFileInfo(dir.filePath(name)).absoluteFilePath();
+    for (const char* suffix : kModelSuffixes) {
+        const QFileInfo candidate(dir.filePath(name + QLatin1String(suffix)));
+        if (candidate.isFile())
+            return candidate.absoluteFilePath();
+    }
+    return {};
+}
+
+// The model named by a header line's rest: "C:\My Documents\face.wrl 0 0 0 0 0 0" -> "face.wrl".
+QString headerModelName(const std::string& headerRest)
+{
+    QStringList words = QString::fromStdString(headerRest).split(QLatin1Char(' '), Qt::SkipEmptyParts);
+    for (int numbers = 0; numbers < 6 && !words.isEmpty(); ++numbers) {
+        bool isNumber = false;
+        words.back().toDouble(&isNumber);
+        if (!isNumber)
+            break;
+        words.removeLast();
+    }
+    QString name = words.join(QLatin1Char(' '));
+    name = name.mid(int(std::max(name.lastIndexOf(QLatin1Char('/')), name.lastIndexOf(QLatin1Char('\\')))) + 1);
+    return name;
+}
+
+}  // namespace
+
+QString Document::modelForPoints(const QString& pointsPath)
+{
+    const QFileInfo points(pointsPath);
+    const ReadResult read = readFdpFile(pointsPath.toStdString());
+    if (QString named = existingModel(points.dir(), headerModelName(read.file.headerRest)); !named.isEmpty())
+        return named;
+    return existingModel(points.dir(), points.completeBaseName());
+}
+
 bool Document::openPoints(const QString& path, QString* error)
 {
     if (!m_model) {

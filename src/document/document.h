@@ -73,6 +73,10 @@ public:
     // --- the points file ---------------------------------------------------------------------------------
     // `face.wrl`, `face.wrl.gz`, `face.wrz` -> `face.fdp` in the same folder.
     static QString defaultPointsPath(const QString& modelPath);
+    // The reverse, for `fdpedit face.fdp`: the model the header names (its file name, looked for beside the
+    // .fdp, as written or with a model suffix), else a model with the .fdp's own base name and a model suffix.
+    // Empty when there is none.
+    static QString modelForPoints(const QString& pointsPath);
 
     // Reads `path` and re-matches it against the model (thesis 6.1). On success the points are replaced, the
     // undo stack is cleared, `pointsPath()` becomes `path` and what re-matching changed shows as Changed (the
