@@ -93,9 +93,15 @@ MainWindow::MainWindow(QWidget* parent)
 
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
-    restoreState(settings.value("window/state").toByteArray());
+    m_layoutRestored = restoreState(settings.value("window/state").toByteArray());
     if (!settings.contains("window/geometry"))
         resize(1440, 900);
+    if (!m_layoutRestored) {
+        // The first layout: the guide face as tall as the point list, the right column wide enough for both.
+        auto* pointDock = findChild<QDockWidget*>("pointsDock");
+        resizeDocks({m_guideDock, pointDock}, {400, 480}, Qt::Vertical);
+        resizeDocks({m_guideDock}, {440}, Qt::Horizontal);
+    }
     // Once the window is up: a recovery file that no running editor owns is the work of one that crashed.
     QTimer::singleShot(0, this, &MainWindow::offerRecovery);
 }
@@ -147,6 +153,18 @@ void MainWindow::createDocks()
     messageDock->setWidget(m_messages);
     addDockWidget(Qt::BottomDockWidgetArea, messageDock);
     messageDock->hide();
+}
+
+void MainWindow::showMessages()
+{
+    auto* dock = static_cast<QDockWidget*>(m_messages->parentWidget());
+    if (dock->isVisible())
+        return;
+    dock->show();
+    // A few lines high the first time, so the 3D view keeps the space; later the artist's own size.
+    if (!m_layoutRestored && !m_messagesShownBefore)
+        resizeDocks({dock}, {130}, Qt::Vertical);
+    m_messagesShownBefore = true;
 }
 
 void MainWindow::createMenus()
@@ -366,6 +384,14 @@ void MainWindow::connectPointActions()
     connect(a.openPoints, &QAction::triggered, m_pointsFile, &PointsFileController::choosePointsFile);
     connect(a.save, &QAction::triggered, m_pointsFile, &PointsFileController::save);
     connect(a.saveAs, &QAction::triggered, m_pointsFile, &PointsFileController::saveAs);
+    connect(m_pointsFile, &PointsFileController::pointsSaved, this, [this](const QString& path) {
+        const FdpFile& saved = m_document->points();
+        statusBar()->showMessage(tr("Saved %1 (%2 of 84 feature points, %3 lip vertices).")
+                                     .arg(QFileInfo(path).fileName())
+                                     .arg(saved.points.size())
+                                     .arg(saved.upperLip.size() + saved.lowerLip.size()),
+                                 8000);
+    });
     connect(a.acceptPoint, &QAction::triggered, m_document, &Document::acceptCandidate);
     connect(a.clearPoint, &QAction::triggered, this, [this] {
         if (m_document->candidate())
@@ -428,7 +454,7 @@ void MainWindow::connectPointActions()
     connect(m_guide, &GuideView::guideLoaded, this, [this] { m_guide->showPoint(m_document->currentPoint()); });
     connect(m_guide, &GuideView::guideFailed, this, [this](const QString& message) {
         m_messages->addMessage(tr("Guide face: %1").arg(message), MessagesPanel::Kind::Warning);
-        m_messages->parentWidget()->show();
+        showMessages();
     });
 }
 
@@ -533,7 +559,7 @@ void MainWindow::runValidation()
                                                                           ? MessagesPanel::Kind::Error
                                                                           : MessagesPanel::Kind::Warning);
     if (!report.issues.empty())
-        m_messages->parentWidget()->show();
+        showMessages();
     statusBar()->showMessage(report.passed() ? tr("Validation passed (%n warning(s)).", "", report.warningCount())
                                              : tr("Validation failed: %n error(s).", "", report.errorCount()),
                              8000);
@@ -571,7 +597,7 @@ void MainWindow::onLoaded(std::shared_ptr<LoadedModel> model)
     const QString path = QString::fromStdString(model->path);
     m_messages->setDiagnostics(model->diagnostics);
     if (!model->diagnostics.empty())
-        m_messages->parentWidget()->show();
+        showMessages();
     const vrml::Scene& scene = model->scene;
     m_modelLabel->setText(
         tr("%1: %2 surfaces, %3 vertices, %4 triangles%5")
@@ -607,7 +633,7 @@ void MainWindow::onLoadFailed(const QString& message, bool cancelled)
     }
     if (!cancelled) {
         m_messages->addError(message);
-        m_messages->parentWidget()->show();
+        showMessages();
         QMessageBox::warning(this, tr("Open model"), message);
     }
     emit modelFailed(message);

@@ -71,6 +71,7 @@ protected:
 
 private:
     void createMenus();
+    void showMessages();
     void createToolBar();
     void createDocks();
     void createStatusBar();
@@ -112,6 +113,8 @@ private:
     QDockWidget* m_guideDock = nullptr;
     QDockWidget* m_lipDock = nullptr;
     bool m_allRequiredDefined = false;  // to offer the lip check once, when the last required point is accepted
+    bool m_layoutRestored = false;       // the window state of the last session was restored
+    bool m_messagesShownBefore = false;
     QString m_pendingPoints;            // to open when the model being loaded arrives
     Autosave* m_autosave;
     std::unique_ptr<Recovery> m_recovery;        // offered or being restored after a crash
