@@ -6,8 +6,9 @@ include(GNUInstallDirs)
 set(FDP_DATA_DESTINATION ${CMAKE_INSTALL_DATADIR}/fdpedit)
 
 install(FILES ${PROJECT_SOURCE_DIR}/guide_faces/standard.wrl.gz ${PROJECT_SOURCE_DIR}/guide_faces/standard.fdp
+              ${PROJECT_SOURCE_DIR}/guide_faces/standard-iris.png
         DESTINATION ${FDP_DATA_DESTINATION}/guide_faces)
-install(FILES demo/demo-face.wrl.gz DESTINATION ${FDP_DATA_DESTINATION}/demo)
+install(FILES demo/demo-face.wrl.gz demo/demo-face-iris.png DESTINATION ${FDP_DATA_DESTINATION}/demo)
 install(DIRECTORY profiles/ DESTINATION ${FDP_DATA_DESTINATION}/profiles FILES_MATCHING PATTERN "*.profile")
 
 install(FILES desktop/fdpedit.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)

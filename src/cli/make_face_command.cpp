@@ -2,6 +2,7 @@
 
 #include "facegen/face_fdp.h"
 #include "facegen/face_generator.h"
+#include "render/png_io.h"
 
 #include <charconv>
 #include <cmath>
@@ -12,7 +13,7 @@ namespace fdp::cli {
 namespace {
 
 constexpr const char* kMakeFaceUsage =
-    R"(usage: fdptool make-face -o OUT.wrl [--vertices N] [--variant K] [--scale S] [--rotate X,Y,Z] [--no-fdp]
+    R"(usage: fdptool make-face -o OUT.wrl [--vertices N] [--variant K] [--scale S] [--rotate X,Y,Z] [--iris] [--no-fdp]
 
 Writes a generated VRML97 face (skin with ears and separate upper and lower lips, eyes, teeth, tongue, a
 short-hair cap), the kind of model the tests, the benchmarks, the guide face and the demo use, and beside it
@@ -23,6 +24,7 @@ OUT.fdp with all 84 MPEG-4 feature points on their vertices (OUT.wrl's name with
   --variant K         0 is the reference face; other numbers change its proportions (default 0)
   --scale S           head height about 0.25*S model units (default 1)
   --rotate X,Y,Z      head pose in degrees about x, then y, then z, around the top of the spine (default 0,0,0)
+  --iris              give the eyes an iris texture, written beside the model as NAME-iris.png
   --no-fdp            write the model only
   --no-normals        leave normals out (the reader computes them)
   --no-texcoords      leave texture coordinates out
@@ -55,6 +57,13 @@ std::string fdpPathFor(const std::string& wrl)
     return wrl + ".fdp";
 }
 
+// face.wrl -> face-iris.png beside it.
+std::string irisPathFor(const std::string& wrl)
+{
+    const std::string fdp = fdpPathFor(wrl);
+    return fdp.substr(0, fdp.size() - 4) + "-iris.png";
+}
+
 }  // namespace
 
 int runMakeFace(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
@@ -62,6 +71,7 @@ int runMakeFace(std::span<const std::string_view> args, std::ostream& out, std::
     facegen::FaceOptions options;
     std::string output;
     bool withFdp = true;
+    bool iris = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string_view a = args[i];
         const bool hasValue = i + 1 < args.size();
@@ -91,6 +101,8 @@ int runMakeFace(std::span<const std::string_view> args, std::ostream& out, std::
                 err << "fdptool make-face: --rotate takes three numbers X,Y,Z (degrees)\n";
                 return 2;
             }
+        } else if (a == "--iris") {
+            iris = true;
         } else if (a == "--no-fdp") {
             withFdp = false;
         } else if (a == "--no-normals") {
@@ -106,8 +118,21 @@ int runMakeFace(std::span<const std::string_view> args, std::ostream& out, std::
         err << "fdptool make-face: -o OUT.wrl is required\n" << kMakeFaceUsage;
         return 2;
     }
-    const facegen::FaceModel model = facegen::generateFace(options);
     std::string error;
+    if (iris) {
+        if (!options.texCoords) {
+            err << "fdptool make-face: --iris needs texture coordinates (drop --no-texcoords)\n";
+            return 2;
+        }
+        const std::string irisPath = irisPathFor(output);
+        options.eyeTextureUrl = irisPath.substr(irisPath.find_last_of('/') + 1);
+        const facegen::IrisImage image = facegen::irisImage();
+        if (!render::writePngFile(irisPath, {image.width, image.height, image.rgba}, &error)) {
+            err << "fdptool make-face: cannot write " << irisPath << ": " << error << '\n';
+            return 1;
+        }
+    }
+    const facegen::FaceModel model = facegen::generateFace(options);
     if (!facegen::writeFaceFiles(model, output, withFdp ? fdpPathFor(output) : std::string(), &error)) {
         err << "fdptool make-face: cannot write " << output << (withFdp ? " and its .fdp" : "") << ": " << error
             << '\n';

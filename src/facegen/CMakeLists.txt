@@ -6,6 +6,7 @@ add_library(fdp_facegen STATIC
   face_fdp.cpp
   face_generator.cpp
   hair.cpp
+  iris.cpp
   landmark_vertices.cpp
   number_text.cpp
   parts.cpp

@@ -107,6 +107,9 @@ FaceModel generateFace(const FaceOptions& options)
     const auto share = [&](double fraction) { return std::size_t(double(target) * fraction); };
     model.surfaces[detail::kLeftEye] = detail::buildEye(anatomy, true, share(0.035), options.texCoords, raw);
     model.surfaces[detail::kRightEye] = detail::buildEye(anatomy, false, share(0.035), options.texCoords, raw);
+    if (options.texCoords)
+        for (int eye : {detail::kLeftEye, detail::kRightEye})
+            model.surfaces[std::size_t(eye)].textureUrl = options.eyeTextureUrl;
     model.surfaces[detail::kUpperTeeth] = detail::buildTeeth(anatomy, true, share(0.03), options.texCoords, raw);
     model.surfaces[detail::kLowerTeeth] = detail::buildTeeth(anatomy, false, share(0.03), options.texCoords, raw);
     model.surfaces[detail::kTongue] = detail::buildTongue(anatomy, share(0.03), options.texCoords, raw);

@@ -37,6 +37,9 @@ struct FaceOptions {
     // a few millimetres above and below the mouth line: the upper lip then dips below the line through the
     // corners, as in thesis figure 2.6, and FMC's lip rule misclassifies it. 0 (the default) is the face as before.
     float upperLipDip = 0.0f;
+    // When set, the eyeballs carry an ImageTexture with this url: an iris (irisImage()) centred on the gaze by
+    // their planar texture coordinates. Needs texCoords. Written relative to the model, beside it.
+    std::string eyeTextureUrl;
 };
 
 struct FaceSurface {
@@ -56,6 +59,7 @@ struct FaceSurface {
     // at the back of the head shares positions but not texture coordinates.
     std::vector<std::vector<std::uint32_t>> texCoordFaces;
     glm::vec3 diffuseColor{0.8f};
+    std::string textureUrl;  // an ImageTexture url, empty for none
     bool closed = false;  // every edge shared by two faces (written as solid TRUE)
 };
 
@@ -108,5 +112,15 @@ bool writeVrmlFile(const FaceModel& model, const std::string& path, std::string*
 // A one-line comment ("# fdp facegen ...") naming the generator version and the options; writeVrml writes it as
 // the file's second line, so a cache of generated files can tell whether a file on disk is current.
 std::string generatorStamp(const FaceOptions& options);
+
+// An eye's texture: a hazel iris with radial fibres and a dark limbal ring around a black pupil on white,
+// `size` pixels square, RGBA8, rows top to bottom. The iris fills the disc of radius 0.2 around the centre,
+// where buildEye's planar coordinates put the cornea. The same pixels every time.
+struct IrisImage {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgba;
+};
+IrisImage irisImage(int size = 256);
 
 }  // namespace fdp::facegen

@@ -122,7 +122,17 @@ void writeSurface(TextSink& out, const FaceSurface& s)
     out.text("        material Material {\n          diffuseColor ");
     out.vec(s.diffuseColor);
     out.text("\n          ambientIntensity 0.2\n          specularColor 0.1 0.1 0.1\n          shininess 0.15\n");
-    out.text("          transparency 0\n        }\n      }\n");
+    out.text("          transparency 0\n        }\n");
+    if (!s.textureUrl.empty()) {
+        out.text("        texture ImageTexture { url \"");
+        for (char c : s.textureUrl) {
+            if (c == '"' || c == '\\')
+                out.text("\\");
+            out.text(std::string_view(&c, 1));
+        }
+        out.text("\" repeatS FALSE repeatT FALSE }\n");
+    }
+    out.text("      }\n");
     out.text("      geometry DEF ");
     out.text(s.name);
     out.text("-FACES IndexedFaceSet {\n        ccw TRUE\n        solid ");
@@ -186,6 +196,8 @@ std::string generatorStamp(const FaceOptions& o)
     s += std::string("; normals ") + (o.normals ? "1" : "0") + "; texCoords " + (o.texCoords ? "1" : "0");
     if (o.upperLipDip > 0.0f)
         add("; upperLipDip ", o.upperLipDip);
+    if (!o.eyeTextureUrl.empty())
+        s += "; eyeTexture " + o.eyeTextureUrl;
     return s;
 }
 

@@ -3,6 +3,7 @@
 #include "facegen/face_fdp.h"
 #include "facegen/face_generator.h"
 #include "fdp/fdp_file.h"
+#include "render/png_io.h"
 
 #include <gtest/gtest.h>
 
@@ -23,6 +24,7 @@ FaceOptions guideOptions()
     FaceOptions o;
     o.variant = 0;
     o.targetVertices = 14000;
+    o.eyeTextureUrl = "standard-iris.png";
     return o;
 }
 
@@ -66,6 +68,41 @@ TEST(GuideFace, CommittedModelCarriesTheCurrentStamp)
     ASSERT_FALSE(head.empty()) << "missing or unreadable " << kGuideDir << "standard.wrl.gz";
     EXPECT_EQ(head, "#VRML V2.0 utf8\n" + generatorStamp(guideOptions()) + "\n")
         << "guide_faces/standard.wrl.gz is stale: run scripts/make-guide-face";
+}
+
+TEST(GuideFace, CommittedIrisIsWhatTheGeneratorDraws)
+{
+    render::TextureImage committed;
+    std::string error;
+    ASSERT_TRUE(render::readPngFile(kGuideDir + "standard-iris.png", committed, &error)) << error;
+    const IrisImage now = irisImage();
+    EXPECT_EQ(committed.width, now.width);
+    EXPECT_EQ(committed.height, now.height);
+    EXPECT_TRUE(committed.rgba == now.rgba) << "guide_faces/standard-iris.png is stale: run scripts/make-guide-face";
+}
+
+TEST(GuideFace, EyesCarryTheIrisOnlyWithTextureCoordinates)
+{
+    FaceOptions options = guideOptions();
+    options.targetVertices = 2000;
+    const FaceModel textured = generateFace(options);
+    EXPECT_EQ(textured.surfaces[std::size_t(textured.surfaceIndex("LeftEye"))].textureUrl, "standard-iris.png");
+    EXPECT_EQ(textured.surfaces[std::size_t(textured.surfaceIndex("RightEye"))].textureUrl, "standard-iris.png");
+    EXPECT_TRUE(textured.surfaces[std::size_t(textured.surfaceIndex("Skin"))].textureUrl.empty());
+    options.texCoords = false;
+    const FaceModel plain = generateFace(options);
+    EXPECT_TRUE(plain.surfaces[std::size_t(plain.surfaceIndex("LeftEye"))].textureUrl.empty())
+        << "a texture without coordinates would be drawn as one colour";
+}
+
+TEST(GuideFace, TheIrisIsDarkAtThePupilAndWhiteOutsideTheCornea)
+{
+    const IrisImage iris = irisImage(64);
+    const auto at = [&](int x, int y) { return iris.rgba[std::size_t((y * 64 + x) * 4)]; };
+    EXPECT_LT(at(32, 32), 20) << "the pupil is black";
+    EXPECT_GT(at(2, 2), 220) << "the sclera is white";
+    EXPECT_GT(at(32 + 8, 32), at(32, 32)) << "the iris is lighter than the pupil";
+    EXPECT_LT(at(32 + 8, 32), at(2, 2)) << "and darker than the sclera";
 }
 
 }  // namespace

@@ -11,7 +11,7 @@ mv "$work/first" "$work/moved"
 usr=$work/moved/usr
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-for f in bin/fdpedit bin/fdptool share/fdpedit/guide_faces/standard.wrl.gz share/fdpedit/guide_faces/standard.fdp \
+for f in bin/fdpedit bin/fdptool share/fdpedit/guide_faces/standard.wrl.gz share/fdpedit/guide_faces/standard.fdp share/fdpedit/guide_faces/standard-iris.png \
          share/fdpedit/demo/demo-face.wrl.gz share/fdpedit/profiles/fmc-correspondence.profile \
          share/applications/fdpedit.desktop share/mime/packages/fdpedit.xml \
          share/icons/hicolor/scalable/apps/fdpedit.svg share/doc/fdpedit/README.md; do
@@ -31,6 +31,8 @@ fi
 
 "$usr/bin/fdptool" info "$usr/share/fdpedit/demo/demo-face.wrl.gz" > "$work/info.txt" || fail "fdptool info on the demo face"
 grep -q "surfaces" "$work/info.txt" || fail "fdptool info printed no surfaces"
+grep -q "demo-face-iris.png" "$work/info.txt" || fail "the installed demo face's eyes lost their texture"
+if ! grep -q "^warnings: 0$" "$work/info.txt"; then fail "the installed demo face reads with warnings: $(cat "$work/info.txt")"; fi
 "$usr/bin/fdptool" suggest "$usr/share/fdpedit/demo/demo-face.wrl.gz" -o "$work/demo.fdp" > "$work/suggest.txt" ||
   fail "fdptool suggest with the installed guide face"
 grep -qF "guide face $(cd "$usr/share/fdpedit/guide_faces" && pwd -P)/standard.wrl.gz" "$work/suggest.txt" ||
