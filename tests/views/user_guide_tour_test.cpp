@@ -18,6 +18,7 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QFileDialog>
 #include <QLineEdit>
 #include <QSettings>
@@ -53,14 +54,18 @@ void waitUntil(const std::function<bool()>& done, int ms = 20000)
 
 TEST(UserGuideTour, FromOpeningTheDemoFaceToSavingItsPoints)
 {
-    // The demo face, as resources/demo/README.md makes it.
+    // The bundled demo face, copied so the save lands in a scratch folder; the generator, with the options of
+    // resources/demo/README.md, tells where its points truly are.
     QTemporaryDir dir;
+    const QString demo = QStringLiteral(FDP_GUIDE_FACES_DIR "/../resources/demo/");
+    for (const char* file : {"demo-face.wrl.gz", "demo-face-iris.png"})
+        ASSERT_TRUE(QFile::copy(demo + file, dir.filePath(file))) << file;
     facegen::FaceOptions options;
     options.variant = 7;
     options.targetVertices = 9000;
     options.rotationDegrees = {0.0f, 12.0f, 0.0f};
+    options.eyeTextureUrl = "demo-face-iris.png";
     const facegen::FaceModel face = facegen::generateFace(options);
-    ASSERT_TRUE(facegen::writeVrmlFile(face, dir.filePath("demo-face.wrl").toStdString()));
 
     QSettings().clear();  // the first start's layout, whatever earlier tests left
     if (!shotDir().isEmpty())
@@ -73,16 +78,20 @@ TEST(UserGuideTour, FromOpeningTheDemoFaceToSavingItsPoints)
 
     // 1. Open.
     QSignalSpy opened(&window, &MainWindow::modelOpened);
-    window.openModel(dir.filePath("demo-face.wrl"));
+    window.openModel(dir.filePath("demo-face.wrl.gz"));
     ASSERT_TRUE(opened.wait(20000));
     Document* document = window.document();
+    ASSERT_EQ(document->scene()->vertexCount(), face.vertexCount())
+        << "resources/demo/demo-face.wrl.gz is not what its README's command makes";
+    EXPECT_TRUE(document->model()->diagnostics.empty()) << "the demo face reads with warnings";
     ViewportWidget* view = window.viewport();
     waitUntil([&] { return window.guideView()->isReady(); });
     ASSERT_TRUE(window.guideView()->isReady());
-    window.actions().solid->trigger();
+    window.actions().textured->trigger();  // the artist's first look: materials and the eyes' irises
     EXPECT_EQ(document->surfaceCount(), 7);
     EXPECT_EQ(document->requiredDefinedCount(), 0);
     shoot(&window, "1-open");
+    window.actions().solid->trigger();  // clay: the shape reads best for placing points
 
     // 2. Define points: make a point current, click its vertex, Enter.
     const auto place = [&](const char* id) {
@@ -145,8 +154,9 @@ TEST(UserGuideTour, FromOpeningTheDemoFaceToSavingItsPoints)
                 continue;
             timer->stop();
             dialogSeen = true;
-            if (auto* name = dialog->findChild<QLineEdit*>("fileNameEdit"))
+            if (auto* name = dialog->findChild<QLineEdit*>("fileNameEdit")) {
                 EXPECT_EQ(name->text(), "demo-face.fdp");
+            }
             shoot(dialog, "6-save");
             dialog->selectFile(dir.filePath("demo-face.fdp"));
             QMetaObject::invokeMethod(dialog, "accept");
