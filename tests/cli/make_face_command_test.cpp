@@ -143,3 +143,31 @@ TEST_F(FdptoolMakeFace, UnwritableFolderExitsWithOne)
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(FdptoolMakeFace, IrisWritesTheEyesTextureBesideTheModelAndTheEyesUseIt)
+{
+    const ToolRun r = runTool("make-face --vertices 1500 --iris -o '" + path("head.wrl") + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    ASSERT_TRUE(std::filesystem::exists(path("head-iris.png")));
+    const fdp::vrml::LoadResult loaded = fdp::vrml::loadFile(path("head.wrl"));
+    ASSERT_TRUE(loaded.ok()) << loaded.errorMessage();
+    for (const fdp::vrml::Surface& s : loaded.scene->surfaces) {
+        const bool eye = s.name == "LeftEye" || s.name == "RightEye";
+        EXPECT_EQ(s.hasTexture, eye) << s.name;
+        if (eye) {
+            EXPECT_EQ(s.texture.path, path("head-iris.png")) << "the url resolves beside the model";
+        }
+    }
+}
+
+TEST_F(FdptoolMakeFace, IrisWithoutTextureCoordinatesIsAnError)
+{
+    const ToolRun r = runTool("make-face --iris --no-texcoords -o '" + path("flat.wrl") + "'");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.out.find("--iris needs texture coordinates"), std::string::npos) << r.out;
+    EXPECT_FALSE(std::filesystem::exists(path("flat.wrl")));
+}
+
+}  // namespace
