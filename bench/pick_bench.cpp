@@ -106,12 +106,15 @@ double minimum(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::mi
 }  // namespace
 
 BENCHMARK(BM_TransformPass)
+    ->Arg(10'000)
+    ->Arg(100'000)
     ->Arg(1'000'000)
     ->Arg(3'000'000)
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime()
     ->ComputeStatistics("min", minimum);
 BENCHMARK(BM_Pick)
+    ->Arg(10'000)
     ->Arg(100'000)
     ->Arg(1'000'000)
     ->Arg(3'000'000)

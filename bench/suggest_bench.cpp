@@ -1,7 +1,8 @@
-// Assisted placement on a 100k-vertex generated target (issue 6): the update after one more accepted point
-// (SuggestionEngine::suggest, goal under 100 ms) against one brute-force nearest-vertex pass over the target
-// (BM_NearestVertexPass), measured in the same run so the figures can be read as ratios on a shared machine.
-// The one-off costs (building the engine's trees, the shape alignment with no accepted point) are shown too.
+// Assisted placement on generated targets of 10k to 3M vertices (issue 6, issue 8): the update after one more
+// accepted point (SuggestionEngine::suggest, goal under 100 ms) against one brute-force nearest-vertex pass over
+// the target (BM_NearestVertexPass), measured in the same run so the figures can be read as ratios on a shared
+// machine. The one-off costs (building the engine's trees, the shape alignment with no accepted point) are shown
+// too, on the 100k target.
 // Run with --benchmark_repetitions=5 or so and read the _min rows.
 
 #include "assist/shape_alignment.h"
@@ -56,28 +57,53 @@ const Face& guide()
     static const Face face(options(0, 14000, 1.0f, glm::vec3(0.0f)));
     return face;
 }
-const Face& target()
+// The target of `vertices` vertices and its engine; only the last size asked for is kept (a 3M face is large).
+struct Target {
+    std::size_t size = 0;
+    std::unique_ptr<Face> face;
+    std::unique_ptr<assist::SuggestionEngine> engine;
+};
+Target& current() { static Target t; return t; }
+
+const Face& target(std::size_t vertices = 100'000)
 {
-    static const Face face(options(7, 100000, 1.4f, glm::vec3(-8.0f, 24.0f, 4.0f)));
-    return face;
+    Target& t = current();
+    if (t.size != vertices || !t.face) {
+        t.engine.reset();
+        t.face.reset();
+        t.face = std::make_unique<Face>(options(7, vertices, 1.4f, glm::vec3(-8.0f, 24.0f, 4.0f)));
+        t.size = vertices;
+    }
+    return *t.face;
 }
 const assist::GuideFace& guideFace()
 {
     static const assist::GuideFace g{guide().geometry, guide().truth};
     return g;
 }
-const assist::SuggestionEngine& engine()
+const assist::SuggestionEngine& engine(std::size_t vertices = 100'000)
 {
-    static const assist::SuggestionEngine e(guideFace(), target().geometry);
-    return e;
+    const Face& face = target(vertices);
+    Target& t = current();
+    if (!t.engine)
+        t.engine = std::make_unique<assist::SuggestionEngine>(guideFace(), face.geometry);
+    return *t.engine;
+}
+
+void sizes(benchmark::internal::Benchmark* b)
+{
+    for (std::int64_t n : {10'000, 100'000, 1'000'000, 3'000'000})
+        b->Arg(n);
+    b->Unit(benchmark::kMillisecond);
 }
 
 const std::vector<FeaturePointId> kSix = {{3, 5}, {3, 6}, {9, 3}, {8, 3}, {8, 4}, {2, 1}};
 
 void BM_NearestVertexPass(benchmark::State& state)
 {
-    const ModelGeometry& model = target().geometry;
-    const glm::vec3 query = target().model.landmark("9.3")->position;
+    const Face& face = target(std::size_t(state.range(0)));
+    const ModelGeometry& model = face.geometry;
+    const glm::vec3 query = face.model.landmark("9.3")->position;
     for (auto _ : state) {
         float best = std::numeric_limits<float>::max();
         int bestSurface = -1, bestVertex = -1;
@@ -94,17 +120,19 @@ void BM_NearestVertexPass(benchmark::State& state)
         benchmark::DoNotOptimize(bestSurface);
         benchmark::DoNotOptimize(bestVertex);
     }
-    state.counters["vertices"] = double(target().model.vertexCount());
+    state.counters["vertices"] = double(face.model.vertexCount());
+    state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(face.model.vertexCount()));
 }
-BENCHMARK(BM_NearestVertexPass)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NearestVertexPass)->Apply(sizes);
 
 // The update after the 7th accepted point: what the editor does on every Enter.
 void BM_SuggestAfterAccept(benchmark::State& state)
 {
     std::vector<FeaturePointId> ids = kSix;
     ids.push_back({10, 1});
-    const FdpFile accepted = target().only(ids);
-    const assist::SuggestionEngine& e = engine();
+    const assist::SuggestionEngine& e = engine(std::size_t(state.range(0)));
+    const Face& face = target(std::size_t(state.range(0)));
+    const FdpFile accepted = face.only(ids);
     std::size_t count = 0;
     for (auto _ : state) {
         const assist::Suggestions s = e.suggest(accepted);
@@ -112,8 +140,10 @@ void BM_SuggestAfterAccept(benchmark::State& state)
         benchmark::DoNotOptimize(s.points.data());
     }
     state.counters["suggested"] = double(count);
+    state.counters["vertices"] = double(face.model.vertexCount());
+    state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(face.model.vertexCount()));
 }
-BENCHMARK(BM_SuggestAfterAccept)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SuggestAfterAccept)->Apply(sizes);
 
 // With no accepted point, once the shape alignment is kept: the same path, aligned from shapes.
 void BM_SuggestFromShapesKept(benchmark::State& state)

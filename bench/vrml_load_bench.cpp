@@ -1,14 +1,20 @@
-// Loading big VRML97 models, against a floor: reading the same file in 1 MiB pieces and converting every number
-// in it with std::from_chars, which no parser that looks at every number can beat. The models are generated
-// faces (fdp::facegen) of 100k and 1M vertices with normals and texture coordinates, written once into
-// FDP_BENCH_DATA_DIR and reused by later runs while the generator stamp in their second line still matches.
+// Loading big VRML97 models stage by stage, against a floor: reading the same file in 1 MiB pieces and converting
+// every number in it with std::from_chars, which no parser that looks at every number can beat. The stages are
+// the loader's own: parse (text to nodes, vrml::parseVrml) and flatten (nodes to world-space surfaces,
+// vrml::flattenScene); load is vrml::loadFile, the two together. The models are generated faces of 10k to 3M
+// vertices (bench_support.h). Counters: throughput (bytes_per_second of the file, items_per_second = vertices),
+// and the peak resident memory a stage adds (peak_MB, peak_B_per_vertex; first iteration, after malloc_trim).
+// Wall-clock time, because the loader flattens on several threads and the stages read a file.
 
-#include "facegen/face_generator.h"
-#include "vrml/loader.h"
-
-#include <benchmark/benchmark.h>
+#include "bench_support.h"
 
 #include "sys/memory_tuning.h"
+#include "vrml/flatten.h"
+#include "vrml/input.h"
+#include "vrml/loader.h"
+#include "vrml/parser.h"
+
+#include <benchmark/benchmark.h>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -16,83 +22,17 @@
 #include <array>
 #include <charconv>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <mutex>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace {
 
 namespace fs = std::filesystem;
-using fdp::facegen::FaceOptions;
-
-#ifndef FDP_BENCH_DATA_DIR
-#error "FDP_BENCH_DATA_DIR must name the folder for generated models"
-#endif
-
-FaceOptions modelOptions(std::size_t vertices)
-{
-    FaceOptions options;
-    options.targetVertices = vertices;
-    options.normals = true;
-    options.texCoords = true;
-    return options;
-}
-
-std::string sizeLabel(std::size_t vertices)
-{
-    if (vertices % 1'000'000 == 0)
-        return std::to_string(vertices / 1'000'000) + "m";
-    if (vertices % 1'000 == 0)
-        return std::to_string(vertices / 1'000) + "k";
-    return std::to_string(vertices);
-}
-
-// A file is current when its second line is the generator stamp for these options and it ends like a complete
-// write (writeVrmlFile renames into place, so a half-written file should not exist anyway).
-bool isCurrent(const fs::path& path, const FaceOptions& options)
-{
-    std::ifstream in(path, std::ios::binary);
-    std::string header, stamp;
-    if (!in || !std::getline(in, header) || !std::getline(in, stamp) || stamp != fdp::facegen::generatorStamp(options))
-        return false;
-    in.seekg(-2, std::ios::end);
-    std::array<char, 2> tail{};
-    return bool(in.read(tail.data(), 2)) && tail[0] == '}' && tail[1] == '\n';
-}
-
-// The model file for `vertices`, generated on first use in this process unless a current one is on disk.
-// Returns an empty string (and prints why) when it cannot be written.
-const std::string& modelFile(std::size_t vertices)
-{
-    static std::mutex mutex;
-    static std::map<std::size_t, std::string> files;
-    const std::lock_guard<std::mutex> lock(mutex);
-    if (const auto it = files.find(vertices); it != files.end())
-        return it->second;
-
-    const FaceOptions options = modelOptions(vertices);
-    const fs::path path = fs::path(FDP_BENCH_DATA_DIR) / ("face-" + sizeLabel(vertices) + ".wrl");
-    std::string& result = files[vertices];
-    if (isCurrent(path, options)) {
-        result = path.string();
-        return result;
-    }
-    std::error_code ec;
-    fs::create_directories(path.parent_path(), ec);
-    std::fprintf(stderr, "generating %s ...\n", path.c_str());
-    const fdp::facegen::FaceModel model = fdp::facegen::generateFace(options);
-    std::string error;
-    if (fdp::facegen::writeVrmlFile(model, path.string(), &error))
-        result = path.string();
-    else
-        std::fprintf(stderr, "cannot write %s: %s\n", path.c_str(), error.c_str());
-    return result;
-}
+using fdp::bench::PeakProbe;
 
 // Characters that can belong to a number token. A token counts as a number when it starts with a digit, a sign
 // or a point; it is a float when it has a point or an exponent.
@@ -137,7 +77,7 @@ struct Tally {
 constexpr std::size_t kPiece = std::size_t(1) << 20;
 constexpr std::size_t kCarry = 256;
 
-bool readAndConvert(const std::string& path, std::vector<char>& buffer, Tally& tally, std::size_t& bytes)
+bool readAndConvert(const std::string& path, std::vector<char>& buffer, Tally& tally)
 {
     const int fd = ::open(path.c_str(), O_RDONLY);
     if (fd < 0)
@@ -149,7 +89,6 @@ bool readAndConvert(const std::string& path, std::vector<char>& buffer, Tally& t
             ::close(fd);
             return false;
         }
-        bytes += std::size_t(n);
         const char* p = buffer.data();
         const char* end = buffer.data() + carried + std::size_t(n);
         const bool last = n == 0;
@@ -177,62 +116,169 @@ bool readAndConvert(const std::string& path, std::vector<char>& buffer, Tally& t
     return true;
 }
 
-void BM_FloorReadAndConvert(benchmark::State& state)
+// The model for the benchmark's size, or null (the benchmark then skips with the reason).
+const std::string* model(benchmark::State& state)
 {
-    const std::string& path = modelFile(std::size_t(state.range(0)));
+    const std::string& path = fdp::bench::modelFile(std::size_t(state.range(0)));
     if (path.empty()) {
         state.SkipWithError("cannot generate the model file");
-        return;
+        return nullptr;
     }
-    std::vector<char> buffer(kPiece + kCarry);
-    std::size_t bytes = 0;
-    std::size_t numbers = 0;
+    return &path;
+}
+
+// Runs `stage` once per iteration; the first iteration also measures the peak memory it adds. `stage` returns
+// the vertex count, or -1 after SkipWithError.
+template <typename Stage>
+void runStage(benchmark::State& state, const std::string& path, Stage&& stage)
+{
+    std::int64_t vertices = 0;
+    std::size_t peak = 0;
+    bool first = true;
     for (auto _ : state) {
-        Tally tally;
-        if (!readAndConvert(path, buffer, tally, bytes)) {
-            state.SkipWithError("cannot read the model file");
+        PeakProbe probe;
+        if (first) {
+            state.PauseTiming();
+            probe.start();
+            state.ResumeTiming();
+        }
+        vertices = stage();
+        if (vertices < 0)
             return;
+        if (first) {
+            state.PauseTiming();
+            peak = probe.peakDelta();
+            state.ResumeTiming();
+            first = false;
+        }
+    }
+    const auto fileBytes = std::int64_t(fs::file_size(path));
+    state.SetBytesProcessed(fileBytes * std::int64_t(state.iterations()));
+    state.SetItemsProcessed(vertices * std::int64_t(state.iterations()));
+    state.counters["vertices"] = double(vertices);
+    state.counters["file_MB"] = double(fileBytes) / 1e6;
+    state.counters["peak_MB"] = double(peak) / 1e6;
+    state.counters["peak_B_per_vertex"] = vertices > 0 ? double(peak) / double(vertices) : 0.0;
+}
+
+// The vertex count of a parsed but not flattened file is not known; the floor and the parse report the count
+// that loading the same file gives, remembered per size.
+std::int64_t& knownVertices(std::size_t size)
+{
+    static std::map<std::size_t, std::int64_t> counts;
+    std::int64_t& n = counts[size];
+    if (n == 0) {
+        const fdp::vrml::LoadResult r = fdp::vrml::loadFile(fdp::bench::modelFile(size));
+        n = r.ok() ? std::int64_t(r.scene->vertexCount()) : -1;
+    }
+    return n;
+}
+
+bool parse(const std::string& path, fdp::vrml::ParsedFile& out, std::string& error)
+{
+    std::unique_ptr<fdp::vrml::Input> input = fdp::vrml::Input::openFile(path, error);
+    if (!input)
+        return false;
+    fdp::vrml::Diagnostics diagnostics;
+    if (fdp::vrml::parseVrml(*input, path, {}, out, diagnostics))
+        return true;
+    error = diagnostics.empty() ? "parse failed" : diagnostics.front().format();
+    return false;
+}
+
+void BM_Floor(benchmark::State& state)
+{
+    const std::string* path = model(state);
+    if (!path)
+        return;
+    const std::int64_t vertices = knownVertices(std::size_t(state.range(0)));
+    std::vector<char> buffer;
+    std::size_t numbers = 0;
+    runStage(state, *path, [&]() -> std::int64_t {
+        buffer.resize(kPiece + kCarry);
+        Tally tally;
+        if (!readAndConvert(*path, buffer, tally)) {
+            state.SkipWithError("cannot read the model file");
+            return -1;
         }
         numbers = tally.numbers;
         benchmark::DoNotOptimize(tally.sum);
-    }
-    state.SetBytesProcessed(std::int64_t(bytes));
+        return vertices;
+    });
     state.counters["numbers"] = double(numbers);
 }
 
-void BM_LoadFile(benchmark::State& state)
+void BM_Parse(benchmark::State& state)
 {
-    const std::string& path = modelFile(std::size_t(state.range(0)));
-    if (path.empty()) {
-        state.SkipWithError("cannot generate the model file");
+    const std::string* path = model(state);
+    if (!path)
+        return;
+    const std::int64_t vertices = knownVertices(std::size_t(state.range(0)));
+    runStage(state, *path, [&]() -> std::int64_t {
+        fdp::vrml::ParsedFile parsed;
+        std::string error;
+        if (!parse(*path, parsed, error)) {
+            state.SkipWithError(error.c_str());
+            return -1;
+        }
+        benchmark::DoNotOptimize(parsed.roots.data());
+        return vertices;
+    });
+}
+
+void BM_Flatten(benchmark::State& state)
+{
+    const std::string* path = model(state);
+    if (!path)
+        return;
+    fdp::vrml::ParsedFile parsed;
+    std::string error;
+    if (!parse(*path, parsed, error)) {
+        state.SkipWithError(error.c_str());
         return;
     }
-    const auto fileBytes = std::int64_t(fs::file_size(path));
-    std::size_t vertices = 0;
-    for (auto _ : state) {
-        fdp::vrml::LoadResult result = fdp::vrml::loadFile(path);
+    const fdp::vrml::FileParser noInlines = [](const std::string&, fdp::vrml::Diagnostics&) {
+        return std::shared_ptr<fdp::vrml::ParsedFile>();
+    };
+    runStage(state, *path, [&]() -> std::int64_t {
+        fdp::vrml::Scene scene;
+        fdp::vrml::Diagnostics diagnostics;
+        if (!fdp::vrml::flattenScene(parsed, {}, noInlines, scene, diagnostics)) {
+            state.SkipWithError("flatten failed");
+            return -1;
+        }
+        return std::int64_t(scene.vertexCount());
+    });
+}
+
+void BM_Load(benchmark::State& state)
+{
+    const std::string* path = model(state);
+    if (!path)
+        return;
+    runStage(state, *path, [&]() -> std::int64_t {
+        fdp::vrml::LoadResult result = fdp::vrml::loadFile(*path);
         if (!result.ok()) {
             state.SkipWithError(result.errorMessage().c_str());
-            return;
+            return -1;
         }
-        vertices = result.scene->vertexCount();
-        benchmark::DoNotOptimize(result);
-    }
-    state.SetBytesProcessed(fileBytes * std::int64_t(state.iterations()));
-    state.counters["vertices"] = double(vertices);
+        return std::int64_t(result.scene->vertexCount());
+    });
+}
+
+void sizes(benchmark::internal::Benchmark* b)
+{
+    for (std::size_t n : fdp::bench::kSizes)
+        b->Arg(std::int64_t(n));
+    b->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
 }  // namespace
 
-// Three iterations each: one 1M-vertex load takes seconds, and the spread between runs is small. Wall-clock time,
-// because the loader flattens on several threads and both read a file.
-BENCHMARK(BM_FloorReadAndConvert)
-    ->Arg(100'000)
-    ->Arg(1'000'000)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(3)
-    ->UseRealTime();
-BENCHMARK(BM_LoadFile)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_Floor)->Apply(sizes);
+BENCHMARK(BM_Parse)->Apply(sizes);
+BENCHMARK(BM_Flatten)->Apply(sizes);
+BENCHMARK(BM_Load)->Apply(sizes);
 
 // The same memory set-up as fdptool and fdpedit (src/sys/memory_tuning.h), so the figures are the programs'.
 int main(int argc, char** argv)

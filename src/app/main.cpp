@@ -1,7 +1,9 @@
 #include "main_window.h"
 
+#include "document/document.h"
 #include "sys/memory_tuning.h"
 #include "views/theme.h"
+#include "views/viewport_widget.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -9,6 +11,26 @@
 #include <QSurfaceFormat>
 
 #include <iostream>
+
+namespace {
+
+// FDP_EXIT_AFTER_FIRST_FRAME=1 (bench/startup_bench.cpp times the start with it): once the first frame of the
+// opened model (or of the empty window, without one) is on screen, print "first frame" and quit.
+void exitAfterFirstFrame(fdp::MainWindow& window, bool withModel)
+{
+    const auto armed = [viewport = window.viewport()] {
+        QObject::connect(viewport, &QOpenGLWidget::frameSwapped, qApp, [] {
+            std::cout << "first frame" << std::endl;
+            QCoreApplication::quit();
+        }, Qt::SingleShotConnection);
+    };
+    if (withModel)
+        QObject::connect(window.document(), &fdp::Document::sceneReplaced, qApp, armed, Qt::SingleShotConnection);
+    else
+        armed();
+}
+
+}  // namespace
 
 int main(int argc, char** argv)
 {
@@ -41,6 +63,8 @@ int main(int argc, char** argv)
     }
 
     fdp::MainWindow window;
+    if (qEnvironmentVariableIsSet("FDP_EXIT_AFTER_FIRST_FRAME"))
+        exitAfterFirstFrame(window, !args.isEmpty());
     window.show();
     if (!args.isEmpty())
         window.openModel(args.front(), args.size() == 2 ? args[1] : QString());

@@ -1,0 +1,154 @@
+#!/usr/bin/env python3
+"""Gathers the Google Benchmark JSON files of one scripts/bench run into one table: a row per model size, a
+column per stage (time of the fastest repetition, its throughput and the peak memory it added), the ratios
+against the floor and Coin3D, and the status of each goal of issue 8. Usage: bench_table.py RESULT.json..."""
+
+import json
+import re
+import sys
+
+SIZES = [10_000, 100_000, 1_000_000, 3_000_000]
+UNIT_MS = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
+
+# (column, benchmark name, throughput kind)
+STAGES = [
+    ("read (floor)", "BM_Floor", "MB"),
+    ("parse", "BM_Parse", "MB"),
+    ("flatten", "BM_Flatten", "MB"),
+    ("load", "BM_Load", "MB"),
+    ("Coin3D", "BM_CoinLoad", "MB"),
+    ("upload", "BM_Upload", "V"),
+    ("first frame", "BM_FirstFrame", "V"),
+    ("frame", "BM_Frame", "V"),
+    ("pick", "BM_Pick", "V"),
+    ("suggestion update", "BM_SuggestAfterAccept", "V"),
+]
+
+
+def load(paths):
+    """The fastest repetition of every benchmark, by (name, size)."""
+    best = {}
+    for path in paths:
+        try:
+            with open(path) as f:
+                data = json.load(f)
+        except (OSError, ValueError) as e:
+            print(f"(skipped {path}: {e})", file=sys.stderr)
+            continue
+        for b in data.get("benchmarks", []):
+            if b.get("run_type") == "aggregate" or b.get("error_occurred"):
+                continue
+            parts = b["run_name"].split("/") if "run_name" in b else b["name"].split("/")
+            name = parts[0]
+            size = int(parts[1]) if len(parts) > 1 and parts[1].isdigit() else 0
+            b["ms"] = b["real_time"] * UNIT_MS[b.get("time_unit", "ns")]
+            key = (name, size)
+            if key not in best or b["ms"] < best[key]["ms"]:
+                best[key] = b
+    return best
+
+
+def fmt_ms(ms):
+    if ms >= 100:
+        return f"{ms:.0f} ms"
+    if ms >= 1:
+        return f"{ms:.1f} ms"
+    return f"{ms:.2f} ms"
+
+
+def cell(b, kind):
+    if b is None:
+        return "-"
+    parts = [fmt_ms(b["ms"])]
+    if kind == "MB" and b.get("bytes_per_second"):
+        parts.append(f"{b['bytes_per_second'] / 1e6:.0f} MB/s")
+    elif b.get("items_per_second"):
+        parts.append(f"{b['items_per_second'] / 1e6:.0f} Mv/s")
+    if "peak_B_per_vertex" in b:
+        parts.append(f"+{b['peak_B_per_vertex']:.0f} B/v")
+    return "<br>".join(parts) if "--html" in sys.argv else ", ".join(parts)
+
+
+def label(size):
+    return f"{size // 1_000_000}M" if size % 1_000_000 == 0 else f"{size // 1000}k"
+
+
+def main():
+    paths = [a for a in sys.argv[1:] if not a.startswith("--")]
+    best = load(paths)
+    get = lambda name, size: best.get((name, size))
+
+    print("Times are the fastest of the repetitions; MB/s of the file, Mv/s = million vertices per second;")
+    print("+B/v = peak resident memory the stage added, per vertex. Pick: a shuffled point cloud of that size.")
+    print()
+    header = ["size", "file", "vertices"] + [s[0] for s in STAGES]
+    print("| " + " | ".join(header) + " |")
+    print("|" + "---|" * len(header))
+    for size in SIZES:
+        if not any(get(s[1], size) for s in STAGES):
+            continue
+        ref = get("BM_Load", size) or get("BM_Flatten", size) or get("BM_Upload", size)
+        file_mb = f"{ref['file_MB']:.0f} MB" if ref and "file_MB" in ref else "-"
+        vertices = f"{ref['vertices']:,.0f}" if ref and "vertices" in ref else "-"
+        row = [label(size), file_mb, vertices] + [cell(get(s[1], size), s[2]) for s in STAGES]
+        print("| " + " | ".join(row) + " |")
+    print()
+
+    print("| size | load / floor | parse / floor | flatten / floor | Coin3D / load | resident B/vertex | triangles |")
+    print("|---|---|---|---|---|---|---|")
+    for size in SIZES:
+        floor, load_, parse, flat = (get(n, size) for n in ("BM_Floor", "BM_Load", "BM_Parse", "BM_Flatten"))
+        coin, rss, frame = get("BM_CoinLoad", size), get("BM_ResidentWithModelShown", size), get("BM_Frame", size)
+        if not (floor or load_ or rss):
+            continue
+        ratio = lambda a, b: f"{a['ms'] / b['ms']:.2f}" if a and b else "-"
+        resident = f"{rss['rss_B_per_vertex']:.0f} ({rss['rss_MB']:.0f} MB)" if rss else "-"
+        tris = f"{frame['triangles']:,.0f}" if frame and "triangles" in frame else "-"
+        print(f"| {label(size)} | {ratio(load_, floor)} | {ratio(parse, floor)} | {ratio(flat, floor)} | "
+              f"{ratio(coin, load_)} | {resident} | {tris} |")
+    print()
+
+    goals = []
+
+    def goal(text, ok, figure):
+        status = "-" if ok is None else ("met" if ok else "NOT MET")
+        goals.append((text, status, figure))
+
+    for size in (1_000_000, 3_000_000):
+        f, l = get("BM_Floor", size), get("BM_Load", size)
+        goal(f"load (parse + flatten) no slower than the floor, {label(size)}", (l["ms"] <= f["ms"]) if f and l else None,
+             f"{l['ms'] / f['ms']:.2f} x floor ({fmt_ms(l['ms'])} / {fmt_ms(f['ms'])})" if f and l else "not measured")
+    for size in (1_000_000, 3_000_000):
+        c, l = get("BM_CoinLoad", size), get("BM_Load", size)
+        goal(f"load at least 3x faster than Coin3D, {label(size)}", (c["ms"] >= 3 * l["ms"]) if c and l else None,
+             f"{c['ms'] / l['ms']:.1f}x ({fmt_ms(c['ms'])} / {fmt_ms(l['ms'])})" if c and l else "not measured")
+    l, ff = get("BM_Load", 1_000_000), get("BM_FirstFrame", 1_000_000)
+    goal("1M vertices loaded and first frame shown under 2 s", (l["ms"] + ff["ms"] < 2000) if l and ff else None,
+         f"{fmt_ms(l['ms'] + ff['ms'])} (load {fmt_ms(l['ms'])} + first frame {fmt_ms(ff['ms'])})" if l and ff
+         else "not measured")
+    p = get("BM_Pick", 1_000_000)
+    goal("pick and hover under 2 ms at 1M vertices", (p["ms"] < 2) if p else None,
+         fmt_ms(p["ms"]) if p else "not measured")
+    frames = [get("BM_Frame", s) for s in SIZES]
+    frames = [b for b in frames if b and b.get("triangles", 0) >= 1.9e6]
+    fr = frames[0] if frames else None
+    goal("a solid frame of a 2M-triangle face under 50 ms (OSMesa, 1280x800)", (fr["ms"] < 50) if fr else None,
+         f"{fmt_ms(fr['ms'])} at {fr['triangles'] / 1e6:.2f}M triangles" if fr else "not measured")
+    for size in (1_000_000, 3_000_000):
+        r = get("BM_ResidentWithModelShown", size)
+        goal(f"resident memory with the model shown under 200 B/vertex, {label(size)}",
+             (r["rss_B_per_vertex"] < 200) if r else None,
+             f"{r['rss_B_per_vertex']:.0f} B/vertex ({r['rss_MB']:.0f} MB)" if r else "not measured")
+    e, i = get("BM_EditorFirstFrame", 0), get("BM_FdptoolInfo", 0)
+    goal("the editor starts and shows the demo face under 1 s", (e["ms"] < 1000) if e else None,
+         (f"{fmt_ms(e['ms'])}" + (f" ({e['ms'] / i['ms']:.1f} x fdptool info, {fmt_ms(i['ms'])})" if i else ""))
+         if e else "not measured")
+
+    print("| goal | status | figure |")
+    print("|---|---|---|")
+    for text, status, figure in goals:
+        print(f"| {text} | {status} | {figure} |")
+
+
+if __name__ == "__main__":
+    main()

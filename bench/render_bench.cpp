@@ -1,0 +1,232 @@
+// The renderer on OSMesa (llvmpipe, software) at 1280x800 in solid mode, on the generated faces of 10k to 3M
+// vertices: the upload of a loaded scene (Renderer::setScene), the first frame after loading (upload and one
+// frame, what the artist waits for once the file is read), a frame of a scene already uploaded, and the resident
+// memory of the process with the model shown. Each frame is waited for by reading one depth value back.
+// Resident memory is only meaningful in a fresh process: scripts/bench runs BM_ResidentWithModelShown alone, one
+// size per process.
+
+#include "bench_support.h"
+
+#include "render/camera.h"
+#include "render/osmesa_context.h"
+#include "render/renderer.h"
+#include "sys/memory_tuning.h"
+#include "vrml/loader.h"
+
+#include <benchmark/benchmark.h>
+
+#include <malloc.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace {
+
+using namespace fdp;
+
+constexpr int kWidth = 1280, kHeight = 800;
+
+render::OsMesaContext* context()
+{
+    static std::unique_ptr<render::OsMesaContext> c = [] {
+        std::string error;
+        auto made = render::OsMesaContext::create(kWidth, kHeight, &error);
+        if (!made)
+            std::fprintf(stderr, "no OSMesa context: %s\n", error.c_str());
+        return made;
+    }();
+    return c.get();
+}
+
+// The loaded model of the benchmark's size, kept until another size is asked for (a 3M scene is large).
+const vrml::Scene* scene(benchmark::State& state)
+{
+    static std::size_t loadedSize = 0;
+    static std::optional<vrml::Scene> loaded;
+    const auto size = std::size_t(state.range(0));
+    if (loadedSize != size) {
+        loaded.reset();
+        loadedSize = size;
+        const std::string& path = bench::modelFile(size);
+        if (!path.empty()) {
+            vrml::LoadResult r = vrml::loadFile(path);
+            loaded = std::move(r.scene);
+        }
+    }
+    if (!loaded)
+        state.SkipWithError("cannot load the model");
+    return loaded ? &*loaded : nullptr;
+}
+
+std::unique_ptr<render::Renderer> makeRenderer(benchmark::State& state)
+{
+    std::string error;
+    std::unique_ptr<render::Renderer> r =
+        context() ? render::Renderer::create(render::OsMesaContext::procAddress(), &error) : nullptr;
+    if (!r)
+        state.SkipWithError(("no renderer: " + error).c_str());
+    return r;
+}
+
+struct View {
+    render::Camera camera;
+    render::Viewport viewport{kWidth, kHeight, 1.0f};
+    render::RenderSettings settings;
+
+    explicit View(const vrml::Scene& s)
+    {
+        const vrml::Bounds b = s.bounds();
+        camera.frame(b.min, b.max);
+        settings.mode = render::RenderMode::Solid;
+    }
+};
+
+// Draws one frame and waits until it is done.
+void drawFrame(render::Renderer& renderer, const View& view)
+{
+    renderer.render(view.camera, view.viewport, view.settings, {});
+    benchmark::DoNotOptimize(renderer.readDepth(kWidth / 2, kHeight / 2));
+}
+
+void counters(benchmark::State& state, const vrml::Scene& s, std::size_t peak)
+{
+    const auto vertices = std::int64_t(s.vertexCount());
+    state.SetItemsProcessed(vertices * std::int64_t(state.iterations()));
+    state.counters["vertices"] = double(vertices);
+    state.counters["triangles"] = double(s.triangleCount());
+    state.counters["peak_MB"] = double(peak) / 1e6;
+    state.counters["peak_B_per_vertex"] = vertices > 0 ? double(peak) / double(vertices) : 0.0;
+}
+
+// Runs `work` per iteration, measuring the peak memory of the first.
+template <typename Work>
+std::size_t measured(benchmark::State& state, Work&& work)
+{
+    std::size_t peak = 0;
+    bool first = true;
+    for (auto _ : state) {
+        bench::PeakProbe probe;
+        if (first) {
+            state.PauseTiming();
+            probe.start();
+            state.ResumeTiming();
+        }
+        work();
+        if (first) {
+            state.PauseTiming();
+            peak = probe.peakDelta();
+            state.ResumeTiming();
+            first = false;
+        }
+    }
+    return peak;
+}
+
+void BM_Upload(benchmark::State& state)
+{
+    const vrml::Scene* s = scene(state);
+    std::unique_ptr<render::Renderer> renderer = s ? makeRenderer(state) : nullptr;
+    if (!renderer)
+        return;
+    const std::size_t peak = measured(state, [&] {
+        renderer->setScene(s);
+        benchmark::DoNotOptimize(renderer->readDepth(0, 0));
+    });
+    counters(state, *s, peak);
+}
+
+void BM_FirstFrame(benchmark::State& state)
+{
+    const vrml::Scene* s = scene(state);
+    std::unique_ptr<render::Renderer> renderer = s ? makeRenderer(state) : nullptr;
+    if (!renderer)
+        return;
+    const View view(*s);
+    const std::size_t peak = measured(state, [&] {
+        renderer->setScene(s);
+        drawFrame(*renderer, view);
+    });
+    counters(state, *s, peak);
+}
+
+// Orbits a little every frame, as while the artist turns the head.
+void BM_Frame(benchmark::State& state)
+{
+    const vrml::Scene* s = scene(state);
+    std::unique_ptr<render::Renderer> renderer = s ? makeRenderer(state) : nullptr;
+    if (!renderer)
+        return;
+    View view(*s);
+    renderer->setScene(s);
+    drawFrame(*renderer, view);
+    const glm::vec2 centre(kWidth / 2.0f, kHeight / 2.0f);
+    const std::size_t peak = measured(state, [&] {
+        view.camera.orbit(centre, centre + glm::vec2(2.0f, 0.0f), view.viewport);
+        drawFrame(*renderer, view);
+    });
+    counters(state, *s, peak);
+}
+
+// Load, upload, one frame; then the whole process's resident size per vertex (the figure of the goal) and the
+// part of it that the model added (rss_delta). Run alone in its process.
+void BM_ResidentWithModelShown(benchmark::State& state)
+{
+    const std::string& path = bench::modelFile(std::size_t(state.range(0)));
+    std::unique_ptr<render::Renderer> renderer = path.empty() ? nullptr : makeRenderer(state);
+    if (!renderer)
+        return;
+    std::size_t resident = 0, before = 0, vertices = 0;
+    for (auto _ : state) {
+        renderer->setScene(nullptr);
+        std::optional<vrml::Scene> s;
+        ::malloc_trim(0);
+        before = bench::residentBytes();
+        vrml::LoadResult r = vrml::loadFile(path);
+        if (!r.ok()) {
+            state.SkipWithError(r.errorMessage().c_str());
+            return;
+        }
+        s = std::move(r.scene);
+        r = {};
+        renderer->setScene(&*s);
+        drawFrame(*renderer, View(*s));
+        ::malloc_trim(0);
+        resident = bench::residentBytes();
+        vertices = s->vertexCount();
+        renderer->setScene(nullptr);
+    }
+    state.SetItemsProcessed(std::int64_t(vertices) * std::int64_t(state.iterations()));
+    state.counters["vertices"] = double(vertices);
+    state.counters["rss_MB"] = double(resident) / 1e6;
+    state.counters["rss_B_per_vertex"] = double(resident) / double(vertices);
+    state.counters["rss_delta_B_per_vertex"] = double(resident - std::min(resident, before)) / double(vertices);
+}
+
+void sizes(benchmark::internal::Benchmark* b)
+{
+    for (std::size_t n : bench::kSizes)
+        b->Arg(std::int64_t(n));
+    b->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
+}  // namespace
+
+BENCHMARK(BM_Upload)->Apply(sizes);
+BENCHMARK(BM_FirstFrame)->Apply(sizes);
+BENCHMARK(BM_Frame)->Apply(sizes);
+BENCHMARK(BM_ResidentWithModelShown)->Apply(sizes)->Iterations(1);
+
+int main(int argc, char** argv)
+{
+    fdp::sys::relaunchWithMemoryTuning(argv);
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv))
+        return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
