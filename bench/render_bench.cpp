@@ -171,6 +171,20 @@ void BM_Frame(benchmark::State& state)
     counters(state, *s, peak);
 }
 
+// The baseline of a frame: the same 1280x800 frame with nothing in it (background, multisample resolve, present).
+void BM_EmptyFrame(benchmark::State& state)
+{
+    std::unique_ptr<render::Renderer> renderer = makeRenderer(state);
+    if (!renderer)
+        return;
+    const vrml::Scene empty;
+    View view(empty);
+    renderer->setScene(nullptr);
+    drawFrame(*renderer, view);
+    for (auto _ : state)
+        drawFrame(*renderer, view);
+}
+
 // Load, upload, one frame; then the whole process's resident size per vertex (the figure of the goal) and the
 // part of it that the model added (rss_delta). Run alone in its process.
 void BM_ResidentWithModelShown(benchmark::State& state)
@@ -218,6 +232,7 @@ void sizes(benchmark::internal::Benchmark* b)
 BENCHMARK(BM_Upload)->Apply(sizes);
 BENCHMARK(BM_FirstFrame)->Apply(sizes);
 BENCHMARK(BM_Frame)->Apply(sizes);
+BENCHMARK(BM_EmptyFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ResidentWithModelShown)->Apply(sizes)->Iterations(1);
 
 int main(int argc, char** argv)
