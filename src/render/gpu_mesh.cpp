@@ -3,57 +3,136 @@
 #include "vrml/scene.h"
 
 #include <algorithm>
-#include <iterator>
 #include <cstring>
+#include <iterator>
+#include <memory>
+#include <span>
 #include <vector>
 
 namespace fdp::render {
 
 namespace {
 
-struct Vertex {
-    float position[3];
-    float normal[3];
-    float texCoord[2];
-    float color[4];
-};
-static_assert(sizeof(Vertex) == 12 * sizeof(float));
+// The triangles' vertex buffer interleaves position and normal, then the texture coordinate and the colour only
+// when the mesh has them: a disabled attribute reads as its default (0, 0, 0, 1), which the shaders never use
+// (uUseTexture and uUseColor are off then). 32 bytes a vertex for a textured scan instead of 48.
+struct VertexLayout {
+    bool texCoord = false;
+    bool color = false;
 
-void setVertexLayout(const GladGLContext& gl)
+    std::size_t texCoordOffset() const { return 6 * sizeof(float); }
+    std::size_t colorOffset() const { return texCoordOffset() + (texCoord ? 2 * sizeof(float) : 0); }
+    std::size_t stride() const { return colorOffset() + (color ? 4 * sizeof(float) : 0); }
+};
+
+void setVertexLayout(const GladGLContext& gl, const VertexLayout& layout)
 {
+    const auto stride = GLsizei(layout.stride());
     const auto attribute = [&](GLuint index, GLint size, std::size_t offset) {
         gl.EnableVertexAttribArray(index);
-        gl.VertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offset));
+        gl.VertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offset));
     };
-    attribute(0, 3, offsetof(Vertex, position));
-    attribute(1, 3, offsetof(Vertex, normal));
-    attribute(2, 2, offsetof(Vertex, texCoord));
-    attribute(3, 4, offsetof(Vertex, color));
+    attribute(0, 3, 0);
+    attribute(1, 3, 3 * sizeof(float));
+    if (layout.texCoord)
+        attribute(2, 2, layout.texCoordOffset());
+    if (layout.color)
+        attribute(3, 4, layout.colorOffset());
 }
 
-// The unique edges of a triangle list as index pairs, each pair (low, high), sorted.
-std::vector<std::uint32_t> uniqueEdges(const std::uint32_t* indices, std::size_t triangleCount)
+// Creates the buffer bound to `target` with `bytes` bytes that `fill(char*)` writes: straight into the mapped
+// buffer (no copy in main memory, which on llvmpipe is where the buffer lives), or through a temporary when the
+// driver cannot map it.
+template <typename Fill>
+void bufferFilledBy(const GladGLContext& gl, GLenum target, std::size_t bytes, Fill&& fill)
 {
-    std::vector<std::uint64_t> keys;
-    keys.reserve(triangleCount * 3);
-    for (std::size_t t = 0; t < triangleCount; ++t)
-        for (int e = 0; e < 3; ++e) {
-            std::uint32_t a = indices[3 * t + std::size_t(e)], b = indices[3 * t + std::size_t((e + 1) % 3)];
-            if (a == b)
-                continue;
-            if (a > b)
-                std::swap(a, b);
-            keys.push_back(std::uint64_t(a) << 32 | b);
-        }
-    std::sort(keys.begin(), keys.end());
-    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-    std::vector<std::uint32_t> pairs;
-    pairs.reserve(keys.size() * 2);
-    for (std::uint64_t k : keys) {
-        pairs.push_back(std::uint32_t(k >> 32));
-        pairs.push_back(std::uint32_t(k));
+    gl.BufferData(target, GLsizeiptr(bytes), nullptr, GL_STATIC_DRAW);
+    if (bytes == 0)
+        return;
+    if (void* mapped = gl.MapBufferRange(target, 0, GLsizeiptr(bytes), GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT)) {
+        fill(static_cast<char*>(mapped));
+        if (gl.UnmapBuffer(target) == GL_TRUE)
+            return;
+        // The store was lost (a mode switch, per the specification): write it again the slow way.
     }
-    return pairs;
+    std::vector<char> staging(bytes);
+    fill(staging.data());
+    gl.BufferSubData(target, 0, GLsizeiptr(bytes), staging.data());
+}
+
+// The unique edges of a triangle list over `vertexCount` vertices (every index below it), grouped by their low
+// end: the edges of vertex v are (v, high[i]) for i in [start[v], start[v + 1]), the high ends ascending.
+struct EdgeList {
+    std::vector<std::uint32_t> start;
+    std::unique_ptr<std::uint32_t[]> high;
+
+    std::size_t size() const { return start.empty() ? 0 : start.back(); }
+};
+
+// A counting sort by the low end, then each vertex's few high ends sorted in place and deduplicated: linear in
+// the triangles, where sorting one 64-bit key per corner took two thirds of uploading a scan.
+EdgeList uniqueEdges(const std::uint32_t* indices, std::size_t triangleCount, std::size_t vertexCount)
+{
+    EdgeList edges;
+    std::vector<std::uint32_t>& start = edges.start;
+    start.assign(vertexCount + 1, 0);
+    const auto forEachEdge = [&](auto&& visit) {
+        for (std::size_t t = 0; t < triangleCount; ++t) {
+            const std::uint32_t* v = indices + 3 * t;
+            for (int e = 0; e < 3; ++e) {
+                const std::uint32_t a = v[e], b = v[e == 2 ? 0 : e + 1];
+                if (a != b)
+                    visit(std::min(a, b), std::max(a, b));
+            }
+        }
+    };
+    forEachEdge([&](std::uint32_t low, std::uint32_t) { ++start[low + 1]; });
+    for (std::size_t v = 0; v < vertexCount; ++v)
+        start[v + 1] += start[v];
+    edges.high = std::make_unique_for_overwrite<std::uint32_t[]>(start[vertexCount]);
+    std::uint32_t* const high = edges.high.get();
+    {
+        std::vector<std::uint32_t> cursor(start.begin(), start.end() - 1);
+        forEachEdge([&](std::uint32_t low, std::uint32_t h) { high[cursor[low]++] = h; });
+    }
+    // Sort and deduplicate each vertex's ends, compacting `high`; `start` then delimits the compacted runs.
+    std::uint32_t kept = 0;
+    for (std::size_t v = 0; v < vertexCount; ++v) {
+        std::uint32_t* const begin = high + start[v];
+        std::uint32_t* const end = high + start[v + 1];
+        if (end - begin > 16) {
+            std::sort(begin, end);  // the centre of a fan: a pole or a convex cap
+        } else {
+            for (std::uint32_t* i = begin + 1; i < end; ++i)
+                for (std::uint32_t* j = i; j > begin && j[-1] > j[0]; --j)
+                    std::swap(j[-1], j[0]);
+        }
+        start[v] = kept;
+        for (std::uint32_t* i = begin; i < end; ++i)
+            if (i == begin || *i != i[-1])
+                high[kept++] = *i;
+    }
+    start[vertexCount] = kept;
+    return edges;
+}
+
+// The triangles' corner indices, all below `vertexCount`: the triangles themselves when every one is in range
+// (no copy), else the ones that are, in `kept`. Triangles that name a vertex that does not exist are dropped
+// rather than read out of bounds.
+std::span<const std::uint32_t> validTriangles(const std::vector<vrml::Triangle>& triangles, std::size_t vertexCount,
+                                              std::vector<std::uint32_t>& kept)
+{
+    static_assert(sizeof(vrml::Triangle) == 3 * sizeof(std::uint32_t));
+    const auto inRange = [&](const vrml::Triangle& t) {
+        return t.v[0] < vertexCount && t.v[1] < vertexCount && t.v[2] < vertexCount;
+    };
+    if (std::all_of(triangles.begin(), triangles.end(), inRange))
+        return {triangles.empty() ? nullptr : triangles.front().v, triangles.size() * 3};
+    kept.reserve(triangles.size() * 3);
+    for (const vrml::Triangle& t : triangles)
+        if (inRange(t))
+            kept.insert(kept.end(), {t.v[0], t.v[1], t.v[2]});
+    return kept;
 }
 
 void uploadPositions(const GladGLContext& gl, GpuMesh& mesh, const std::vector<glm::vec3>& positions,
@@ -88,7 +167,26 @@ void uploadPositions(const GladGLContext& gl, GpuMesh& mesh, const std::vector<g
     gl.BindVertexArray(0);
 }
 
-void uploadEdges(const GladGLContext& gl, GpuMesh& mesh, const std::vector<std::uint32_t>& pairs)
+// The edges as index pairs (low, high), sorted: drawn in the same order whatever the triangles' order.
+void uploadEdges(const GladGLContext& gl, GpuMesh& mesh, const EdgeList& edges)
+{
+    gl.BindVertexArray(mesh.edgeVao);
+    gl.GenBuffers(1, &mesh.edgeIbo);
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.edgeIbo);
+    bufferFilledBy(gl, GL_ELEMENT_ARRAY_BUFFER, edges.size() * 2 * sizeof(std::uint32_t), [&](char* bytes) {
+        std::uint32_t* out = reinterpret_cast<std::uint32_t*>(bytes);
+        for (std::size_t v = 0; v + 1 < edges.start.size(); ++v)
+            for (std::uint32_t i = edges.start[v]; i < edges.start[v + 1]; ++i) {
+                *out++ = std::uint32_t(v);
+                *out++ = edges.high[i];
+            }
+    });
+    mesh.edgeIndices = GLsizei(edges.size() * 2);
+    gl.BindVertexArray(0);
+}
+
+// Line segments given as index pairs, as they are.
+void uploadEdges(const GladGLContext& gl, GpuMesh& mesh, std::span<const std::uint32_t> pairs)
 {
     gl.BindVertexArray(mesh.edgeVao);
     gl.GenBuffers(1, &mesh.edgeIbo);
@@ -99,19 +197,27 @@ void uploadEdges(const GladGLContext& gl, GpuMesh& mesh, const std::vector<std::
     gl.BindVertexArray(0);
 }
 
-void uploadTriangles(const GladGLContext& gl, GpuMesh& mesh, const std::vector<Vertex>& vertices,
-                     const std::uint32_t* indices, std::size_t indexCount)
+// The triangles' vertex buffer, `count` vertices that `writeVertex(i, char*)` writes in `layout`, and their
+// corner indices.
+template <typename WriteVertex>
+void uploadTriangles(const GladGLContext& gl, GpuMesh& mesh, const VertexLayout& layout, std::size_t count,
+                     WriteVertex&& writeVertex, std::span<const std::uint32_t> indices)
 {
     gl.GenVertexArrays(1, &mesh.triangleVao);
     gl.BindVertexArray(mesh.triangleVao);
     gl.GenBuffers(1, &mesh.triangleVbo);
     gl.BindBuffer(GL_ARRAY_BUFFER, mesh.triangleVbo);
-    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(), GL_STATIC_DRAW);
-    setVertexLayout(gl);
+    const std::size_t stride = layout.stride();
+    bufferFilledBy(gl, GL_ARRAY_BUFFER, count * stride, [&](char* out) {
+        for (std::size_t i = 0; i < count; ++i)
+            writeVertex(i, out + i * stride);
+    });
+    setVertexLayout(gl, layout);
     gl.GenBuffers(1, &mesh.triangleIbo);
     gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.triangleIbo);
-    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indexCount * sizeof(std::uint32_t)), indices, GL_STATIC_DRAW);
-    mesh.triangleIndices = GLsizei(indexCount);
+    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                  GL_STATIC_DRAW);
+    mesh.triangleIndices = GLsizei(indices.size());
     gl.BindVertexArray(0);
 }
 
@@ -151,40 +257,33 @@ GpuMesh uploadSurface(const GladGLContext& gl, const vrml::Surface& surface, con
     GpuMesh mesh;
     const vrml::RenderMesh& r = surface.render;
     const std::size_t n = r.positionOf.size();
-    std::vector<Vertex> vertices(n);
     const bool hasUv = r.texCoords.size() == n;
     const bool hasNormals = r.normals.size() == n;
     mesh.hasColors = r.colors.size() == n && n > 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        Vertex& v = vertices[i];
+    VertexLayout layout;
+    layout.texCoord = hasUv && surface.hasTexture;
+    layout.color = mesh.hasColors;
+    const std::size_t positions = surface.positions.size();
+    const auto writeVertex = [&](std::size_t i, char* v) {
         const std::uint32_t p = r.positionOf[i];
-        const glm::vec3 pos = p < surface.positions.size() ? surface.positions[p] : glm::vec3(0.0f);
-        std::memcpy(v.position, &pos, sizeof v.position);
+        const glm::vec3 pos = p < positions ? surface.positions[p] : glm::vec3(0.0f);
+        std::memcpy(v, &pos, sizeof pos);
         const glm::vec3 normal = hasNormals ? r.normals[i] : glm::vec3(0.0f);
-        std::memcpy(v.normal, &normal, sizeof v.normal);
-        const glm::vec2 uv = hasUv ? r.texCoords[i] : glm::vec2(0.0f);
-        std::memcpy(v.texCoord, &uv, sizeof v.texCoord);
-        const glm::vec4 color = mesh.hasColors ? r.colors[i] : glm::vec4(1.0f);
-        std::memcpy(v.color, &color, sizeof v.color);
-    }
-    // Triangles that name a render vertex that does not exist are dropped rather than read out of bounds.
-    std::vector<std::uint32_t> indices;
-    indices.reserve(r.triangles.size() * 3);
-    for (const vrml::Triangle& t : r.triangles)
-        if (t.v[0] < n && t.v[1] < n && t.v[2] < n)
-            indices.insert(indices.end(), {t.v[0], t.v[1], t.v[2]});
-    uploadTriangles(gl, mesh, vertices, indices.data(), indices.size());
+        std::memcpy(v + sizeof pos, &normal, sizeof normal);
+        if (layout.texCoord)
+            std::memcpy(v + layout.texCoordOffset(), &r.texCoords[i], sizeof(glm::vec2));
+        if (layout.color)
+            std::memcpy(v + layout.colorOffset(), &r.colors[i], sizeof(glm::vec4));
+    };
+    std::vector<std::uint32_t> kept;
+    uploadTriangles(gl, mesh, layout, n, writeVertex, validTriangles(r.triangles, n, kept));
     const bool hadColors = mesh.hasColors;
     uploadPositions(gl, mesh, surface.positions, nullptr);
     mesh.hasColors = hadColors;
 
-    std::vector<std::uint32_t> surfaceIndices;
-    surfaceIndices.reserve(surface.triangles.size() * 3);
-    const std::size_t positions = surface.positions.size();
-    for (const vrml::Triangle& t : surface.triangles)
-        if (t.v[0] < positions && t.v[1] < positions && t.v[2] < positions)
-            surfaceIndices.insert(surfaceIndices.end(), {t.v[0], t.v[1], t.v[2]});
-    uploadEdges(gl, mesh, uniqueEdges(surfaceIndices.data(), surfaceIndices.size() / 3));
+    kept.clear();
+    const std::span<const std::uint32_t> surfaceIndices = validTriangles(surface.triangles, positions, kept);
+    uploadEdges(gl, mesh, uniqueEdges(surfaceIndices.data(), surfaceIndices.size() / 3, positions));
 
     if (surface.hasTexture && hasUv) {
         const vrml::Texture& tex = surface.texture;
@@ -236,19 +335,18 @@ GpuMesh uploadDecoration(const GladGLContext& gl, const vrml::Decoration& d)
     if (d.kind == vrml::DecorationKind::Lines) {
         uploadEdges(gl, mesh, indices);
     } else if (d.kind == vrml::DecorationKind::Triangles) {
-        std::vector<Vertex> vertices(n);
+        VertexLayout layout;
+        layout.color = colors;
         const bool normals = d.normals.size() == n;
-        for (std::size_t i = 0; i < n; ++i) {
-            Vertex& v = vertices[i];
-            std::memcpy(v.position, &d.positions[i], sizeof v.position);
+        const auto writeVertex = [&](std::size_t i, char* v) {
+            std::memcpy(v, &d.positions[i], sizeof(glm::vec3));
             const glm::vec3 normal = normals ? d.normals[i] : glm::vec3(0.0f);
-            std::memcpy(v.normal, &normal, sizeof v.normal);
-            v.texCoord[0] = v.texCoord[1] = 0.0f;
-            const glm::vec4 color = colors ? d.colors[i] : glm::vec4(1.0f);
-            std::memcpy(v.color, &color, sizeof v.color);
-        }
-        uploadTriangles(gl, mesh, vertices, indices.data(), indices.size());
-        uploadEdges(gl, mesh, uniqueEdges(indices.data(), indices.size() / 3));
+            std::memcpy(v + sizeof(glm::vec3), &normal, sizeof normal);
+            if (colors)
+                std::memcpy(v + layout.colorOffset(), &d.colors[i], sizeof(glm::vec4));
+        };
+        uploadTriangles(gl, mesh, layout, n, writeVertex, indices);
+        uploadEdges(gl, mesh, uniqueEdges(indices.data(), indices.size() / 3, n));
     }
     glm::dvec3 sum(0.0);
     for (const glm::vec3& p : d.positions)
