@@ -104,9 +104,9 @@ def main():
             return None
         return (r["rss_MB"] - small["rss_MB"]) * 1e6 / (r["vertices"] - small["vertices"])
 
-    print("| size | load / floor | parse / floor | flatten / floor | Coin3D / load | resident: process B/vertex (MB),"
-          " model B/vertex | triangles |")
-    print("|---|---|---|---|---|---|---|")
+    print("| size | load / floor | parse / floor | flatten / floor | Coin3D / load | pick / transform pass |"
+          " suggestion update / nearest-vertex pass | resident: process B/vertex (MB), model B/vertex | triangles |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for size in SIZES:
         floor, load_, parse, flat = (get(n, size) for n in ("BM_Floor", "BM_Load", "BM_Parse", "BM_Flatten"))
         coin, rss, frame = get("BM_CoinLoad", size), get("BM_ResidentWithModelShown", size), get("BM_Frame", size)
@@ -117,8 +117,10 @@ def main():
         resident = (f"{rss['rss_B_per_vertex']:.0f} ({rss['rss_MB']:.0f} MB)" + (f", {m:.0f}" if m is not None else "")
                     if rss else "-")
         tris = f"{frame['triangles']:,.0f}" if frame and "triangles" in frame else "-"
+        pick, passes = get("BM_Pick", size), get("BM_TransformPass", size)
+        suggest, nearest = get("BM_SuggestAfterAccept", size), get("BM_NearestVertexPass", size)
         print(f"| {label(size)} | {ratio(load_, floor)} | {ratio(parse, floor)} | {ratio(flat, floor)} | "
-              f"{ratio(coin, load_)} | {resident} | {tris} |")
+              f"{ratio(coin, load_)} | {ratio(pick, passes)} | {ratio(suggest, nearest)} | {resident} | {tris} |")
     print()
 
     goals = []
@@ -139,9 +141,10 @@ def main():
     goal("1M vertices loaded and first frame shown under 2 s", (l["ms"] + ff["ms"] < 2000) if l and ff else None,
          f"{fmt_ms(l['ms'] + ff['ms'])} (load {fmt_ms(l['ms'])} + first frame {fmt_ms(ff['ms'])})" if l and ff
          else "not measured")
-    p = get("BM_Pick", 1_000_000)
+    p, tp = get("BM_Pick", 1_000_000), get("BM_TransformPass", 1_000_000)
     goal("pick and hover under 2 ms at 1M vertices", (p["ms"] < 2) if p else None,
-         fmt_ms(p["ms"]) if p else "not measured")
+         (fmt_ms(p["ms"]) + (f" ({p['ms'] / tp['ms']:.2f} x one transform pass, {fmt_ms(tp['ms'])})" if tp else ""))
+         if p else "not measured")
     frames = [get("BM_Frame", s) for s in SIZES]
     frames = [b for b in frames if b and b.get("triangles", 0) >= 1.9e6]
     fr = frames[0] if frames else None

@@ -66,7 +66,8 @@ void pick(benchmark::State& state, bool withSampler)
     const PickSurface surface{points, true};
     PickQuery query;
     query.cursor = glm::vec2(kViewport.width / 2.0f, kViewport.height / 2.0f);
-    query.radius = 8.0f;
+    // 8 px from 100k vertices on; a sparser cloud gets a wider box, so that something lies under the cursor.
+    query.radius = 8.0f * std::max(1.0f, std::sqrt(100'000.0f / float(points.size())));
     const DepthSampler sampler = [](int, int) { return 1.0f; };
     int found = 0;
     for (auto _ : state) {
