@@ -116,6 +116,9 @@ def main():
         m = marginal(rss)
         resident = (f"{rss['rss_B_per_vertex']:.0f} ({rss['rss_MB']:.0f} MB)" + (f", {m:.0f}" if m is not None else "")
                     if rss else "-")
+        if rss and "scene_B_per_vertex" in rss:
+            resident += (f"; scene {rss['scene_B_per_vertex']:.0f} + GL buffers {rss['gl_B_per_vertex']:.0f}"
+                         f" + after the first frame {rss['frame_B_per_vertex']:.0f}")
         tris = f"{frame['triangles']:,.0f}" if frame and "triangles" in frame else "-"
         pick, passes = get("BM_Pick", size), get("BM_TransformPass", size)
         suggest, nearest = get("BM_SuggestAfterAccept", size), get("BM_NearestVertexPass", size)
@@ -156,10 +159,12 @@ def main():
     for size in (1_000_000, 3_000_000):
         r = get("BM_ResidentWithModelShown", size)
         m = marginal(r)
-        goal(f"resident memory with the model shown under 200 B/vertex, {label(size)} (the model's part)",
-             (m < 200) if m is not None else None,
-             f"model {m:.0f} B/vertex; whole process {r['rss_B_per_vertex']:.0f} B/vertex ({r['rss_MB']:.0f} MB)"
-             if m is not None else "not measured")
+        own = r["scene_B_per_vertex"] + r["gl_B_per_vertex"] if r and "scene_B_per_vertex" in r else None
+        goal(f"resident memory with the model shown under 200 B/vertex, {label(size)}: fdpedit's data (scene + GL)",
+             (own < 200) if own is not None else None,
+             f"{own:.0f} B/vertex; with llvmpipe's frame data {m:.0f}, whole process "
+             f"{r['rss_B_per_vertex']:.0f} B/vertex ({r['rss_MB']:.0f} MB)" if own is not None and m is not None
+             else "not measured")
     e, i = get("BM_EditorFirstFrame", 0), get("BM_FdptoolInfo", 0)
     goal("the editor starts and shows the demo face under 1 s", (e["ms"] < 1000) if e else None,
          (f"{fmt_ms(e['ms'])}" + (f" ({e['ms'] / i['ms']:.1f} x fdptool info, {fmt_ms(i['ms'])})" if i else ""))

@@ -185,39 +185,49 @@ void BM_EmptyFrame(benchmark::State& state)
         drawFrame(*renderer, view);
 }
 
-// Load, upload, one frame; then the whole process's resident size per vertex (the figure of the goal) and the
-// part of it that the model added (rss_delta). Run alone in its process.
+// Load, upload, one frame; then the whole process's resident size per vertex, and what each step added to it
+// (malloc_trim after each, so freed heap does not count): the scene, the GL buffers (in the process on llvmpipe),
+// and what the first frame left behind (llvmpipe's binned triangles). Run alone in its process.
 void BM_ResidentWithModelShown(benchmark::State& state)
 {
     const std::string& path = bench::modelFile(std::size_t(state.range(0)));
     std::unique_ptr<render::Renderer> renderer = path.empty() ? nullptr : makeRenderer(state);
     if (!renderer)
         return;
-    std::size_t resident = 0, before = 0, vertices = 0;
+    const auto trimmedResident = [] {
+        ::malloc_trim(0);
+        return double(bench::residentBytes());
+    };
+    double before = 0, loaded = 0, uploaded = 0, resident = 0;
+    std::size_t vertices = 0;
     for (auto _ : state) {
         renderer->setScene(nullptr);
+        before = trimmedResident();
         std::optional<vrml::Scene> s;
-        ::malloc_trim(0);
-        before = bench::residentBytes();
-        vrml::LoadResult r = vrml::loadFile(path);
-        if (!r.ok()) {
-            state.SkipWithError(r.errorMessage().c_str());
-            return;
+        {
+            vrml::LoadResult r = vrml::loadFile(path);
+            if (!r.ok()) {
+                state.SkipWithError(r.errorMessage().c_str());
+                return;
+            }
+            s = std::move(r.scene);
         }
-        s = std::move(r.scene);
-        r = {};
+        loaded = trimmedResident();
         renderer->setScene(&*s);
+        uploaded = trimmedResident();
         drawFrame(*renderer, View(*s));
-        ::malloc_trim(0);
-        resident = bench::residentBytes();
+        resident = trimmedResident();
         vertices = s->vertexCount();
         renderer->setScene(nullptr);
     }
+    const double v = double(vertices);
     state.SetItemsProcessed(std::int64_t(vertices) * std::int64_t(state.iterations()));
-    state.counters["vertices"] = double(vertices);
-    state.counters["rss_MB"] = double(resident) / 1e6;
-    state.counters["rss_B_per_vertex"] = double(resident) / double(vertices);
-    state.counters["rss_delta_B_per_vertex"] = double(resident - std::min(resident, before)) / double(vertices);
+    state.counters["vertices"] = v;
+    state.counters["rss_MB"] = resident / 1e6;
+    state.counters["rss_B_per_vertex"] = resident / v;
+    state.counters["scene_B_per_vertex"] = (loaded - before) / v;
+    state.counters["gl_B_per_vertex"] = (uploaded - loaded) / v;
+    state.counters["frame_B_per_vertex"] = (resident - uploaded) / v;
 }
 
 void sizes(benchmark::internal::Benchmark* b)
