@@ -63,7 +63,8 @@ def cell(b, kind):
     if kind == "MB" and b.get("bytes_per_second"):
         parts.append(f"{b['bytes_per_second'] / 1e6:.0f} MB/s")
     elif b.get("items_per_second"):
-        parts.append(f"{b['items_per_second'] / 1e6:.0f} Mv/s")
+        rate = b["items_per_second"] / 1e6
+        parts.append(f"{rate:.0f} Mv/s" if rate >= 10 else f"{rate:.2g} Mv/s")
     if "peak_B_per_vertex" in b:
         parts.append(f"+{b['peak_B_per_vertex']:.0f} B/v")
     return "<br>".join(parts) if "--html" in sys.argv else ", ".join(parts)
