@@ -1,6 +1,7 @@
 # Dependencies point one way: app -> views -> document -> render -> {fdp, vrml}.
 add_subdirectory(sys)
 add_subdirectory(vrml)
+add_subdirectory(import)
 add_subdirectory(fdp)
 add_subdirectory(facegen)
 add_subdirectory(assist)

@@ -24,6 +24,7 @@ function(fdp_add_test_suite name)
 endfunction()
 
 add_subdirectory(vrml)
+add_subdirectory(import)
 add_subdirectory(fdp)
 add_subdirectory(facegen)
 add_subdirectory(assist)

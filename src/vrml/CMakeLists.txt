@@ -15,6 +15,7 @@ add_library(fdp_vrml STATIC
   normals.cpp
   primitives.cpp
   url.cpp
+  scene_writer.cpp
 )
 target_include_directories(fdp_vrml PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(fdp_vrml PUBLIC glm::glm PRIVATE ZLIB::ZLIB Threads::Threads)

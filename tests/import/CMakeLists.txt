@@ -1,0 +1,1 @@
+fdp_add_test_suite(import_tests fdp_import fdp_vrml)
