@@ -142,6 +142,19 @@ TEST(ModelImport, ColladaInstancesAreSurfacesInNodeOrder)
     EXPECT_NEAR(scene.surfaces[0].material.shininess, 0.25f, 1e-6);
 }
 
+TEST(ModelImport, AsciiFbxModelIsASurface)
+{
+    const vrml::Scene scene = load("quad.fbx");
+    ASSERT_EQ(scene.surfaces.size(), 1u);
+    const vrml::Surface& s = scene.surfaces[0];
+    EXPECT_EQ(s.name, "Cheek");
+    EXPECT_EQ(s.positions.size(), 4u);
+    EXPECT_EQ(s.triangles.size(), 2u) << "the quad is triangulated";
+    EXPECT_EQ(s.positions[2], glm::vec3(1, 1, 3)) << "Lcl Translation applied";
+    EXPECT_NEAR(s.material.diffuseColor.g, 0.25f, 1e-6);
+    EXPECT_NEAR(s.material.shininess, 0.125f, 1e-6);
+}
+
 TEST(ModelImport, MissingAndUnreadableFilesAreClearErrors)
 {
     vrml::LoadResult missing = loadModel(kData + "no-such-model.obj");

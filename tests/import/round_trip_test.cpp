@@ -105,7 +105,7 @@ TEST_P(EveryFormat, WrittenVrmlReadsBackTheSameSurfaces)
 
 INSTANTIATE_TEST_SUITE_P(Samples, EveryFormat,
                          ::testing::Values("two_groups.obj", "colored.ply", "two_facets.stl", "textured.gltf",
-                                           "embedded.glb", "two_nodes.dae"),
+                                           "embedded.glb", "two_nodes.dae", "quad.fbx"),
                          [](const auto& info) {
                              std::string name = info.param;
                              for (char& c : name)
