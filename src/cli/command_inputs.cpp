@@ -1,10 +1,12 @@
 #include "command_inputs.h"
 
+#include "import/model_import.h"
+
 namespace fdp::cli {
 
 std::optional<vrml::Scene> loadModel(const std::string& path, std::ostream& err)
 {
-    vrml::LoadResult loaded = vrml::loadFile(path);
+    vrml::LoadResult loaded = import::loadModel(path);
     if (!loaded.ok()) {
         for (const vrml::Diagnostic& d : loaded.diagnostics)
             err << d.format() << '\n';

@@ -13,7 +13,8 @@
 
 namespace fdp::cli {
 
-// The scene of `path`; nullopt, after printing why, when it cannot be read.
+// The scene of `path` in any format fdptool reads (import/model_import.h); nullopt, after printing why, when it
+// cannot be read.
 std::optional<vrml::Scene> loadModel(const std::string& path, std::ostream& err);
 
 // The points of `path`; nullopt when the file cannot be read or has damaged lines (a command never acts on a

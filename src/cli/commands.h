@@ -21,5 +21,7 @@ int runSuggest(std::span<const std::string_view> args, std::ostream& out, std::o
 // export, import: the points in other tools' formats (docs/point-formats.md).
 int runExport(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 int runImport(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+// convert: any model format to VRML97 with the surface numbering kept (docs/model-formats.md).
+int runConvert(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
 }  // namespace fdp::cli

@@ -1,6 +1,7 @@
 #include "commands.h"
 #include "json_writer.h"
 
+#include "import/model_import.h"
 #include "vrml/loader.h"
 
 #include <charconv>
@@ -255,7 +256,7 @@ int runInfo(std::span<const std::string_view> args, std::ostream& out, std::ostr
         err << kInfoUsage;
         return 2;
     }
-    const vrml::LoadResult result = vrml::loadFile(path);
+    const vrml::LoadResult result = import::loadModel(path);
     if (!result.ok()) {
         for (const vrml::Diagnostic& d : result.diagnostics)
             err << d.format() << '\n';

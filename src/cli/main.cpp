@@ -27,6 +27,10 @@ commands:
                                      the points in a format other tools read (docs/point-formats.md)
   import MODEL IN --format json|csv|pp -o OUT.fdp
                                      points from another tool, snapped to MODEL's vertices
+  convert IN -o OUT.wrl [--gzip]     any model (.wrl, .obj, .ply, .stl, .gltf, .glb, .fbx, .dae) to VRML97,
+                                     surface numbering kept (docs/model-formats.md)
+
+MODEL may be in any of the formats convert reads.
 
 Run 'fdptool COMMAND --help' for the options of one command.
 )";
@@ -74,6 +78,8 @@ int main(int argc, char** argv)
         return fdp::cli::runExport(rest, std::cout, std::cerr);
     if (command == "import")
         return fdp::cli::runImport(rest, std::cout, std::cerr);
+    if (command == "convert")
+        return fdp::cli::runConvert(rest, std::cout, std::cerr);
     std::cerr << "fdptool: unknown command '" << command << "'\n" << kUsage;
     return 2;
 }

@@ -7,6 +7,7 @@
 #include "render/png_io.h"
 #include "render/renderer.h"
 #include "render/sgi_image.h"
+#include "import/model_import.h"
 #include "vrml/loader.h"
 
 #include <charconv>
@@ -201,7 +202,7 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
     if (output.empty())
         return wrong("no output file given (-o OUT.png)");
 
-    const vrml::LoadResult result = vrml::loadFile(model);
+    const vrml::LoadResult result = import::loadModel(model);
     if (!result.ok()) {
         for (const vrml::Diagnostic& d : result.diagnostics)
             err << d.format() << '\n';

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <iterator>
 #include <cstdio>
 #include <string_view>
 
@@ -101,7 +102,13 @@ std::string textureUrl(const Texture& texture, const std::string& outputPath)
     std::error_code ec;
     const fs::path target = fs::absolute(fs::path(texture.path), ec);
     const fs::path folder = fs::absolute(fs::path(outputPath), ec).parent_path();
-    // Relative (with ".." where needed) so the folder can move; absolute only when no relative path exists.
+    // Relative (with ".." where needed) so the folders can move together; absolute when the two share nothing
+    // below the root, where a relative path would only break on another machine.
+    const auto top = [](const fs::path& p) {
+        return std::next(p.begin()) == p.end() ? fs::path() : *std::next(p.begin());
+    };
+    if (top(target) != top(folder))
+        return urlOf(target.generic_string());
     return urlOf(target.lexically_proximate(folder).generic_string());
 }
 
@@ -168,9 +175,10 @@ void writeAppearance(std::string& out, bool hasMaterial, const Material& m, cons
     out += "  }\n";
 }
 
+// " field [ ... ] }": the list of a Coordinate, Normal or Color node that the caller opened.
 void writePoints(std::string& out, const char* field, const std::vector<glm::vec3>& points)
 {
-    out += "    ";
+    out += ' ';
     out += field;
     out += " [\n";
     for (const glm::vec3& p : points) {
