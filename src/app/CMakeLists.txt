@@ -8,12 +8,13 @@ add_library(fdp_app STATIC
   editor_actions.cpp
   point_markers.cpp
   points_file_controller.cpp
+  model_export_controller.cpp
   lip_mode_controller.cpp
   suggestion_controller.cpp
   ${FDP_RESOURCES})
 set_target_properties(fdp_app PROPERTIES AUTOMOC ON)
 target_include_directories(fdp_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(fdp_app PUBLIC fdp_views fdp_assist)
+target_link_libraries(fdp_app PUBLIC fdp_views fdp_assist PRIVATE fdp_import)
 target_compile_definitions(fdp_app PRIVATE FDP_SOURCE_GUIDE_FACES="${PROJECT_SOURCE_DIR}/guide_faces")
 
 add_executable(fdpedit main.cpp)

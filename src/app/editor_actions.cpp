@@ -1,5 +1,7 @@
 #include "editor_actions.h"
 
+#include "import/model_import.h"
+
 #include <QAction>
 #include <QActionGroup>
 #include <QIcon>
@@ -29,7 +31,8 @@ QKeySequence keypad(int key, int modifiers = 0) { return QKeySequence(Qt::Keypad
 
 EditorActions::EditorActions(QObject* parent)
 {
-    open = make(parent, QObject::tr("&Open model..."), QObject::tr("Open a VRML97 face model"), {QKeySequence::Open},
+    open = make(parent, QObject::tr("&Open model..."),
+                QObject::tr("Open a face model (VRML97, OBJ, PLY, STL, glTF, FBX, COLLADA)"), {QKeySequence::Open},
                 "open");
     openPoints =
         make(parent, QObject::tr("Open &points..."), QObject::tr("Open a .fdp file and re-match it against the model"),
@@ -38,6 +41,8 @@ EditorActions::EditorActions(QObject* parent)
                 {QKeySequence::Save}, "save");
     saveAs = make(parent, QObject::tr("Save points &as..."), QObject::tr("Save the feature points under another name"),
                   {QKeySequence::SaveAs});
+    exportVrml = make(parent, QObject::tr("&Export VRML97..."),
+                      QObject::tr("Write the model as VRML97 for FMC; the points refer to it unchanged"), {});
     screenshot = make(parent, QObject::tr("Save &screenshot..."), QObject::tr("Save the 3D view as a PNG image"),
                       {QKeySequence(Qt::Key_F12)}, "screenshot");
     quit = make(parent, QObject::tr("&Quit"), QObject::tr("Quit fdpedit"), {QKeySequence::Quit});
@@ -181,6 +186,7 @@ QList<QAction*> EditorActions::all() const
             openPoints,
             save,
             saveAs,
+            exportVrml,
             screenshot,
             quit,
             preferences,
@@ -231,5 +237,7 @@ QList<QAction*> EditorActions::all() const
             shortcuts,
             about};
 }
+
+QString EditorActions::modelFileFilter() { return QString::fromStdString(import::openDialogFilter()); }
 
 }  // namespace fdp

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QList>
+#include <QString>
 
 class QAction;
 class QActionGroup;
@@ -17,6 +18,7 @@ struct EditorActions {
     QAction* openPoints;
     QAction* save;
     QAction* saveAs;
+    QAction* exportVrml;
     QAction* screenshot;
     QAction* quit;
     QAction* preferences;
@@ -76,6 +78,9 @@ struct EditorActions {
     QAction* about;
 
     QList<QAction*> all() const;
+
+    // The File > Open filter: every model format fdpedit reads (import/model_import.h), then each one alone.
+    static QString modelFileFilter();
 };
 
 }  // namespace fdp

@@ -4,6 +4,7 @@
 #include "lip_mode_controller.h"
 #include "suggestion_controller.h"
 #include "point_markers.h"
+#include "model_export_controller.h"
 #include "points_file_controller.h"
 
 #include "document/autosave.h"
@@ -51,7 +52,6 @@ namespace fdp {
 
 namespace {
 constexpr int kMaxRecent = 10;
-const char* const kModelFilter = "VRML97 models (*.wrl *.wrl.gz *.wrz *.gz);;All files (*)";
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
@@ -68,6 +68,7 @@ MainWindow::MainWindow(QWidget* parent)
     setCentralWidget(m_viewport);
     createDocks();
     m_pointsFile = new PointsFileController(m_document, m_messages, this);
+    m_modelExport = new ModelExportController(m_document, m_messages, this);
     m_autosave = new Autosave(m_document);
     connect(m_autosave, &Autosave::failed, this,
             [this](const QString& message) { statusBar()->showMessage(tr("Autosave failed: %1").arg(message), 8000); });
@@ -160,6 +161,7 @@ void MainWindow::createMenus()
     file->addSeparator();
     file->addAction(a.save);
     file->addAction(a.saveAs);
+    file->addAction(a.exportVrml);
     file->addSeparator();
     file->addAction(a.screenshot);
     file->addSeparator();
@@ -366,6 +368,7 @@ void MainWindow::connectPointActions()
     connect(a.openPoints, &QAction::triggered, m_pointsFile, &PointsFileController::choosePointsFile);
     connect(a.save, &QAction::triggered, m_pointsFile, &PointsFileController::save);
     connect(a.saveAs, &QAction::triggered, m_pointsFile, &PointsFileController::saveAs);
+    connect(a.exportVrml, &QAction::triggered, m_modelExport, &ModelExportController::chooseAndExport);
     connect(a.acceptPoint, &QAction::triggered, m_document, &Document::acceptCandidate);
     connect(a.clearPoint, &QAction::triggered, this, [this] {
         if (m_document->candidate())
@@ -636,7 +639,7 @@ void MainWindow::onHover(const HoverInfo& h)
 void MainWindow::chooseModel()
 {
     const QString dir = QSettings().value("files/lastDirectory").toString();
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open model"), dir, tr(kModelFilter));
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open model"), dir, EditorActions::modelFileFilter());
     if (path.isEmpty())
         return;
     QSettings().setValue("files/lastDirectory", QFileInfo(path).absolutePath());

@@ -22,6 +22,7 @@ class MessagesPanel;
 class FeaturePointPanel;
 class GuideView;
 class PointsFileController;
+class ModelExportController;
 class LipModeController;
 class SuggestionController;
 class LipPanel;
@@ -52,6 +53,7 @@ public:
     FeaturePointPanel* pointPanel() const { return m_pointPanel; }
     GuideView* guideView() const { return m_guide; }
     PointsFileController* pointsFile() const { return m_pointsFile; }
+    ModelExportController* modelExport() const { return m_modelExport; }
     LipModeController* lipMode() const { return m_lipMode; }
     SuggestionController* suggestions() const { return m_suggestions; }
     LipPanel* lipPanel() const { return m_lipPanel; }
@@ -106,6 +108,7 @@ private:
     FeaturePointPanel* m_pointPanel;
     GuideView* m_guide;
     PointsFileController* m_pointsFile;
+    ModelExportController* m_modelExport;
     LipModeController* m_lipMode = nullptr;
     SuggestionController* m_suggestions = nullptr;
     LipPanel* m_lipPanel = nullptr;

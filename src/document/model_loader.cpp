@@ -1,5 +1,6 @@
 #include "model_loader.h"
 
+#include "import/model_import.h"
 #include "render/sgi_image.h"
 
 #include <QFile>
@@ -69,7 +70,7 @@ std::shared_ptr<LoadedModel> ModelLoader::loadNow(const QString& path, QString* 
             onProgress(f);
         return !(cancelFlag && cancelFlag->load());
     };
-    vrml::LoadResult result = vrml::loadFile(path.toStdString(), options);
+    vrml::LoadResult result = import::loadModel(path.toStdString(), options);
     if (cancelled)
         *cancelled = result.cancelled;
     if (!result.ok()) {
