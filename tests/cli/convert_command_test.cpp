@@ -118,8 +118,7 @@ TEST_F(FdptoolConvert, OtherCommandsReadOtherFormats)
     const ToolRun info = run("info '" + kData + "two_nodes.dae'");
     ASSERT_EQ(info.exitCode, 0) << info.out;
     EXPECT_NE(info.out.find("left"), std::string::npos) << info.out;
-    const ToolRun render =
-        run("render '" + kData + "colored.ply' -o '" + path("ply.png") + "' --size 64x64");
+    const ToolRun render = run("render '" + kData + "colored.ply' -o '" + path("ply.png") + "' --size 64x64");
     EXPECT_EQ(render.exitCode, 0) << render.out;
     EXPECT_TRUE(std::filesystem::exists(path("ply.png")));
 }
