@@ -172,6 +172,23 @@ TEST(ModelImport, MissingAndUnreadableFilesAreClearErrors)
     EXPECT_NE(truncated.errorMessage().find("truncated.glb"), std::string::npos) << truncated.errorMessage();
 }
 
+TEST(ModelImport, DamagedFilesAreErrorsThatSayWhat)
+{
+    const std::pair<const char*, const char*> cases[] = {
+        {"nan_coordinate.obj", "vertex 2 of mesh 'defaultobject' has a coordinate that is not a finite number"},
+        {"face_index_out_of_range.obj", "vertex index out of range"},
+        {"accessor_missing.gltf", "Missing section \"accessors\""},
+        {"truncated.stl", "cannot read the model"},
+        {"empty.obj", "cannot read the model"},
+    };
+    for (const auto& [file, expected] : cases) {
+        const vrml::LoadResult r = loadModel(kData + file);
+        ASSERT_FALSE(r.ok()) << file;
+        EXPECT_TRUE(r.errorMessage().starts_with(kData + file + ": error: ")) << r.errorMessage();
+        EXPECT_NE(r.errorMessage().find(expected), std::string::npos) << r.errorMessage();
+    }
+}
+
 TEST(ModelImport, TheVertexCeilingStopsAHugeModel)
 {
     vrml::LoadOptions options;

@@ -113,18 +113,35 @@ INSTANTIATE_TEST_SUITE_P(Samples, EveryFormat,
                              return name;
                          });
 
-TEST_F(RoundTrip, TextureUrlsAreRelativeToTheWrittenFile)
+std::string readText(const fs::path& path)
 {
-    vrml::LoadResult loaded = import::loadModel(kData + "two_groups.obj");
-    ASSERT_TRUE(loaded.ok());
-    fs::create_directories(m_dir / "out");
-    const std::string path = (m_dir / "out" / "face.wrl").string();
-    ASSERT_TRUE(vrml::writeSceneFile(*loaded.scene, path).ok);
     std::ifstream in(path);
     std::stringstream text;
     text << in.rdbuf();
-    const std::string expected = fs::path(kData + "skin.png").lexically_proximate(m_dir / "out").generic_string();
-    EXPECT_NE(text.str().find("url [\"" + expected + "\"]"), std::string::npos) << text.str().substr(0, 400);
+    return text.str();
+}
+
+TEST_F(RoundTrip, TextureUrlsAreRelativeToTheWrittenFile)
+{
+    fs::create_directories(m_dir / "models");
+    fs::create_directories(m_dir / "out");
+    for (const char* name : {"two_groups.obj", "two_groups.mtl", "skin.png"})
+        fs::copy_file(kData + name, m_dir / "models" / name);
+    vrml::LoadResult loaded = import::loadModel((m_dir / "models" / "two_groups.obj").string());
+    ASSERT_TRUE(loaded.ok());
+    ASSERT_TRUE(vrml::writeSceneFile(*loaded.scene, (m_dir / "out" / "face.wrl").string()).ok);
+    const std::string text = readText(m_dir / "out" / "face.wrl");
+    EXPECT_NE(text.find("url [\"../models/skin.png\"]"), std::string::npos) << text.substr(0, 400);
+
+    // A folder that shares nothing with the texture's below the root gets the absolute path.
+    if (fs::path(kData).begin() != fs::path(kData).end() &&
+        *std::next(fs::path(kData).begin()) != *std::next(m_dir.begin())) {
+        ASSERT_TRUE(vrml::writeSceneFile(*import::loadModel(kData + "two_groups.obj").scene,
+                                         (m_dir / "out" / "abs.wrl").string())
+                        .ok);
+        const std::string absolute = fs::weakly_canonical(kData + "skin.png").generic_string();
+        EXPECT_NE(readText(m_dir / "out" / "abs.wrl").find("url [\"" + absolute + "\"]"), std::string::npos);
+    }
 }
 
 TEST_F(RoundTrip, GzipOutputReadsBack)
