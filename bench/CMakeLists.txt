@@ -20,3 +20,7 @@ target_link_libraries(suggest_bench PRIVATE fdp_assist fdp_facegen benchmark::be
 # Re-matching a .fdp after vertices were added, against one pass over the model's vertices.
 add_executable(rematch_bench rematch_bench.cpp)
 target_link_libraries(rematch_bench PRIVATE fdp_fdp benchmark::benchmark)
+
+# Export VRML97 against the face generator's writer; numbering a corner-split mesh against copying it.
+add_executable(model_export_bench model_export_bench.cpp)
+target_link_libraries(model_export_bench PRIVATE fdp_import fdp_vrml fdp_facegen benchmark::benchmark)
