@@ -2,6 +2,10 @@
 // per format, and the error paths (missing file, unreadable file, limits, cancel).
 #include "import/model_import.h"
 
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
@@ -180,6 +184,7 @@ TEST(ModelImport, DamagedFilesAreErrorsThatSayWhat)
         {"accessor_missing.gltf", "Missing section \"accessors\""},
         {"truncated.stl", "cannot read the model"},
         {"empty.obj", "cannot read the model"},
+        {"faces_without_count.ply", "mNumIndices is 0"},
     };
     for (const auto& [file, expected] : cases) {
         const vrml::LoadResult r = loadModel(kData + file);
@@ -187,6 +192,17 @@ TEST(ModelImport, DamagedFilesAreErrorsThatSayWhat)
         EXPECT_TRUE(r.errorMessage().starts_with(kData + file + ": error: ")) << r.errorMessage();
         EXPECT_NE(r.errorMessage().find(expected), std::string::npos) << r.errorMessage();
     }
+}
+
+TEST(ModelImport, AFailedAssimpCheckIsAReadErrorNotAnAbort)
+{
+    // Faces of no vertices (the PLY face lines lack their count) trip a check in Assimp's triangulation that
+    // Debian's build turns into abort(). fdp_import's handler makes it an exception ReadFile reports.
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFile(kData + "faces_without_count.ply", aiProcess_Triangulate);
+    EXPECT_EQ(scene, nullptr);
+    EXPECT_NE(std::string(importer.GetErrorString()).find("Assimp's internal check"), std::string::npos)
+        << importer.GetErrorString();
 }
 
 TEST(ModelImport, TheVertexCeilingStopsAHugeModel)
