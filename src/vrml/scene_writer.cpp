@@ -331,7 +331,11 @@ std::string vrmlName(const std::string& name)
 std::string sceneToVrml(const Scene& scene, const std::string& outputPath, std::vector<std::string>* warnings)
 {
     std::string out;
-    out.reserve(64 + scene.vertexCount() * 40 + scene.triangleCount() * 60);
+    // Enough for typical numbers (about 10 characters a float, 7 an index), so the text is not copied as it grows.
+    std::size_t estimate = 4096;
+    for (const Surface& s : scene.surfaces)
+        estimate += 256 + s.positions.size() * 36 + s.render.positionOf.size() * 96 + s.triangles.size() * 96;
+    out.reserve(estimate);
     out += "#VRML V2.0 utf8\n# Written by fdpedit: one Shape per surface, in surface order, world-space points.\n";
     for (const Surface& s : scene.surfaces)
         writeSurface(out, s, outputPath);
