@@ -48,3 +48,7 @@ if(TARGET fdpedit AND TARGET fdptool)
                              FDP_DEMO_FACE="${PROJECT_SOURCE_DIR}/resources/demo/demo-face.wrl.gz")
   add_dependencies(startup_bench fdpedit fdptool)
 endif()
+
+# Export VRML97 against the face generator's writer; numbering a corner-split mesh against copying it.
+add_executable(model_export_bench model_export_bench.cpp)
+target_link_libraries(model_export_bench PRIVATE fdp_import fdp_vrml fdp_facegen benchmark::benchmark)
