@@ -23,6 +23,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -171,6 +172,32 @@ void BM_Frame(benchmark::State& state)
     counters(state, *s, peak);
 }
 
+// A frame in which only the markers change (the current point pulses at 30 Hz, the hover ring follows the
+// cursor) while the camera rests: heavy scenes reuse their scene layer (Renderer::kDefaultSceneCacheTriangles).
+void BM_MarkerFrame(benchmark::State& state)
+{
+    const vrml::Scene* s = scene(state);
+    std::unique_ptr<render::Renderer> renderer = s ? makeRenderer(state) : nullptr;
+    if (!renderer)
+        return;
+    View view(*s);
+    renderer->setScene(s);
+    drawFrame(*renderer, view);
+    std::vector<render::Marker> markers(84);
+    const vrml::Surface& skin = s->surfaces.front();
+    for (std::size_t i = 0; i < markers.size(); ++i)
+        markers[i].position = skin.positions[i * skin.positions.size() / markers.size()];
+    markers[0].kind = render::MarkerKind::Current;
+    int phase = 0;
+    const std::size_t peak = measured(state, [&] {
+        view.settings.pulsePhase = float(++phase % 30) / 30.0f;
+        renderer->render(view.camera, view.viewport, view.settings, markers);
+        benchmark::DoNotOptimize(renderer->readDepth(kWidth / 2, kHeight / 2));
+    });
+    counters(state, *s, peak);
+    state.counters["reused_frames"] = double(renderer->frameStats().reusedFrames);
+}
+
 // The baseline of a frame: the same 1280x800 frame with nothing in it (background, multisample resolve, present).
 void BM_EmptyFrame(benchmark::State& state)
 {
@@ -242,6 +269,7 @@ void sizes(benchmark::internal::Benchmark* b)
 BENCHMARK(BM_Upload)->Apply(sizes);
 BENCHMARK(BM_FirstFrame)->Apply(sizes);
 BENCHMARK(BM_Frame)->Apply(sizes);
+BENCHMARK(BM_MarkerFrame)->Apply(sizes);
 BENCHMARK(BM_EmptyFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ResidentWithModelShown)->Apply(sizes)->Iterations(1);
 

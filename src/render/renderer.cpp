@@ -48,6 +48,31 @@ struct Renderer::Impl {
     Viewport lastViewport;
     bool hasFrame = false;
 
+    // The scene layer of the last frame (background and meshes, before the markers), kept for heavy scenes:
+    // while the camera, the settings that change the meshes and the scene stay the same, a frame only copies
+    // it back and draws the markers, so a pulsing point or the hover ring cost no mesh draw.
+    struct SceneKey {
+        glm::mat4 view{1.0f}, projection{1.0f};
+        int width = 0, height = 0;
+        float devicePixelRatio = 1.0f;
+        RenderMode mode = RenderMode::Textured;
+        glm::vec3 backgroundTop{0.0f}, backgroundBottom{0.0f};
+        int isolatedSurface = -1;
+        std::vector<bool> hiddenSurfaces;
+        bool showDecorations = true;
+        glm::vec4 clipPlane{0.0f};
+        glm::vec3 wireColor{0.0f};
+        std::uint64_t sceneGeneration = 0;
+        bool operator==(const SceneKey&) const = default;
+    };
+    GLuint cacheFbo = 0, cacheColor = 0, cacheDepth = 0;
+    bool cacheValid = false;
+    SceneKey cacheKey;
+    std::uint64_t sceneGeneration = 0;
+    std::size_t sceneTriangles = 0;
+    std::size_t cacheThreshold = Renderer::kDefaultSceneCacheTriangles;
+    FrameStats stats;
+
     const vrml::Scene* scene = nullptr;
     std::vector<GpuMesh> surfaces;
     std::vector<GpuMesh> decorations;
@@ -58,6 +83,9 @@ struct Renderer::Impl {
     void destroyTargets();
     bool ensureTargets(int width, int height);
     bool createDrawTarget(int width, int height, int sampleCount);
+    bool createTarget(GLuint& fbo, GLuint& color, GLuint& depth, int width, int height, int sampleCount);
+    bool ensureCache();
+    void copyFrame(GLuint from, GLuint to);
     void clearScene();
 
     struct FrameState {
@@ -68,6 +96,9 @@ struct Renderer::Impl {
     };
     void drawTriangles(const FrameState& f, const GpuMesh& m, const vrml::Material* material, bool lit);
     void drawFlat(const GpuMesh& m, GLenum primitive, const glm::vec4& color, float cue, float pointSize);
+    // Background and meshes into the draw target; leaves depth test (GL_LESS), clip distance 0 and depth writes
+    // on, blending off.
+    void drawSceneLayer(const FrameState& f, const Viewport& viewport, const RenderSettings& settings);
 };
 
 bool Renderer::Impl::createPrograms(std::string* error)
@@ -88,17 +119,20 @@ bool Renderer::Impl::createPrograms(std::string* error)
 
 void Renderer::Impl::destroyTargets()
 {
-    const GLuint fbos[] = {drawFbo, resolveFbo};  // glDelete* ignores the name 0
+    const GLuint fbos[] = {drawFbo, resolveFbo, cacheFbo};  // glDelete* ignores the name 0
     gl.DeleteFramebuffers(GLsizei(std::size(fbos)), fbos);
-    const GLuint rbs[] = {drawColor, drawDepth};
+    const GLuint rbs[] = {drawColor, drawDepth, cacheColor, cacheDepth};
     gl.DeleteRenderbuffers(GLsizei(std::size(rbs)), rbs);
+    cacheFbo = cacheColor = cacheDepth = 0;
+    cacheValid = false;
     const GLuint textures[] = {resolveColor, resolveDepth};
     gl.DeleteTextures(GLsizei(std::size(textures)), textures);
     drawFbo = drawColor = drawDepth = resolveFbo = resolveColor = resolveDepth = 0;
     targetWidth = targetHeight = 0;
 }
 
-bool Renderer::Impl::createDrawTarget(int width, int height, int sampleCount)
+bool Renderer::Impl::createTarget(GLuint& fbo, GLuint& color, GLuint& depth, int width, int height,
+                                  int sampleCount)
 {
     const auto storage = [&](GLenum format) {
         if (sampleCount > 0)
@@ -106,24 +140,48 @@ bool Renderer::Impl::createDrawTarget(int width, int height, int sampleCount)
         else
             gl.RenderbufferStorage(GL_RENDERBUFFER, format, width, height);
     };
-    gl.GenRenderbuffers(1, &drawColor);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, drawColor);
+    gl.GenRenderbuffers(1, &color);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, color);
     storage(GL_RGBA8);
-    gl.GenRenderbuffers(1, &drawDepth);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, drawDepth);
+    gl.GenRenderbuffers(1, &depth);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, depth);
     storage(GL_DEPTH24_STENCIL8);
     gl.BindRenderbuffer(GL_RENDERBUFFER, 0);
-    gl.GenFramebuffers(1, &drawFbo);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, drawColor);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, drawDepth);
+    gl.GenFramebuffers(1, &fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE)
         return true;
-    gl.DeleteFramebuffers(1, &drawFbo);
-    gl.DeleteRenderbuffers(1, &drawColor);
-    gl.DeleteRenderbuffers(1, &drawDepth);
-    drawFbo = drawColor = drawDepth = 0;
+    gl.DeleteFramebuffers(1, &fbo);
+    gl.DeleteRenderbuffers(1, &color);
+    gl.DeleteRenderbuffers(1, &depth);
+    fbo = color = depth = 0;
     return false;
+}
+
+bool Renderer::Impl::createDrawTarget(int width, int height, int sampleCount)
+{
+    return createTarget(drawFbo, drawColor, drawDepth, width, height, sampleCount);
+}
+
+// The cache has the draw target's size and sample count, so a frame copies into and out of it with one blit.
+bool Renderer::Impl::ensureCache()
+{
+    if (cacheFbo)
+        return true;
+    const bool ok = createTarget(cacheFbo, cacheColor, cacheDepth, targetWidth, targetHeight, samples);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo);
+    return ok;
+}
+
+void Renderer::Impl::copyFrame(GLuint from, GLuint to)
+{
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, from);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+    gl.BlitFramebuffer(0, 0, targetWidth, targetHeight, 0, 0, targetWidth, targetHeight,
+                       GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT, GL_NEAREST);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo);
 }
 
 bool Renderer::Impl::ensureTargets(int width, int height)
@@ -173,6 +231,9 @@ void Renderer::Impl::clearScene()
     decorations.clear();
     scene = nullptr;
     hasBounds = false;
+    sceneTriangles = 0;
+    ++sceneGeneration;
+    cacheValid = false;
 }
 
 void Renderer::Impl::drawTriangles(const FrameState& f, const GpuMesh& m, const vrml::Material* material, bool lit)
@@ -296,10 +357,158 @@ void Renderer::setScene(const vrml::Scene* scene, std::span<const TextureImage> 
     d.decorations.reserve(scene->decorations.size());
     for (const vrml::Decoration& deco : scene->decorations)
         d.decorations.push_back(uploadDecoration(d.gl, deco));
+    d.sceneTriangles = scene->triangleCount();
     const vrml::Bounds b = scene->bounds(true);
     d.hasBounds = !b.empty;
     d.boundsMin = b.min;
     d.boundsMax = b.max;
+}
+
+void Renderer::Impl::drawSceneLayer(const FrameState& f, const Viewport& viewport, const RenderSettings& settings)
+{
+    gl.ClearDepth(1.0);
+    gl.Clear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+
+    gl.Disable(GL_DEPTH_TEST);
+    gl.UseProgram(background.id());
+    gl.Uniform3fv(background.location(gl, "uTop"), 1, glm::value_ptr(settings.backgroundTop));
+    gl.Uniform3fv(background.location(gl, "uBottom"), 1, glm::value_ptr(settings.backgroundBottom));
+    gl.BindVertexArray(emptyVao);
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+
+    const RenderMode mode = settings.mode;
+    const bool drawSurfaces =
+        mode == RenderMode::Textured || mode == RenderMode::Solid || mode == RenderMode::SolidWireframe;
+    const float dpr = std::max(viewport.devicePixelRatio, 0.25f);
+    GLfloat lineRange[2] = {1.0f, 1.0f};
+    gl.GetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, lineRange);
+    gl.LineWidth(std::clamp(dpr >= 1.5f ? dpr : 1.0f, lineRange[0], lineRange[1]));
+
+    struct Item {
+        const GpuMesh* mesh;
+        const vrml::Material* material;
+        bool lit;
+        float depth;
+    };
+    std::vector<Item> opaque, translucent, lines, points;
+    if (scene) {
+        for (std::size_t i = 0; i < surfaces.size() && i < scene->surfaces.size(); ++i) {
+            if (!settings.surfaceVisible(i))
+                continue;
+            const vrml::Surface& s = scene->surfaces[i];
+            const GpuMesh& m = surfaces[i];
+            const Item item{&m, s.hasMaterial ? &s.material : nullptr, s.hasMaterial,
+                            (f.view * glm::vec4(m.centroid, 1.0f)).z};
+            (m.translucent ? translucent : opaque).push_back(item);
+        }
+        if (settings.showDecorations && settings.isolatedSurface < 0) {
+            for (std::size_t i = 0; i < decorations.size() && i < scene->decorations.size(); ++i) {
+                const vrml::Decoration& deco = scene->decorations[i];
+                const GpuMesh& m = decorations[i];
+                const Item item{&m, deco.hasMaterial ? &deco.material : nullptr, deco.hasMaterial,
+                                (f.view * glm::vec4(m.centroid, 1.0f)).z};
+                if (deco.kind == vrml::DecorationKind::Triangles)
+                    (m.translucent ? translucent : opaque).push_back(item);
+                else if (deco.kind == vrml::DecorationKind::Lines)
+                    lines.push_back(item);
+                else
+                    points.push_back(item);
+            }
+        }
+    }
+    // Farthest first; view-space z is negative in front of the camera.
+    std::stable_sort(translucent.begin(), translucent.end(),
+                     [](const Item& a, const Item& b) { return a.depth < b.depth; });
+
+    const auto useFlat = [&] {
+        gl.UseProgram(flat.id());
+        gl.UniformMatrix4fv(flat.location(gl, "uViewProjection"), 1, GL_FALSE, glm::value_ptr(f.viewProjection));
+        gl.UniformMatrix4fv(flat.location(gl, "uView"), 1, GL_FALSE, glm::value_ptr(f.view));
+        gl.Uniform2fv(flat.location(gl, "uCueRange"), 1, glm::value_ptr(f.cueRange));
+        gl.Uniform4fv(flat.location(gl, "uClipPlane"), 1, glm::value_ptr(settings.clipPlane));
+    };
+    // Lines and points of decorations carry their own colour (Color node, else emissive, else diffuse).
+    const auto decorationColor = [](const Item& item) {
+        if (!item.material)
+            return glm::vec4(1.0f);
+        const vrml::Material& m = *item.material;
+        const glm::vec3 c = glm::length(m.emissiveColor) > 0.0f ? m.emissiveColor : m.diffuseColor;
+        return glm::vec4(c, 1.0f - m.transparency);
+    };
+
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.Enable(GL_CLIP_DISTANCE0);
+    if (drawSurfaces) {
+        gl.UseProgram(mesh.id());
+        gl.Uniform4fv(mesh.location(gl, "uClipPlane"), 1, glm::value_ptr(settings.clipPlane));
+        gl.UniformMatrix4fv(mesh.location(gl, "uViewProjection"), 1, GL_FALSE, glm::value_ptr(f.viewProjection));
+        gl.UniformMatrix4fv(mesh.location(gl, "uView"), 1, GL_FALSE, glm::value_ptr(f.view));
+        gl.Uniform1i(mesh.location(gl, "uOrtho"), f.ortho);
+        gl.Uniform1i(mesh.location(gl, "uTexture"), 0);
+        // Edges then pass the depth test where they lie on their own surface.
+        if (mode == RenderMode::SolidWireframe) {
+            gl.Enable(GL_POLYGON_OFFSET_FILL);
+            gl.PolygonOffset(1.0f, 1.0f);
+        }
+        for (const Item& item : opaque)
+            drawTriangles(f, *item.mesh, item.material, item.lit);
+
+        // Translucent surfaces back to front, each one's back faces before its front faces, blended over what is
+        // behind without hiding one another.
+        gl.Enable(GL_BLEND);
+        gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        gl.DepthMask(GL_FALSE);
+        gl.Enable(GL_CULL_FACE);
+        for (const Item& item : translucent) {
+            gl.CullFace(GL_FRONT);
+            drawTriangles(f, *item.mesh, item.material, item.lit);
+            gl.CullFace(GL_BACK);
+            drawTriangles(f, *item.mesh, item.material, item.lit);
+        }
+        gl.Disable(GL_CULL_FACE);
+        gl.Disable(GL_POLYGON_OFFSET_FILL);
+
+        useFlat();
+        if (mode == RenderMode::SolidWireframe) {
+            gl.DepthFunc(GL_LEQUAL);
+            const glm::vec4 wire(settings.wireColor, 0.55f);
+            for (const Item& item : opaque)
+                drawFlat(*item.mesh, GL_LINES, wire, 0.0f, 1.0f);
+            for (const Item& item : translucent)
+                drawFlat(*item.mesh, GL_LINES, wire, 0.0f, 1.0f);
+            gl.DepthFunc(GL_LESS);
+        }
+        gl.DepthMask(GL_TRUE);
+        gl.Disable(GL_BLEND);
+        for (const Item& item : lines)
+            drawFlat(*item.mesh, GL_LINES, decorationColor(item), 0.0f, 1.0f);
+        gl.Enable(GL_PROGRAM_POINT_SIZE);
+        for (const Item& item : points)
+            drawFlat(*item.mesh, GL_POINTS, decorationColor(item), 0.0f, 3.0f * dpr);
+    } else {
+        // Wireframe and points show everything, hidden or not, dimmed with depth so front reads from back.
+        gl.Disable(GL_DEPTH_TEST);
+        gl.DepthMask(GL_FALSE);
+        gl.Enable(GL_BLEND);
+        gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        gl.Enable(GL_PROGRAM_POINT_SIZE);
+        useFlat();
+        const glm::vec4 color(contrastingLineColor(settings), mode == RenderMode::Wireframe ? 0.7f : 0.9f);
+        const GLenum primitive = mode == RenderMode::Wireframe ? GL_LINES : GL_POINTS;
+        const float pointSize = 3.0f * dpr;
+        for (const auto* list : {&opaque, &translucent})
+            for (const Item& item : *list)
+                drawFlat(*item.mesh, primitive, color, 0.65f, pointSize);
+        for (const Item& item : lines)
+            drawFlat(*item.mesh, GL_LINES, decorationColor(item), 0.65f, pointSize);
+        for (const Item& item : points)
+            drawFlat(*item.mesh, GL_POINTS, decorationColor(item), 0.65f, pointSize);
+        gl.DepthMask(GL_TRUE);
+        gl.Disable(GL_BLEND);
+        gl.Enable(GL_DEPTH_TEST);
+    }
+    gl.Disable(GL_PROGRAM_POINT_SIZE);
 }
 
 void Renderer::render(const Camera& camera, const Viewport& viewport, const RenderSettings& settings,
@@ -324,16 +533,6 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
     gl.DepthMask(GL_TRUE);
     if (d.samples > 0)
         gl.Enable(GL_MULTISAMPLE);
-    gl.ClearDepth(1.0);
-    gl.Clear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-
-    gl.Disable(GL_DEPTH_TEST);
-    gl.UseProgram(d.background.id());
-    gl.Uniform3fv(d.background.location(gl, "uTop"), 1, glm::value_ptr(settings.backgroundTop));
-    gl.Uniform3fv(d.background.location(gl, "uBottom"), 1, glm::value_ptr(settings.backgroundBottom));
-    gl.BindVertexArray(d.emptyVao);
-    gl.DrawArrays(GL_TRIANGLES, 0, 3);
-
     Impl::FrameState f;
     f.view = camera.viewMatrix();
     f.projection = camera.projectionMatrix(viewport);
@@ -353,140 +552,42 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
         f.cueRange = glm::vec2(nearest, farthest);
     }
 
-    const vrml::Scene* scene = d.scene;
-    const RenderMode mode = settings.mode;
-    const bool drawSurfaces =
-        mode == RenderMode::Textured || mode == RenderMode::Solid || mode == RenderMode::SolidWireframe;
-    const float dpr = std::max(viewport.devicePixelRatio, 0.25f);
-    GLfloat lineRange[2] = {1.0f, 1.0f};
-    gl.GetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, lineRange);
-    gl.LineWidth(std::clamp(dpr >= 1.5f ? dpr : 1.0f, lineRange[0], lineRange[1]));
 
-    struct Item {
-        const GpuMesh* mesh;
-        const vrml::Material* material;
-        bool lit;
-        float depth;
-    };
-    std::vector<Item> opaque, translucent, lines, points;
-    if (scene) {
-        for (std::size_t i = 0; i < d.surfaces.size() && i < scene->surfaces.size(); ++i) {
-            if (!settings.surfaceVisible(i))
-                continue;
-            const vrml::Surface& s = scene->surfaces[i];
-            const GpuMesh& m = d.surfaces[i];
-            const Item item{&m, s.hasMaterial ? &s.material : nullptr, s.hasMaterial,
-                            (f.view * glm::vec4(m.centroid, 1.0f)).z};
-            (m.translucent ? translucent : opaque).push_back(item);
-        }
-        if (settings.showDecorations && settings.isolatedSurface < 0) {
-            for (std::size_t i = 0; i < d.decorations.size() && i < scene->decorations.size(); ++i) {
-                const vrml::Decoration& deco = scene->decorations[i];
-                const GpuMesh& m = d.decorations[i];
-                const Item item{&m, deco.hasMaterial ? &deco.material : nullptr, deco.hasMaterial,
-                                (f.view * glm::vec4(m.centroid, 1.0f)).z};
-                if (deco.kind == vrml::DecorationKind::Triangles)
-                    (m.translucent ? translucent : opaque).push_back(item);
-                else if (deco.kind == vrml::DecorationKind::Lines)
-                    lines.push_back(item);
-                else
-                    points.push_back(item);
-            }
-        }
-    }
-    // Farthest first; view-space z is negative in front of the camera.
-    std::stable_sort(translucent.begin(), translucent.end(),
-                     [](const Item& a, const Item& b) { return a.depth < b.depth; });
-
-    const auto useFlat = [&] {
-        gl.UseProgram(d.flat.id());
-        gl.UniformMatrix4fv(d.flat.location(gl, "uViewProjection"), 1, GL_FALSE, glm::value_ptr(f.viewProjection));
-        gl.UniformMatrix4fv(d.flat.location(gl, "uView"), 1, GL_FALSE, glm::value_ptr(f.view));
-        gl.Uniform2fv(d.flat.location(gl, "uCueRange"), 1, glm::value_ptr(f.cueRange));
-        gl.Uniform4fv(d.flat.location(gl, "uClipPlane"), 1, glm::value_ptr(settings.clipPlane));
-    };
-    // Lines and points of decorations carry their own colour (Color node, else emissive, else diffuse).
-    const auto decorationColor = [](const Item& item) {
-        if (!item.material)
-            return glm::vec4(1.0f);
-        const vrml::Material& m = *item.material;
-        const glm::vec3 c = glm::length(m.emissiveColor) > 0.0f ? m.emissiveColor : m.diffuseColor;
-        return glm::vec4(c, 1.0f - m.transparency);
-    };
-
-    gl.Enable(GL_DEPTH_TEST);
-    gl.DepthFunc(GL_LESS);
-    gl.Enable(GL_CLIP_DISTANCE0);
-    if (drawSurfaces) {
-        gl.UseProgram(d.mesh.id());
-        gl.Uniform4fv(d.mesh.location(gl, "uClipPlane"), 1, glm::value_ptr(settings.clipPlane));
-        gl.UniformMatrix4fv(d.mesh.location(gl, "uViewProjection"), 1, GL_FALSE, glm::value_ptr(f.viewProjection));
-        gl.UniformMatrix4fv(d.mesh.location(gl, "uView"), 1, GL_FALSE, glm::value_ptr(f.view));
-        gl.Uniform1i(d.mesh.location(gl, "uOrtho"), f.ortho);
-        gl.Uniform1i(d.mesh.location(gl, "uTexture"), 0);
-        // Edges then pass the depth test where they lie on their own surface.
-        if (mode == RenderMode::SolidWireframe) {
-            gl.Enable(GL_POLYGON_OFFSET_FILL);
-            gl.PolygonOffset(1.0f, 1.0f);
-        }
-        for (const Item& item : opaque)
-            d.drawTriangles(f, *item.mesh, item.material, item.lit);
-
-        // Translucent surfaces back to front, each one's back faces before its front faces, blended over what is
-        // behind without hiding one another.
-        gl.Enable(GL_BLEND);
-        gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-        gl.DepthMask(GL_FALSE);
-        gl.Enable(GL_CULL_FACE);
-        for (const Item& item : translucent) {
-            gl.CullFace(GL_FRONT);
-            d.drawTriangles(f, *item.mesh, item.material, item.lit);
-            gl.CullFace(GL_BACK);
-            d.drawTriangles(f, *item.mesh, item.material, item.lit);
-        }
-        gl.Disable(GL_CULL_FACE);
-        gl.Disable(GL_POLYGON_OFFSET_FILL);
-
-        useFlat();
-        if (mode == RenderMode::SolidWireframe) {
-            gl.DepthFunc(GL_LEQUAL);
-            const glm::vec4 wire(settings.wireColor, 0.55f);
-            for (const Item& item : opaque)
-                d.drawFlat(*item.mesh, GL_LINES, wire, 0.0f, 1.0f);
-            for (const Item& item : translucent)
-                d.drawFlat(*item.mesh, GL_LINES, wire, 0.0f, 1.0f);
-            gl.DepthFunc(GL_LESS);
-        }
-        gl.DepthMask(GL_TRUE);
-        gl.Disable(GL_BLEND);
-        for (const Item& item : lines)
-            d.drawFlat(*item.mesh, GL_LINES, decorationColor(item), 0.0f, 1.0f);
-        gl.Enable(GL_PROGRAM_POINT_SIZE);
-        for (const Item& item : points)
-            d.drawFlat(*item.mesh, GL_POINTS, decorationColor(item), 0.0f, 3.0f * dpr);
-    } else {
-        // Wireframe and points show everything, hidden or not, dimmed with depth so front reads from back.
-        gl.Disable(GL_DEPTH_TEST);
-        gl.DepthMask(GL_FALSE);
-        gl.Enable(GL_BLEND);
-        gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-        gl.Enable(GL_PROGRAM_POINT_SIZE);
-        useFlat();
-        const glm::vec4 color(contrastingLineColor(settings), mode == RenderMode::Wireframe ? 0.7f : 0.9f);
-        const GLenum primitive = mode == RenderMode::Wireframe ? GL_LINES : GL_POINTS;
-        const float pointSize = 3.0f * dpr;
-        for (const auto* list : {&opaque, &translucent})
-            for (const Item& item : *list)
-                d.drawFlat(*item.mesh, primitive, color, 0.65f, pointSize);
-        for (const Item& item : lines)
-            d.drawFlat(*item.mesh, GL_LINES, decorationColor(item), 0.65f, pointSize);
-        for (const Item& item : points)
-            d.drawFlat(*item.mesh, GL_POINTS, decorationColor(item), 0.65f, pointSize);
-        gl.DepthMask(GL_TRUE);
-        gl.Disable(GL_BLEND);
+    // The scene layer: drawn afresh, or, for a heavy scene seen as in the last frame, copied back.
+    Impl::SceneKey key{f.view,
+                       f.projection,
+                       viewport.width,
+                       viewport.height,
+                       viewport.devicePixelRatio,
+                       settings.mode,
+                       settings.backgroundTop,
+                       settings.backgroundBottom,
+                       settings.isolatedSurface,
+                       settings.hiddenSurfaces,
+                       settings.showDecorations,
+                       settings.clipPlane,
+                       settings.wireColor,
+                       d.sceneGeneration};
+    const bool cacheable = d.scene && d.sceneTriangles >= d.cacheThreshold;
+    if (cacheable && d.cacheValid && key == d.cacheKey) {
+        d.copyFrame(d.cacheFbo, d.drawFbo);
+        ++d.stats.reusedFrames;
+        // The state the marker pass finds after a drawn layer.
         gl.Enable(GL_DEPTH_TEST);
+        gl.DepthFunc(GL_LESS);
+        gl.Enable(GL_CLIP_DISTANCE0);
+        gl.Disable(GL_BLEND);
+        gl.DepthMask(GL_TRUE);
+    } else {
+        d.drawSceneLayer(f, viewport, settings);
+        ++d.stats.sceneDraws;
+        d.cacheValid = false;
+        if (cacheable && d.ensureCache()) {
+            d.copyFrame(d.drawFbo, d.cacheFbo);
+            d.cacheKey = std::move(key);
+            d.cacheValid = true;
+        }
     }
-    gl.Disable(GL_PROGRAM_POINT_SIZE);
 
     const auto resolve = [&](GLbitfield buffers) {
         gl.BindFramebuffer(GL_READ_FRAMEBUFFER, d.drawFbo);
@@ -518,6 +619,14 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
     gl.BindVertexArray(0);
     gl.UseProgram(0);
     gl.Enable(GL_DEPTH_TEST);
+}
+
+const Renderer::FrameStats& Renderer::frameStats() const { return m_impl->stats; }
+
+void Renderer::setSceneCacheThreshold(std::size_t triangles)
+{
+    m_impl->cacheThreshold = triangles;
+    m_impl->cacheValid = false;
 }
 
 float Renderer::readDepth(int x, int y, unsigned framebuffer)

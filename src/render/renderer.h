@@ -3,6 +3,7 @@
 #include "camera.h"
 #include "render_settings.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -32,6 +33,15 @@ using GetProcAddress = void (*(*)(const char* name))();
 // src/render/. All methods must be called with the renderer's context current.
 class Renderer {
 public:
+    // How the frames so far were made: the scene layer (background and meshes) drawn afresh, or reused.
+    struct FrameStats {
+        std::uint64_t sceneDraws = 0;
+        std::uint64_t reusedFrames = 0;
+    };
+    // Scenes of at least this many triangles keep their scene layer between frames (about 32 bytes a pixel
+    // more): a frame whose camera, viewport, scene and mesh settings are unchanged only draws the markers.
+    static constexpr std::size_t kDefaultSceneCacheTriangles = 100'000;
+
     // Loads the GL entry points through `getProcAddress`. Returns null and sets `error` when the context is
     // not OpenGL 3.3 core or better.
     static std::unique_ptr<Renderer> create(GetProcAddress getProcAddress, std::string* error);
@@ -62,6 +72,10 @@ public:
     // every method is a no-op and the destructor makes no GL call. Without it, the destructor frees the objects
     // and needs the context current.
     void releaseGL();
+
+    const FrameStats& frameStats() const;
+    // 0 keeps every scene's layer; SIZE_MAX none.
+    void setSceneCacheThreshold(std::size_t triangles);
 
     // "OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (...)": for About boxes and bug reports.
     std::string glDescription() const;
