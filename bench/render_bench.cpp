@@ -172,6 +172,25 @@ void BM_Frame(benchmark::State& state)
     counters(state, *s, peak);
 }
 
+// BM_Frame while a drag is in progress (RenderSettings::interactive): heavy scenes single-sampled.
+void BM_InteractiveFrame(benchmark::State& state)
+{
+    const vrml::Scene* s = scene(state);
+    std::unique_ptr<render::Renderer> renderer = s ? makeRenderer(state) : nullptr;
+    if (!renderer)
+        return;
+    View view(*s);
+    view.settings.interactive = true;
+    renderer->setScene(s);
+    drawFrame(*renderer, view);
+    const glm::vec2 centre(kWidth / 2.0f, kHeight / 2.0f);
+    const std::size_t peak = measured(state, [&] {
+        view.camera.orbit(centre, centre + glm::vec2(2.0f, 0.0f), view.viewport);
+        drawFrame(*renderer, view);
+    });
+    counters(state, *s, peak);
+}
+
 // A frame in which only the markers change (the current point pulses at 30 Hz, the hover ring follows the
 // cursor) while the camera rests: heavy scenes reuse their scene layer (Renderer::kDefaultSceneCacheTriangles).
 void BM_MarkerFrame(benchmark::State& state)
@@ -269,6 +288,7 @@ void sizes(benchmark::internal::Benchmark* b)
 BENCHMARK(BM_Upload)->Apply(sizes);
 BENCHMARK(BM_FirstFrame)->Apply(sizes);
 BENCHMARK(BM_Frame)->Apply(sizes);
+BENCHMARK(BM_InteractiveFrame)->Apply(sizes);
 BENCHMARK(BM_MarkerFrame)->Apply(sizes);
 BENCHMARK(BM_EmptyFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ResidentWithModelShown)->Apply(sizes)->Iterations(1);

@@ -68,6 +68,9 @@ struct RenderSettings {
     // A world-space plane (a, b, c, d): surfaces, edges and points where a*x + b*y + c*z + d < 0 are not drawn.
     // Lip mode opens the mouth with it. The default keeps everything.
     glm::vec4 clipPlane{0.0f, 0.0f, 0.0f, 1.0f};
+    // The camera is being moved (a drag or wheel in progress): heavy scenes are drawn single-sampled, several
+    // times faster in software rendering. The caller draws once more without it when the camera rests.
+    bool interactive = false;
     // 0..1, advanced by the caller: drives the current marker's pulse.
     float pulsePhase = 0.0f;
     MarkerStyle markers;

@@ -67,6 +67,8 @@ struct Renderer::Impl {
     };
     GLuint cacheFbo = 0, cacheColor = 0, cacheDepth = 0;
     bool cacheValid = false;
+    // Single-sampled draw target for heavy scenes while the camera moves (RenderSettings::interactive).
+    GLuint fastFbo = 0, fastColor = 0, fastDepth = 0;
     SceneKey cacheKey;
     std::uint64_t sceneGeneration = 0;
     std::size_t sceneTriangles = 0;
@@ -85,6 +87,7 @@ struct Renderer::Impl {
     bool createDrawTarget(int width, int height, int sampleCount);
     bool createTarget(GLuint& fbo, GLuint& color, GLuint& depth, int width, int height, int sampleCount);
     bool ensureCache();
+    bool ensureFastTarget();
     void copyFrame(GLuint from, GLuint to);
     void clearScene();
 
@@ -119,11 +122,12 @@ bool Renderer::Impl::createPrograms(std::string* error)
 
 void Renderer::Impl::destroyTargets()
 {
-    const GLuint fbos[] = {drawFbo, resolveFbo, cacheFbo};  // glDelete* ignores the name 0
+    const GLuint fbos[] = {drawFbo, resolveFbo, cacheFbo, fastFbo};  // glDelete* ignores the name 0
     gl.DeleteFramebuffers(GLsizei(std::size(fbos)), fbos);
-    const GLuint rbs[] = {drawColor, drawDepth, cacheColor, cacheDepth};
+    const GLuint rbs[] = {drawColor, drawDepth, cacheColor, cacheDepth, fastColor, fastDepth};
     gl.DeleteRenderbuffers(GLsizei(std::size(rbs)), rbs);
     cacheFbo = cacheColor = cacheDepth = 0;
+    fastFbo = fastColor = fastDepth = 0;
     cacheValid = false;
     const GLuint textures[] = {resolveColor, resolveDepth};
     gl.DeleteTextures(GLsizei(std::size(textures)), textures);
@@ -171,6 +175,15 @@ bool Renderer::Impl::ensureCache()
     if (cacheFbo)
         return true;
     const bool ok = createTarget(cacheFbo, cacheColor, cacheDepth, targetWidth, targetHeight, samples);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo);
+    return ok;
+}
+
+bool Renderer::Impl::ensureFastTarget()
+{
+    if (fastFbo)
+        return true;
+    const bool ok = createTarget(fastFbo, fastColor, fastDepth, targetWidth, targetHeight, 0);
     gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo);
     return ok;
 }
@@ -523,7 +536,11 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
     d.lastViewport = viewport;
     d.hasFrame = true;
 
-    gl.BindFramebuffer(GL_FRAMEBUFFER, d.drawFbo);
+    // Heavy scenes while the camera moves: single-sampled, several times cheaper on a software rasterizer.
+    const bool heavy = d.scene && d.sceneTriangles >= d.cacheThreshold;
+    const bool fast = heavy && settings.interactive && d.samples > 0 && d.ensureFastTarget();
+    const GLuint target = fast ? d.fastFbo : d.drawFbo;
+    gl.BindFramebuffer(GL_FRAMEBUFFER, target);
     gl.Viewport(0, 0, viewport.width, viewport.height);
     gl.Disable(GL_SCISSOR_TEST);
     gl.Disable(GL_STENCIL_TEST);
@@ -531,7 +548,7 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
     gl.Disable(GL_BLEND);
     gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl.DepthMask(GL_TRUE);
-    if (d.samples > 0)
+    if (d.samples > 0 && !fast)
         gl.Enable(GL_MULTISAMPLE);
     Impl::FrameState f;
     f.view = camera.viewMatrix();
@@ -568,8 +585,13 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
                        settings.clipPlane,
                        settings.wireColor,
                        d.sceneGeneration};
-    const bool cacheable = d.scene && d.sceneTriangles >= d.cacheThreshold;
-    if (cacheable && d.cacheValid && key == d.cacheKey) {
+    const bool cacheable = heavy;
+    if (fast) {
+        d.drawSceneLayer(f, viewport, settings);
+        ++d.stats.sceneDraws;
+        ++d.stats.interactiveFrames;
+        d.cacheValid = false;  // the layer kept is multisampled; the next frame at rest draws it afresh
+    } else if (cacheable && d.cacheValid && key == d.cacheKey) {
         d.copyFrame(d.cacheFbo, d.drawFbo);
         ++d.stats.reusedFrames;
         // The state the marker pass finds after a drawn layer.
@@ -590,11 +612,11 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
     }
 
     const auto resolve = [&](GLbitfield buffers) {
-        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, d.drawFbo);
+        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, target);
         gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, d.resolveFbo);
         gl.BlitFramebuffer(0, 0, viewport.width, viewport.height, 0, 0, viewport.width, viewport.height, buffers,
                            GL_NEAREST);
-        gl.BindFramebuffer(GL_FRAMEBUFFER, d.drawFbo);
+        gl.BindFramebuffer(GL_FRAMEBUFFER, target);
     };
     resolve(GL_DEPTH_BUFFER_BIT);
     MarkerPass::Frame mf;

@@ -37,9 +37,11 @@ public:
     struct FrameStats {
         std::uint64_t sceneDraws = 0;
         std::uint64_t reusedFrames = 0;
+        std::uint64_t interactiveFrames = 0;  // drawn single-sampled while the camera moved
     };
-    // Scenes of at least this many triangles keep their scene layer between frames (about 32 bytes a pixel
-    // more): a frame whose camera, viewport, scene and mesh settings are unchanged only draws the markers.
+    // Scenes of at least this many triangles are heavy. They keep their scene layer between frames (about 32
+    // bytes a pixel more): a frame whose camera, viewport, scene and mesh settings are unchanged only draws the
+    // markers. While RenderSettings::interactive is set they are drawn without multisampling.
     static constexpr std::size_t kDefaultSceneCacheTriangles = 100'000;
 
     // Loads the GL entry points through `getProcAddress`. Returns null and sets `error` when the context is

@@ -54,6 +54,9 @@ ViewportWidget::ViewportWidget(Document* document, QWidget* parent) : QOpenGLWid
     connect(m_document, &Document::visibilityChanged, this, &ViewportWidget::onVisibilityChanged);
     m_pulseTimer.setInterval(33);
     connect(&m_pulseTimer, &QTimer::timeout, this, qOverload<>(&QWidget::update));
+    m_settleTimer.setSingleShot(true);
+    m_settleTimer.setInterval(200);
+    connect(&m_settleTimer, &QTimer::timeout, this, qOverload<>(&QWidget::update));
     m_clock.start();
 }
 
@@ -127,6 +130,9 @@ void ViewportWidget::paintGL()
         m_sceneDirty = false;
     }
     m_settings.pulsePhase = std::fmod(float(m_clock.elapsed()) * 0.001f * m_pulseRate, 1.0f);
+    // While the camera moves, heavy scenes are drawn single-sampled; the frame after it rests at full quality.
+    m_settings.interactive =
+        m_drag == Drag::Orbit || m_drag == Drag::Pan || m_drag == Drag::Zoom || m_settleTimer.isActive();
     m_frameMarkers = m_markers;
     if (m_hover.surface >= 0)
         m_frameMarkers.push_back({glm::vec3(m_hover.position.x(), m_hover.position.y(), m_hover.position.z()),
@@ -505,7 +511,10 @@ void ViewportWidget::mouseReleaseEvent(QMouseEvent* event)
         return;
     const bool click = (m_drag == Drag::Pending || m_drag == Drag::PendingSelect) && m_pickingEnabled;
     const bool selected = m_drag == Drag::Box || m_drag == Drag::Lasso;
+    const bool moved = m_drag == Drag::Orbit || m_drag == Drag::Pan || m_drag == Drag::Zoom;
     m_drag = Drag::None;
+    if (moved)
+        update();  // the camera rests: full quality
     m_pressButton = Qt::NoButton;
     if (selected) {
         const QPolygonF shape = m_selectionShape;
@@ -533,6 +542,7 @@ void ViewportWidget::wheelEvent(QWheelEvent* event)
     const float steps = float(event->angleDelta().y()) / 120.0f;
     if (steps != 0.0f) {
         m_camera.zoom(steps, devicePoint(event->position()), viewport());
+        m_settleTimer.start();
         update();
         updateHover(event->position());
     }

@@ -3,6 +3,7 @@
 #include "render/camera.h"
 #include "render/picking.h"
 #include "render/render_settings.h"
+#include "render/renderer.h"
 
 #include <QElapsedTimer>
 #include <QOpenGLWidget>
@@ -40,6 +41,8 @@ public:
     ~ViewportWidget() override;
 
     render::Camera& camera() { return m_camera; }
+    // How the renderer made the frames so far (drawn, reused, interactive); null before GL is up.
+    const render::Renderer::FrameStats* frameStats() const { return m_renderer ? &m_renderer->frameStats() : nullptr; }
     const render::RenderSettings& settings() const { return m_settings; }
     render::Viewport viewport() const;
 
@@ -156,6 +159,7 @@ private:
     float m_pickRadius = 10.0f;
     float m_pulseRate = 1.2f;
     QTimer m_pulseTimer;
+    QTimer m_settleTimer;  // after the last wheel step: the camera rests, draw at full quality
     QElapsedTimer m_clock;
 };
 

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <string>
@@ -139,6 +140,49 @@ TEST_F(SceneCacheTest, LightScenesAreDrawnEveryFrameByDefault)
     frame();
     EXPECT_EQ(draws(), 2u) << "four triangles are cheaper to draw than to keep";
     EXPECT_EQ(reused(), 0u);
+}
+
+}  // namespace
+}  // namespace fdp::render
+
+namespace fdp::render {
+namespace {
+
+// Counts the channels that differ by more than `tolerance` between two images of the same size.
+int differingChannels(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b, int tolerance)
+{
+    int n = 0;
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+        n += std::abs(int(a[i]) - int(b[i])) > tolerance;
+    return n;
+}
+
+TEST_F(SceneCacheTest, WhileTheCameraMovesHeavyScenesAreDrawnSingleSampledThenAtFullQuality)
+{
+    const std::vector<std::uint8_t> full = frame();
+    settings.interactive = true;
+    const std::vector<std::uint8_t> moving = frame();
+    EXPECT_EQ(renderer->frameStats().interactiveFrames, 1u);
+    EXPECT_EQ(draws(), 2u) << "an interactive frame never reuses the multisampled layer";
+    ASSERT_EQ(moving.size(), full.size());
+    EXPECT_GT(differingChannels(moving, full, 8), 0) << "edges are not antialiased while moving";
+    EXPECT_LT(differingChannels(moving, full, 8), int(full.size() / 20)) << "but the picture is the same";
+
+    settings.interactive = false;
+    const std::vector<std::uint8_t> rested = frame();
+    EXPECT_EQ(draws(), 3u) << "the frame at rest draws the layer afresh";
+    EXPECT_TRUE(rested == full);
+    frame();
+    EXPECT_EQ(reused(), 1u) << "and keeps it again";
+}
+
+TEST_F(SceneCacheTest, LightScenesIgnoreTheInteractiveFlag)
+{
+    renderer->setSceneCacheThreshold(Renderer::kDefaultSceneCacheTriangles);
+    const std::vector<std::uint8_t> full = frame();
+    settings.interactive = true;
+    EXPECT_TRUE(frame() == full);
+    EXPECT_EQ(renderer->frameStats().interactiveFrames, 0u);
 }
 
 }  // namespace

@@ -1,0 +1,62 @@
+// The viewport on a heavy model (over Renderer::kDefaultSceneCacheTriangles) in the real widget under Xvfb:
+// while a drag moves the camera it asks for interactive (single-sampled) frames, the frame after the release is
+// drawn at full quality, and frames in which only the markers change reuse the scene layer.
+#include "document/document.h"
+#include "document/model_loader.h"
+#include "facegen/face_generator.h"
+#include "views/viewport_widget.h"
+
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+namespace fdp {
+namespace {
+
+TEST(ViewportQuality, DragsDrawFastTheRestingFrameFullAndMarkerFramesReuse)
+{
+    QTemporaryDir dir;
+    facegen::FaceOptions options;
+    options.targetVertices = 60000;  // about 118k triangles
+    ASSERT_TRUE(facegen::writeVrmlFile(facegen::generateFace(options), dir.filePath("heavy.wrl").toStdString()));
+    QString error;
+    auto model = ModelLoader::loadNow(dir.filePath("heavy.wrl"), &error);
+    ASSERT_TRUE(model) << error.toStdString();
+    ASSERT_GE(model->scene.triangleCount(), render::Renderer::kDefaultSceneCacheTriangles);
+
+    Document document;
+    document.setModel(model);
+    ViewportWidget view(&document);
+    view.resize(400, 300);
+    view.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+    view.frameAll();
+    const auto paint = [&] {
+        view.repaint();
+        QTest::qWait(30);
+    };
+    paint();
+    const render::Renderer::FrameStats* stats = view.frameStats();
+    ASSERT_NE(stats, nullptr);
+    const render::Renderer::FrameStats before = *stats;
+
+    const QPoint centre(200, 150);
+    QTest::mousePress(&view, Qt::MiddleButton, {}, centre);
+    QTest::mouseMove(&view, centre + QPoint(30, 0));
+    paint();
+    EXPECT_GT(stats->interactiveFrames, before.interactiveFrames) << "an orbit drag draws interactive frames";
+    const std::uint64_t drawsWhileMoving = stats->sceneDraws;
+    const std::uint64_t interactive = stats->interactiveFrames;
+    QTest::mouseRelease(&view, Qt::MiddleButton, {}, centre + QPoint(30, 0));
+    paint();
+    EXPECT_EQ(stats->interactiveFrames, interactive) << "the frame after the release is at full quality";
+    EXPECT_GT(stats->sceneDraws, drawsWhileMoving);
+
+    const std::uint64_t reusedBefore = stats->reusedFrames;
+    paint();  // nothing moved: only the markers and the pulse could have changed
+    EXPECT_GT(stats->reusedFrames, reusedBefore);
+}
+
+}  // namespace
+}  // namespace fdp
