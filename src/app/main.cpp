@@ -49,7 +49,7 @@ int main(int argc, char** argv)
     fdp::applyDarkTheme(app);
 
     QCommandLineParser parser;
-    parser.setApplicationDescription("Marks MPEG-4 facial feature points on VRML97 face models.");
+    parser.setApplicationDescription("Marks MPEG-4 facial feature points on face models (VRML97, OBJ, glTF, FBX, ...).");
     parser.addHelpOption();
     parser.addVersionOption();
     parser.addPositionalArgument("model", "A face model (.wrl, .wrl.gz, .obj, .gltf, ...), or only a .fdp file: the model "

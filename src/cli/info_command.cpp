@@ -16,7 +16,7 @@ namespace {
 
 constexpr const char* kInfoUsage = R"(usage: fdptool info MODEL [--json] [--vertices]
 
-Reads a VRML97 model (.wrl or .wrl.gz) and prints its surfaces (index, name, vertex and triangle counts,
+Reads a model (VRML97 .wrl or .wrl.gz, or OBJ, PLY, STL, glTF, FBX, COLLADA) and prints its surfaces (index, name, vertex and triangle counts,
 material, texture), its bounding box and every warning. Exit status 0 when the model was read, 1 when it
 could not be (the error goes to standard error), 2 for wrong arguments.
 

@@ -12,7 +12,7 @@ namespace {
 constexpr const char* kUsage = R"(usage: fdptool COMMAND [ARGS]
 
 commands:
-  info MODEL [--json] [--vertices]   surfaces, counts, materials, textures, bounds and warnings of a VRML97 model
+  info MODEL [--json] [--vertices]   surfaces, counts, materials, textures, bounds and warnings of a model
   render MODEL -o OUT.png [--size WxH] [--mode MODE] [--view VIEW] [--ortho] [--surface N] [--fdp F]
                                      draw a model off-screen (OSMesa) into a PNG
   make-face -o OUT.wrl [--vertices N] [--variant K] [--scale S]

@@ -22,7 +22,7 @@ constexpr const char* kRenderUsage =
     R"(usage: fdptool render MODEL -o OUT.png [--size WxH] [--mode MODE] [--view VIEW] [--ortho]
                       [--surface N] [--fdp FILE [--labels]]
 
-Draws a VRML97 model off-screen (OSMesa) with the editor's renderer and writes a PNG. Exit status 0 when the
+Draws a model (any format fdptool reads) off-screen (OSMesa) with the editor's renderer and writes a PNG. Exit status 0 when the
 image was written, 1 when the model could not be read or the image not rendered or written, 2 for wrong
 arguments.
 
