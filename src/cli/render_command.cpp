@@ -111,6 +111,16 @@ bool parseView(std::string_view text, render::ViewPreset& view)
     return false;
 }
 
+// "JPEG" or "BMP" when `bytes` start like one of the formats the editor decodes through Qt, else null.
+const char* imageFormatDecodedByTheEditor(const std::vector<std::uint8_t>& bytes)
+{
+    if (bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF)
+        return "JPEG";
+    if (bytes.size() >= 14 && bytes[0] == 'B' && bytes[1] == 'M')
+        return "BMP";
+    return nullptr;
+}
+
 // The texture of each surface the CLI can decode without Qt; the others are left empty, with a warning.
 std::vector<render::TextureImage> loadTextures(const vrml::Scene& scene, std::ostream& err)
 {
@@ -133,8 +143,12 @@ std::vector<render::TextureImage> loadTextures(const vrml::Scene& scene, std::os
         else if (ok && render::looksLikePng(bytes))
             ok = render::decodePng(bytes, textures[i], &error);
         else if (ok) {
+            const char* format = imageFormatDecodedByTheEditor(bytes);
             err << "fdptool render: warning: surface " << i << ": " << s.texture.path
-                << ": only SGI and PNG textures are decoded here (JPEG and BMP only in the editor); drawn without it\n";
+                << (format ? std::string(": a ") + format +
+                                 " image; fdptool decodes SGI and PNG textures only (the editor reads JPEG and BMP too)"
+                           : std::string(" is not a valid image (not PNG, JPEG, BMP or SGI data)"))
+                << "; drawn without it\n";
             continue;
         }
         if (!ok) {

@@ -55,6 +55,25 @@ std::vector<Token> tokenize(std::string_view content)
     return tokens;
 }
 
+// Bytes no text editor writes into a line: what a binary file (an image, a program, a disk block of zeros) is
+// made of. Blanks (tab, CR, form feed, vertical tab) are text.
+std::size_t firstControlByte(std::string_view s)
+{
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const auto c = static_cast<unsigned char>(s[i]);
+        if ((c < 0x20 && !isBlank(static_cast<char>(c))) || c == 0x7F)
+            return i;
+    }
+    return std::string_view::npos;
+}
+
+std::string hexByte(char c)
+{
+    static const char digits[] = "0123456789ABCDEF";
+    const auto b = static_cast<unsigned char>(c);
+    return std::string("0x") + digits[b >> 4] + digits[b & 0xF];
+}
+
 bool allDigits(std::string_view s)
 {
     return !s.empty() && s.size() <= 9 && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
@@ -195,6 +214,7 @@ private:
     int m_line = 0;
     std::string_view m_raw;
     bool m_headerSeen = false;
+    bool m_notFdp = false;  // binary data before the header: nothing more is read
     bool m_oldFormatReported = false;
     std::vector<int> m_pointLine;  // line of each entry of m_result.file.points
     LipListState m_upper{"NUL", "UL"};
@@ -206,7 +226,13 @@ ReadResult Reader::run()
     std::string_view rest = m_text;
     if (rest.substr(0, 3) == "\xEF\xBB\xBF")
         rest.remove_prefix(3);
-    while (!rest.empty()) {
+    if (rest.substr(0, 2) == "\xFF\xFE" || rest.substr(0, 2) == "\xFE\xFF") {
+        m_line = 1;
+        add(Severity::Error, 1, "the file is UTF-16 text; an .fdp file is plain text: save it as UTF-8 or ASCII");
+        m_result.loaded = false;
+        return std::move(m_result);
+    }
+    while (!rest.empty() && !m_notFdp) {
         const std::size_t nl = rest.find('\n');
         std::string_view raw = rest.substr(0, nl);
         rest = nl == std::string_view::npos ? std::string_view() : rest.substr(nl + 1);
@@ -221,7 +247,7 @@ ReadResult Reader::run()
     // The count checks run at the end; report in line order all the same.
     std::stable_sort(m_result.diagnostics.begin(), m_result.diagnostics.end(),
                      [](const FdpDiagnostic& a, const FdpDiagnostic& b) { return a.line < b.line; });
-    if (!m_headerSeen) {
+    if (!m_headerSeen && !m_notFdp) {
         m_line = 0;
         add(Severity::Error, 0, "no header line: this is not an .fdp file (expected \"1.0 <name> 0 0 0 0 0 0\")");
         m_result.loaded = false;
@@ -231,6 +257,21 @@ ReadResult Reader::run()
 
 void Reader::readLine(std::string_view raw)
 {
+    if (const std::size_t bad = firstControlByte(raw); bad != std::string_view::npos) {
+        const int column = static_cast<int>(bad) + 1;
+        if (!m_headerSeen) {
+            add(Severity::Error, column,
+                "binary data (byte " + hexByte(raw[bad]) +
+                    ") where the header line \"1.0 <name> 0 0 0 0 0 0\" was expected: this is not an .fdp file");
+            m_result.loaded = false;
+            m_notFdp = true;
+            return;
+        }
+        fail(column, "binary data (byte " + hexByte(raw[bad]) +
+                         ") in the line; expected a point \"<group>.<index> x y z <surface>.<vertex>\" or NUL, UL, "
+                         "NLL, LL");
+        return;
+    }
     const std::string_view trimmed = trimRight(raw);
     std::size_t first = 0;
     while (first < trimmed.size() && isBlank(trimmed[first]))

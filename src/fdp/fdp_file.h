@@ -101,15 +101,16 @@ struct ReadResult {
     FdpFile file;
     std::vector<FdpDiagnostic> diagnostics;
     std::vector<DroppedLine> dropped;
-    // False only when nothing could be read: the file could not be opened or has no header line.
+    // False only when nothing could be read: the file could not be opened, has no header line, is UTF-16, or
+    // holds binary data (control bytes) before its header.
     bool loaded = true;
 
     bool hasErrors() const;
 };
 
-// Reads .fdp text. `path` is used only in diagnostics. Damaged lines are dropped with an Error diagnostic
-// naming their line, column and what was expected; the other lines are still read. Unknown ids, duplicates,
-// position-only lines and a lip count that disagrees with its list are Warnings.
+// Reads .fdp text. `path` is used only in diagnostics. Damaged lines (binary data among them) are dropped with an
+// Error diagnostic naming their line, column and what was expected; the other lines are still read. Unknown ids,
+// duplicates, position-only lines and a lip count that disagrees with its list are Warnings.
 ReadResult readFdp(std::string_view text, const std::string& path);
 // Reads the file at `path`; when it cannot be read, `loaded` is false with one Error diagnostic saying why.
 ReadResult readFdpFile(const std::string& path);

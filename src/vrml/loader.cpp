@@ -4,9 +4,43 @@
 #include "input.h"
 #include "parser.h"
 
+#include <filesystem>
+#include <set>
+
 namespace fdp::vrml {
 
 namespace {
+
+namespace fs = std::filesystem;
+
+fs::path absoluteNormal(const std::string& path)
+{
+    std::error_code ec;
+    const fs::path absolute = fs::absolute(path, ec);
+    return (ec ? fs::path(path) : absolute).lexically_normal();
+}
+
+// Whether `file` lies outside `folder` and its subfolders, by the path as written (`..` escapes; a symbolic link
+// the artist made is theirs).
+bool isOutside(const fs::path& file, const fs::path& folder)
+{
+    auto f = file.begin();
+    for (auto d = folder.begin(); d != folder.end(); ++d, ++f)
+        if (d->empty())
+            break;  // the trailing separator of "dir/"
+        else if (f == file.end() || *f != *d)
+            return true;
+    return false;
+}
+
+// Files an Inline or a texture names outside the model's folder are still read (local files only, never the
+// network), but the artist should know that the model reaches out of its folder: a model sent from elsewhere
+// does not need files from this machine.
+std::string outsideMessage(const std::string& what, const fs::path& file, const fs::path& folder)
+{
+    return what + " '" + file.string() + "' is outside the model's folder '" + folder.string() +
+           "'; it is read from this disk all the same";
+}
 
 bool hasError(const Diagnostics& diagnostics)
 {
@@ -47,11 +81,23 @@ LoadResult finish(const std::shared_ptr<ParsedFile>& parsed, const std::string& 
     if (parsed && !hasError(diagnostics)) {
         Scene scene;
         scene.sourcePath = path;
-        const FileParser parseInline = [&options](const std::string& inlinePath, Diagnostics& d) {
+        const fs::path folder = absoluteNormal(path).parent_path();
+        const FileParser parseInline = [&](const std::string& inlinePath, Diagnostics& d) {
+            if (const fs::path file = absoluteNormal(inlinePath); isOutside(file, folder))
+                d.push_back({Severity::Warning, path, {}, outsideMessage("Inline file", file, folder)});
             return parseFile(inlinePath, options, d);
         };
-        if (flattenScene(*parsed, options, parseInline, scene, diagnostics) && !hasError(diagnostics))
+        if (flattenScene(*parsed, options, parseInline, scene, diagnostics) && !hasError(diagnostics)) {
+            std::set<fs::path> reported;
+            for (const Surface& surface : scene.surfaces) {
+                if (surface.texture.path.empty())
+                    continue;
+                const fs::path file = absoluteNormal(surface.texture.path);
+                if (isOutside(file, folder) && reported.insert(file).second)
+                    diagnostics.push_back({Severity::Warning, path, {}, outsideMessage("texture", file, folder)});
+            }
             result.scene = std::move(scene);
+        }
     }
     result.diagnostics = std::move(diagnostics);
     return result;
