@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <optional>
+#include <utility>
 
 namespace fdp::vrml {
 
@@ -63,6 +66,20 @@ void addCap(PrimitiveMesh& m, float radius, float y, bool up, int slices)
 
 int clampDivisions(int n, int lowest) { return std::clamp(n, lowest, kMaxDivisions); }
 
+bool usableSize(float value) { return std::isfinite(value) && std::abs(value) <= kMaxPrimitiveSize; }
+
+// An empty mesh naming the first field, in order, whose value is unusable; nullopt when all are usable.
+std::optional<PrimitiveMesh> refused(std::initializer_list<std::pair<const char*, float>> fields)
+{
+    for (const auto& [name, value] : fields)
+        if (!usableSize(value)) {
+            PrimitiveMesh m;
+            m.unusableField = name;
+            return m;
+        }
+    return std::nullopt;
+}
+
 }  // namespace
 
 PrimitiveMesh makeBox(const glm::vec3& size)
@@ -84,6 +101,8 @@ PrimitiveMesh makeBox(const glm::vec3& size)
     };
     static const glm::vec2 corners[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
 
+    if (auto bad = refused({{"size", size.x}, {"size", size.y}, {"size", size.z}}))
+        return *bad;
     const glm::vec3 half = size * 0.5f;
     PrimitiveMesh m;
     m.positions.reserve(24);
@@ -105,6 +124,8 @@ PrimitiveMesh makeBox(const glm::vec3& size)
 
 PrimitiveMesh makeSphere(float radius, int slices, int stacks)
 {
+    if (auto bad = refused({{"radius", radius}}))
+        return *bad;
     slices = clampDivisions(slices, 3);
     stacks = clampDivisions(stacks, 2);
     PrimitiveMesh m;
@@ -159,6 +180,8 @@ PrimitiveMesh makeSphere(float radius, int slices, int stacks)
 
 PrimitiveMesh makeCylinder(float radius, float height, bool side, bool top, bool bottom, int slices)
 {
+    if (auto bad = refused({{"radius", radius}, {"height", height}}))
+        return *bad;
     slices = clampDivisions(slices, 3);
     const float y0 = -0.5f * height;
     const float y1 = 0.5f * height;
@@ -187,6 +210,8 @@ PrimitiveMesh makeCylinder(float radius, float height, bool side, bool top, bool
 
 PrimitiveMesh makeCone(float bottomRadius, float height, bool side, bool bottom, int slices)
 {
+    if (auto bad = refused({{"bottomRadius", bottomRadius}, {"height", height}}))
+        return *bad;
     slices = clampDivisions(slices, 3);
     const float y0 = -0.5f * height;
     const float y1 = 0.5f * height;

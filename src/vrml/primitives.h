@@ -15,7 +15,13 @@ struct PrimitiveMesh {
     std::vector<glm::vec3> normals;
     std::vector<glm::vec2> texCoords;
     std::vector<std::uint32_t> indices;  // triples
+    // Set, and the mesh empty, when the named field's value is not a finite number or is larger than
+    // kMaxPrimitiveSize: such a primitive would have infinite vertices (1e39 overflows a float) or bounds.
+    const char* unusableField = nullptr;
 };
+
+// Far beyond any face model, small enough that vertices, normals and bounds stay finite.
+constexpr float kMaxPrimitiveSize = 1e15f;
 
 PrimitiveMesh makeBox(const glm::vec3& size);
 PrimitiveMesh makeSphere(float radius, int slices = 32, int stacks = 16);

@@ -493,6 +493,12 @@ bool buildDecoration(const ShapeInstance& instance, Decoration& out, Diagnostics
                    diagnostics);
     auto placeMesh = [&](const PrimitiveMesh& mesh) {
         out.kind = DecorationKind::Triangles;
+        if (mesh.unusableField) {
+            diagnostics.push_back({Severity::Warning, g.file, fieldPos(g, mesh.unusableField),
+                                   "'" + std::string(mesh.unusableField) + "' of " + g.type +
+                                       " is not a finite number or is too large; the " + g.type + " is skipped"});
+            return;
+        }
         out.positions.reserve(mesh.positions.size());
         for (const glm::vec3& p : mesh.positions)
             out.positions.push_back(glm::vec3(m * glm::vec4(p, 1.0f)));
