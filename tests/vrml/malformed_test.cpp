@@ -32,8 +32,15 @@ namespace fs = std::filesystem;
 
 const fs::path kCorpus = fs::path(FDP_TEST_DATA_DIR) / "malformed";
 const fs::path kTable = kCorpus / "expected.tsv";
-// The corpus files are a few KiB; any of them that takes this long to load is a hang or an expansion bomb.
-constexpr std::chrono::seconds kLoadBudget{5};
+// The corpus files are a few KiB; any of them that takes this long to load is a hang or an expansion bomb. The
+// slowest, proto_bomb.wrl, copies 457k nodes before its limit trips: about 1 s of CPU time, several times that under
+// ASan + UBSan, so the sanitizer build scales the budget by the sanitizers' slowdown.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kSanitizerSlowdown = 4;
+#else
+constexpr int kSanitizerSlowdown = 1;
+#endif
+constexpr std::chrono::seconds kLoadBudget{5 * kSanitizerSlowdown};
 constexpr std::uintmax_t kMaxFileSize = 64 * 1024;
 constexpr std::size_t kMinRows = 40;
 
