@@ -610,6 +610,8 @@ void MainWindow::onLoadFailed(const QString& message, bool cancelled)
         m_messages->parentWidget()->show();
         QMessageBox::warning(this, tr("Open model"), message);
     }
+    // Discard at the question before the open removed the recovery file, but the points are still here, unsaved.
+    m_autosave->schedule();
     emit modelFailed(message);
 }
 

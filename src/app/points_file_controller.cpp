@@ -95,6 +95,9 @@ bool PointsFileController::openPoints(const QString& path)
 {
     QString error;
     if (!m_document->openPoints(path, &error)) {
+        // Discard at the question before the open removed the recovery file, but the points are still unsaved.
+        if (auto* autosave = m_document->findChild<Autosave*>())
+            autosave->schedule();
         m_messages->addError(error);
         m_messages->parentWidget()->show();
         QMessageBox::warning(m_window, tr("Open points"), error);
