@@ -17,7 +17,7 @@ struct LoadLimits {
     int maxInlineDepth = 16;                    // Inline inside Inline
     std::size_t maxShapeInstances = 100'000;    // Shapes after DEF/USE and Inline expansion
     std::size_t maxNodeInstances = 10'000'000;  // nodes visited after DEF/USE and Inline expansion
-    std::size_t maxProtoNodes = 500'000;        // nodes that PROTO instances copy while parsing
+    std::size_t maxProtoNodes = 200'000;        // nodes that PROTO instances copy while parsing
     std::size_t maxWorldVertices = 60'000'000;  // vertices after expansion, all surfaces together
 };
 

@@ -11,7 +11,7 @@ namespace fdp::vrml {
 
 struct ParseOptions {
     int maxNodeDepth = 256;
-    std::size_t maxProtoNodes = 500'000;       // nodes PROTO instances may copy in all
+    std::size_t maxProtoNodes = 200'000;       // nodes PROTO instances may copy in all
     std::size_t maxProtoValues = 100'000'000;  // and field values
 };
 

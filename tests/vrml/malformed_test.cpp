@@ -33,7 +33,7 @@ namespace fs = std::filesystem;
 const fs::path kCorpus = fs::path(FDP_TEST_DATA_DIR) / "malformed";
 const fs::path kTable = kCorpus / "expected.tsv";
 // The corpus files are a few KiB; any of them that takes this long to load is a hang or an expansion bomb. The
-// slowest, proto_bomb.wrl, copies 457k nodes before its limit trips: about 1 s of CPU time, several times that under
+// slowest, proto_bomb.wrl, copies 123k nodes before its limit trips: about 0.3 s of CPU time, several times that under
 // ASan + UBSan, so the sanitizer build scales the budget by the sanitizers' slowdown.
 #if defined(__SANITIZE_ADDRESS__)
 constexpr int kSanitizerSlowdown = 4;
