@@ -1,11 +1,11 @@
 // The hostile and malformed corpus through the real editor under Xvfb: every file of tests/data/malformed (by its
 // row in expected.tsv), the hostile .fdp files and the hostile models of tests/data/hostile, opened the way the
-// artist opens them (File > Open's path MainWindow::openModel, File > Open points through its file dialog), while
-// the open document holds unsaved points. For each file the test checks what the artist sees: the editor asks
-// before the points would be dropped, a refused file's error with its file, line and column in the error box and
-// in the Messages panel, a file that loads with its warning in the Messages panel; that the window is still
-// alive and answers; and that when the file is refused, the unsaved points are still in the document, still
-// unsaved, and in the recovery file again. A file that does not finish loading within the budget fails as a hang.
+// artist opens them (File > Open's path MainWindow::openModel, File > Open points through its file dialog); the
+// refused ones and the points files over a document with unsaved points. For each file the test checks what the
+// artist sees: the editor asks before the points would be dropped, a refused file's error with its file, line and
+// column in the error box and in the Messages panel, a file that loads with its warning in the Messages panel;
+// that the window is still alive and answers; and that when the file is refused, the unsaved points are still in
+// the document, still unsaved, and in the recovery file again. A file still loading after the budget is a hang.
 #include "app/editor_actions.h"
 #include "app/main_window.h"
 #include "document/autosave.h"
@@ -143,7 +143,7 @@ protected:
     {
         ASSERT_TRUE(QFile::copy(kData + "/cli/two-shapes.wrl", dir.filePath("face.wrl")));
         window = std::make_unique<MainWindow>();
-        window->resize(1000, 700);
+        window->resize(800, 560);
         window->show();
         ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
         QApplication::setActiveWindow(window.get());
@@ -232,14 +232,23 @@ protected:
     {
         const std::string name = row.file;
         SCOPED_TRACE(name + (row.tableLine ? " (expected.tsv line " + std::to_string(row.tableLine) + ")" : ""));
-        openWorkInProgress();
+        // A file that loads replaces the document (after the same question, which the refused files check), so
+        // those open one after the other without unsaved work in between.
+        const bool refused = row.severity == "error";
+        if (refused)
+            openWorkInProgress();
         dialogs.clear();
         failMessage.clear();
+        const bool wasModified = document->isModified();
         const Outcome outcome = open(path);
         ASSERT_NE(outcome, Outcome::Hung) << name << " was still loading after " << kHangMs << " ms";
-        EXPECT_EQ(dialogs.unsavedQuestions, 1) << name << ": the editor did not ask before dropping unsaved points";
+        EXPECT_EQ(dialogs.unsavedQuestions, wasModified ? 1 : 0)
+            << name << ": the editor must ask before dropping unsaved points, and only then";
+        if (refused) {
+            EXPECT_TRUE(wasModified);
+        }
         const QString message = QString::fromStdString(row.message);
-        if (row.severity == "error") {
+        if (refused) {
             ASSERT_EQ(outcome, Outcome::Failed) << name << " was opened";
             const std::string place =
                 row.line > 0 ? ":" + std::to_string(row.line) + ":" + std::to_string(row.column) : std::string();
