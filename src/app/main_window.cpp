@@ -639,6 +639,8 @@ void MainWindow::onLoadFailed(const QString& message, bool cancelled)
         showMessages();
         QMessageBox::warning(this, tr("Open model"), message);
     }
+    // Discard at the question before the open removed the recovery file, but the points are still here, unsaved.
+    m_autosave->schedule();
     emit modelFailed(message);
 }
 
