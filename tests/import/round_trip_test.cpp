@@ -37,8 +37,13 @@ protected:
         EXPECT_TRUE(written.ok) << written.error;
         vrml::LoadResult back = vrml::loadFile(path);
         EXPECT_TRUE(back.ok()) << back.errorMessage();
-        for (const vrml::Diagnostic& d : back.diagnostics)
+        for (const vrml::Diagnostic& d : back.diagnostics) {
+            // The samples' textures stay in tests/data while the VRML is written to a temporary folder: the
+            // reader rightly says it reads them from outside the model's folder. Nothing else may be said.
+            if (d.format().find("is outside the model's folder") != std::string::npos)
+                continue;
             ADD_FAILURE() << "the written file reads with a message: " << d.format();
+        }
         return back.ok() ? std::move(*back.scene) : vrml::Scene{};
     }
 
