@@ -154,14 +154,16 @@ void BM_FirstFrame(benchmark::State& state)
     counters(state, *s, peak);
 }
 
-// Orbits a little every frame, as while the artist turns the head.
-void BM_Frame(benchmark::State& state)
+// Orbits a little every frame, as while the artist turns the head: at full quality, or as while a drag is in
+// progress (RenderSettings::interactive: heavy scenes single-sampled).
+void orbitingFrames(benchmark::State& state, bool interactive)
 {
     const vrml::Scene* s = scene(state);
     std::unique_ptr<render::Renderer> renderer = s ? makeRenderer(state) : nullptr;
     if (!renderer)
         return;
     View view(*s);
+    view.settings.interactive = interactive;
     renderer->setScene(s);
     drawFrame(*renderer, view);
     const glm::vec2 centre(kWidth / 2.0f, kHeight / 2.0f);
@@ -172,24 +174,8 @@ void BM_Frame(benchmark::State& state)
     counters(state, *s, peak);
 }
 
-// BM_Frame while a drag is in progress (RenderSettings::interactive): heavy scenes single-sampled.
-void BM_InteractiveFrame(benchmark::State& state)
-{
-    const vrml::Scene* s = scene(state);
-    std::unique_ptr<render::Renderer> renderer = s ? makeRenderer(state) : nullptr;
-    if (!renderer)
-        return;
-    View view(*s);
-    view.settings.interactive = true;
-    renderer->setScene(s);
-    drawFrame(*renderer, view);
-    const glm::vec2 centre(kWidth / 2.0f, kHeight / 2.0f);
-    const std::size_t peak = measured(state, [&] {
-        view.camera.orbit(centre, centre + glm::vec2(2.0f, 0.0f), view.viewport);
-        drawFrame(*renderer, view);
-    });
-    counters(state, *s, peak);
-}
+void BM_Frame(benchmark::State& state) { orbitingFrames(state, false); }
+void BM_InteractiveFrame(benchmark::State& state) { orbitingFrames(state, true); }
 
 // A frame in which only the markers change (the current point pulses at 30 Hz, the hover ring follows the
 // cursor) while the camera rests: heavy scenes reuse their scene layer (Renderer::kDefaultSceneCacheTriangles).

@@ -1,5 +1,6 @@
 // fdptool convert (docs/model-formats.md): other formats to VRML97 with the numbering kept, so a .fdp made on
 // the input refers to the output; and every command reads the other formats (info, validate).
+#include "tool_run.h"
 #include <gtest/gtest.h>
 
 #include <array>
@@ -13,26 +14,9 @@
 
 namespace {
 
-struct ToolRun {
-    int exitCode = -1;
-    std::string out;
-};
+using namespace fdp::cli_test;
 
-ToolRun run(const std::string& arguments)
-{
-    const std::string command = std::string("'") + FDPTOOL_PATH + "' " + arguments + " 2>&1";
-    ToolRun r;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe)
-        return r;
-    std::array<char, 4096> buf;
-    std::size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
-        r.out.append(buf.data(), n);
-    const int status = pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+ToolRun run(const std::string& arguments) { return runFdptool(arguments); }
 
 const std::string kData = FDP_TEST_DATA_DIR "/formats/";
 

@@ -4,6 +4,7 @@
 // - the command lines of tests/data/hostile/expected.tsv (the table's header explains its columns): .fdp files
 //   naming surfaces and vertices the model lacks, NaN, Inf, huge counts, binary garbage, textures that are not
 //   images, remote urls, Inline cycles, paths outside the model's folder, expansion bombs.
+#include "tool_run.h"
 #include <gtest/gtest.h>
 
 #include <array>
@@ -36,10 +37,7 @@ constexpr bool kSanitized = false;
 // Address space for one fdptool run: far above what these small files need, far below a runaway expansion.
 constexpr long kMemoryKiB = 4L * 1024 * 1024;
 
-struct ToolRun {
-    int exitCode = -1;
-    std::string out;
-};
+using namespace fdp::cli_test;
 
 std::string quoted(const std::string& s)
 {
@@ -58,17 +56,7 @@ ToolRun run(const std::vector<std::string>& arguments)
     for (const std::string& a : arguments)
         command += " " + quoted(a);
     command += " 2>&1";
-    ToolRun r;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe)
-        return r;
-    std::array<char, 4096> buf;
-    std::size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
-        r.out.append(buf.data(), n);
-    const int status = pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return runShell(command);
 }
 
 std::vector<std::string> split(const std::string& line, char separator)

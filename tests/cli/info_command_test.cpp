@@ -1,4 +1,5 @@
 // Runs the real fdptool binary, as scripts and FMC tools do.
+#include "tool_run.h"
 #include "render/png_io.h"
 
 #include <gtest/gtest.h>
@@ -11,27 +12,11 @@
 
 namespace {
 
-struct ToolRun {
-    int exitCode = -1;
-    std::string out;
-};
+using namespace fdp::cli_test;
 
-// Runs a shell command line; standard error is folded into the output when `withStderr`.
 ToolRun run(const std::string& arguments, bool withStderr = false)
 {
-    const std::string command =
-        std::string("'") + FDPTOOL_PATH + "' " + arguments + (withStderr ? " 2>&1" : " 2>/dev/null");
-    ToolRun r;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe)
-        return r;
-    std::array<char, 4096> buf;
-    std::size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
-        r.out.append(buf.data(), n);
-    const int status = pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return runFdptool(arguments, withStderr ? Stderr::Folded : Stderr::Dropped);
 }
 
 const std::string kData = FDP_TEST_DATA_DIR "/cli/";

@@ -1,4 +1,5 @@
 // fdptool make-face, run as the real binary: the model, the .fdp beside it, and the options' errors.
+#include "tool_run.h"
 #include "vrml/loader.h"
 
 #include <gtest/gtest.h>
@@ -16,26 +17,9 @@
 
 namespace {
 
-struct ToolRun {
-    int exitCode = -1;
-    std::string out;
-};
+using namespace fdp::cli_test;
 
-ToolRun runTool(const std::string& arguments)
-{
-    const std::string command = std::string("'") + FDPTOOL_PATH + "' " + arguments + " 2>&1";
-    ToolRun r;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe)
-        return r;
-    std::array<char, 4096> buf;
-    std::size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
-        r.out.append(buf.data(), n);
-    const int status = pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+ToolRun runTool(const std::string& arguments) { return runFdptool(arguments); }
 
 class FdptoolMakeFace : public ::testing::Test {
 protected:

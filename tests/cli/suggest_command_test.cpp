@@ -1,5 +1,6 @@
 // fdptool suggest, run as the real binary on a generated face: the written points, the default guide face, the
 // exit codes and the messages for bad input.
+#include "tool_run.h"
 #include "fdp/fdp_file.h"
 
 #include <gtest/gtest.h>
@@ -15,26 +16,9 @@
 namespace fdp {
 namespace {
 
-struct ToolRun {
-    int exitCode = -1;
-    std::string out;
-};
+using namespace fdp::cli_test;
 
-ToolRun runTool(const std::string& arguments)
-{
-    const std::string command = std::string("'") + FDPTOOL_PATH + "' " + arguments + " 2>&1";
-    ToolRun r;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe)
-        return r;
-    std::array<char, 4096> buf;
-    std::size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
-        r.out.append(buf.data(), n);
-    const int status = pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+ToolRun runTool(const std::string& arguments) { return runFdptool(arguments); }
 
 std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
