@@ -21,6 +21,8 @@
 #include <QTimer>
 #include <QUndoStack>
 
+#include "when_shown.h"
+
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
@@ -30,25 +32,6 @@
 
 namespace fdp {
 namespace {
-
-// Runs `act` on the first top-level widget of type T as soon as it shows (modal dialogs block the test).
-template <typename T>
-void whenShown(std::function<void(T*)> act)
-{
-    auto* timer = new QTimer;
-    timer->setInterval(20);
-    QObject::connect(timer, &QTimer::timeout, [timer, act] {
-        for (QWidget* w : QApplication::topLevelWidgets()) {
-            if (auto* dialog = qobject_cast<T*>(w); dialog && dialog->isVisible()) {
-                timer->stop();
-                timer->deleteLater();
-                act(dialog);
-                return;
-            }
-        }
-    });
-    timer->start();
-}
 
 class PointWorkflowTest : public ::testing::Test {
 protected:

@@ -30,6 +30,8 @@
 #include <QTest>
 #include <QTimer>
 
+#include "when_shown.h"
+
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -37,25 +39,6 @@
 
 namespace fdp {
 namespace {
-
-// Runs `act` on the first visible top-level widget of type T as soon as it shows (modal dialogs block the test).
-template <typename T>
-void whenShown(std::function<void(T*)> act)
-{
-    auto* timer = new QTimer;
-    timer->setInterval(20);
-    QObject::connect(timer, &QTimer::timeout, [timer, act] {
-        for (QWidget* w : QApplication::topLevelWidgets()) {
-            if (auto* dialog = qobject_cast<T*>(w); dialog && dialog->isVisible()) {
-                timer->stop();
-                timer->deleteLater();
-                act(dialog);
-                return;
-            }
-        }
-    });
-    timer->start();
-}
 
 QString vertexArg(const facegen::FaceModel& face, const char* id)
 {
