@@ -20,6 +20,8 @@ STAGES = [
     ("upload", "BM_Upload", "V"),
     ("first frame", "BM_FirstFrame", "V"),
     ("frame", "BM_Frame", "V"),
+    ("moving frame", "BM_InteractiveFrame", "V"),
+    ("frame at rest", "BM_MarkerFrame", "V"),
     ("pick", "BM_Pick", "V"),
     ("suggestion update", "BM_SuggestAfterAccept", "V"),
 ]
@@ -149,14 +151,19 @@ def main():
     goal("pick and hover under 2 ms at 1M vertices", (p["ms"] < 2) if p else None,
          (fmt_ms(p["ms"]) + (f" ({p['ms'] / tp['ms']:.2f} x one transform pass, {fmt_ms(tp['ms'])})" if tp else ""))
          if p else "not measured")
-    frames = [get("BM_Frame", s) for s in SIZES]
-    frames = [b for b in frames if b and b.get("triangles", 0) >= 1.9e6]
-    fr = frames[0] if frames else None
+    # The 2M-triangle face: the 1M-vertex model. A frame while the camera moves (coarse triangles, single-sampled),
+    # a frame at rest that only changes the markers (the kept scene layer), and the one full frame drawn when the
+    # camera stops.
     empty = get("BM_EmptyFrame", 0)
-    goal("a solid frame of a 2M-triangle face under 50 ms (OSMesa, 1280x800)", (fr["ms"] < 50) if fr else None,
-         (f"{fmt_ms(fr['ms'])} at {fr['triangles'] / 1e6:.2f}M triangles"
-          + (f" ({fr['ms'] / empty['ms']:.1f} x an empty frame, {fmt_ms(empty['ms'])})" if empty else ""))
-         if fr else "not measured")
+    for name, what in (("BM_InteractiveFrame", "while the camera moves"), ("BM_MarkerFrame", "at rest, markers changing"),
+                       ("BM_Frame", "in full, once the camera stops")):
+        frames = [b for b in (get(name, s) for s in SIZES) if b and b.get("triangles", 0) >= 1.9e6]
+        fr = frames[0] if frames else None
+        goal(f"a solid frame of a 2M-triangle face under 50 ms (OSMesa, 1280x800), {what}",
+             (fr["ms"] < 50) if fr else None,
+             (f"{fmt_ms(fr['ms'])} at {fr['triangles'] / 1e6:.2f}M triangles"
+              + (f" ({fr['ms'] / empty['ms']:.1f} x an empty frame, {fmt_ms(empty['ms'])})" if empty else ""))
+             if fr else "not measured")
     for size in (1_000_000, 3_000_000):
         r = get("BM_ResidentWithModelShown", size)
         m = marginal(r)

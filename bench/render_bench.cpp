@@ -155,7 +155,8 @@ void BM_FirstFrame(benchmark::State& state)
 }
 
 // Orbits a little every frame, as while the artist turns the head: at full quality, or as while a drag is in
-// progress (RenderSettings::interactive: heavy scenes single-sampled).
+// progress (RenderSettings::interactive: heavy scenes single-sampled, and from 2x
+// Renderer::kDefaultInteractiveTriangles triangles drawn with their coarse triangles).
 void orbitingFrames(benchmark::State& state, bool interactive)
 {
     const vrml::Scene* s = scene(state);
@@ -172,6 +173,7 @@ void orbitingFrames(benchmark::State& state, bool interactive)
         drawFrame(*renderer, view);
     });
     counters(state, *s, peak);
+    state.counters["coarse_frames"] = double(renderer->frameStats().coarseFrames);
 }
 
 void BM_Frame(benchmark::State& state) { orbitingFrames(state, false); }

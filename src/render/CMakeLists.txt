@@ -28,6 +28,7 @@ add_library(fdp_render STATIC
   renderer.cpp
   shaders.cpp
   gpu_mesh.cpp
+  mesh_lod.cpp
   marker_pass.cpp
   label_font.cpp
 )

@@ -252,6 +252,40 @@ void inspectPixels(const std::uint8_t* rgba, std::size_t count, GpuMesh& mesh)
 
 }  // namespace
 
+namespace {
+
+VertexLayout layoutOf(const vrml::Surface& surface)
+{
+    const vrml::RenderMesh& r = surface.render;
+    const std::size_t n = r.positionOf.size();
+    VertexLayout layout;
+    layout.texCoord = r.texCoords.size() == n && surface.hasTexture;
+    layout.color = r.colors.size() == n && n > 0;
+    return layout;
+}
+
+}  // namespace
+
+bool uploadsTexCoords(const vrml::Surface& surface) { return layoutOf(surface).texCoord; }
+
+// A second index buffer over the triangles' vertex buffer, with its own vertex array.
+void uploadCoarseTriangles(const GladGLContext& gl, GpuMesh& mesh, const vrml::Surface& surface,
+                           const std::vector<std::uint32_t>& indices)
+{
+    if (indices.empty() || !mesh.triangleVbo)
+        return;
+    gl.GenVertexArrays(1, &mesh.coarseVao);
+    gl.BindVertexArray(mesh.coarseVao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, mesh.triangleVbo);
+    setVertexLayout(gl, layoutOf(surface));
+    gl.GenBuffers(1, &mesh.coarseIbo);
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.coarseIbo);
+    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                  GL_STATIC_DRAW);
+    mesh.coarseIndices = GLsizei(indices.size());
+    gl.BindVertexArray(0);
+}
+
 GpuMesh uploadSurface(const GladGLContext& gl, const vrml::Surface& surface, const TextureImage& image)
 {
     GpuMesh mesh;
@@ -259,10 +293,8 @@ GpuMesh uploadSurface(const GladGLContext& gl, const vrml::Surface& surface, con
     const std::size_t n = r.positionOf.size();
     const bool hasUv = r.texCoords.size() == n;
     const bool hasNormals = r.normals.size() == n;
-    mesh.hasColors = r.colors.size() == n && n > 0;
-    VertexLayout layout;
-    layout.texCoord = hasUv && surface.hasTexture;
-    layout.color = mesh.hasColors;
+    const VertexLayout layout = layoutOf(surface);
+    mesh.hasColors = layout.color;
     const std::size_t positions = surface.positions.size();
     const auto writeVertex = [&](std::size_t i, char* v) {
         const std::uint32_t p = r.positionOf[i];
@@ -360,9 +392,10 @@ GpuMesh uploadDecoration(const GladGLContext& gl, const vrml::Decoration& d)
 void destroy(const GladGLContext& gl, GpuMesh& mesh)
 {
     // glDelete* ignores the name 0, so objects never created need no check.
-    const GLuint buffers[] = {mesh.triangleVbo, mesh.triangleIbo, mesh.positionVbo, mesh.colorVbo, mesh.edgeIbo};
+    const GLuint buffers[] = {mesh.triangleVbo, mesh.triangleIbo, mesh.coarseIbo, mesh.positionVbo, mesh.colorVbo,
+                              mesh.edgeIbo};
     gl.DeleteBuffers(GLsizei(std::size(buffers)), buffers);
-    const GLuint arrays[] = {mesh.triangleVao, mesh.pointVao, mesh.edgeVao};
+    const GLuint arrays[] = {mesh.triangleVao, mesh.coarseVao, mesh.pointVao, mesh.edgeVao};
     gl.DeleteVertexArrays(GLsizei(std::size(arrays)), arrays);
     gl.DeleteTextures(1, &mesh.texture);
     mesh = GpuMesh{};

@@ -19,6 +19,9 @@ namespace fdp::render {
 struct GpuMesh {
     GLuint triangleVao = 0, triangleVbo = 0, triangleIbo = 0;
     GLsizei triangleIndices = 0;
+    // The coarse triangles drawn while the camera moves (mesh_lod.h): indices into the same vertex buffer.
+    GLuint coarseVao = 0, coarseIbo = 0;
+    GLsizei coarseIndices = 0;
     GLuint positionVbo = 0, colorVbo = 0;
     GLuint pointVao = 0;
     GLsizei points = 0;
@@ -36,6 +39,11 @@ struct GpuMesh {
 
 // Uploads a surface. `image` is its decoded texture (may be empty); a PixelTexture is taken from the surface.
 GpuMesh uploadSurface(const GladGLContext& gl, const vrml::Surface& surface, const TextureImage& image);
+// Whether the surface's vertex buffer carries texture coordinates: it has them and a texture to apply them to.
+bool uploadsTexCoords(const vrml::Surface& surface);
+// Adds coarse triangles (mesh_lod.h, indices into the surface's render vertices) to its uploaded mesh.
+void uploadCoarseTriangles(const GladGLContext& gl, GpuMesh& mesh, const vrml::Surface& surface,
+                           const std::vector<std::uint32_t>& indices);
 // Uploads a decoration: Triangles like a surface (edges from its triangles), Lines as edges, Points as points.
 GpuMesh uploadDecoration(const GladGLContext& gl, const vrml::Decoration& decoration);
 void destroy(const GladGLContext& gl, GpuMesh& mesh);

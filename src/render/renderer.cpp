@@ -3,12 +3,14 @@
 #include "gl_program.h"
 #include "gpu_mesh.h"
 #include "marker_pass.h"
+#include "mesh_lod.h"
 
 #include "vrml/scene.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <future>
 #include <iterator>
 #include <cstring>
 
@@ -73,6 +75,7 @@ struct Renderer::Impl {
     std::uint64_t sceneGeneration = 0;
     std::size_t sceneTriangles = 0;
     std::size_t cacheThreshold = Renderer::kDefaultSceneCacheTriangles;
+    std::size_t interactiveTriangles = Renderer::kDefaultInteractiveTriangles;
     FrameStats stats;
 
     const vrml::Scene* scene = nullptr;
@@ -96,6 +99,7 @@ struct Renderer::Impl {
         const RenderSettings* settings;
         bool ortho;
         glm::vec2 cueRange;
+        bool coarse = false;  // draw surfaces' coarse triangles where they have them
     };
     void drawTriangles(const FrameState& f, const GpuMesh& m, const vrml::Material* material, bool lit);
     void drawFlat(const GpuMesh& m, GLenum primitive, const glm::vec4& color, float cue, float pointSize);
@@ -284,8 +288,9 @@ void Renderer::Impl::drawTriangles(const FrameState& f, const GpuMesh& m, const 
         gl.ActiveTexture(GL_TEXTURE0);
         gl.BindTexture(GL_TEXTURE_2D, m.texture);
     }
-    gl.BindVertexArray(m.triangleVao);
-    gl.DrawElements(GL_TRIANGLES, m.triangleIndices, GL_UNSIGNED_INT, nullptr);
+    const bool coarse = f.coarse && m.coarseIndices > 0;
+    gl.BindVertexArray(coarse ? m.coarseVao : m.triangleVao);
+    gl.DrawElements(GL_TRIANGLES, coarse ? m.coarseIndices : m.triangleIndices, GL_UNSIGNED_INT, nullptr);
 }
 
 void Renderer::Impl::drawFlat(const GpuMesh& m, GLenum primitive, const glm::vec4& color, float cue, float pointSize)
@@ -364,13 +369,42 @@ void Renderer::setScene(const vrml::Scene* scene, std::span<const TextureImage> 
     if (!scene)
         return;
     const TextureImage none;
+    // The interactive budget is shared by the surfaces in proportion to their triangles; a scene within twice
+    // the budget is drawn in full while moving too. The coarse triangles are made on another thread while this
+    // one uploads, then added to the surfaces' meshes.
+    const std::size_t triangles = scene->triangleCount();
+    const bool coarse = d.interactiveTriangles > 0 && triangles > 2 * d.interactiveTriangles;
+    std::vector<std::pair<std::size_t, std::size_t>> shares;  // surface, triangles
+    for (std::size_t i = 0; coarse && i < scene->surfaces.size(); ++i) {
+        const std::size_t share = d.interactiveTriangles * scene->surfaces[i].triangles.size() / triangles;
+        if (share > 0 && scene->surfaces[i].triangles.size() > 2 * share)
+            shares.emplace_back(i, share);
+    }
+    std::future<std::vector<CoarseTriangles>> coarsening;
+    if (!shares.empty())
+        coarsening = std::async(std::launch::async, [scene, &shares] {
+            std::vector<CoarseTriangles> out;
+            for (const auto& [i, share] : shares)
+                out.push_back(clusterSurface(scene->surfaces[i], share, uploadsTexCoords(scene->surfaces[i])));
+            return out;
+        });
     d.surfaces.reserve(scene->surfaces.size());
     for (std::size_t i = 0; i < scene->surfaces.size(); ++i)
         d.surfaces.push_back(uploadSurface(d.gl, scene->surfaces[i], i < textures.size() ? textures[i] : none));
+    if (coarsening.valid()) {
+        try {
+            const std::vector<CoarseTriangles> made = coarsening.get();
+            for (std::size_t k = 0; k < made.size(); ++k)
+                uploadCoarseTriangles(d.gl, d.surfaces[shares[k].first], scene->surfaces[shares[k].first],
+                                      made[k].indices);
+        } catch (const std::exception&) {
+            // Out of memory for the coarse triangles: moving frames draw every triangle, as before.
+        }
+    }
     d.decorations.reserve(scene->decorations.size());
     for (const vrml::Decoration& deco : scene->decorations)
         d.decorations.push_back(uploadDecoration(d.gl, deco));
-    d.sceneTriangles = scene->triangleCount();
+    d.sceneTriangles = triangles;
     const vrml::Bounds b = scene->bounds(true);
     d.hasBounds = !b.empty;
     d.boundsMin = b.min;
@@ -557,6 +591,7 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
     f.settings = &settings;
     f.ortho = camera.projection() == Projection::Orthographic;
     f.cueRange = glm::vec2(0.0f, 1.0f);
+    f.coarse = fast && (settings.mode == RenderMode::Textured || settings.mode == RenderMode::Solid);
     if (d.hasBounds) {
         float nearest = 1e30f, farthest = -1e30f;
         for (int c = 0; c < 8; ++c) {
@@ -590,6 +625,9 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
         d.drawSceneLayer(f, viewport, settings);
         ++d.stats.sceneDraws;
         ++d.stats.interactiveFrames;
+        if (f.coarse && std::any_of(d.surfaces.begin(), d.surfaces.end(),
+                                    [](const GpuMesh& m) { return m.coarseIndices > 0; }))
+            ++d.stats.coarseFrames;
         d.cacheValid = false;  // the layer kept is multisampled; the next frame at rest draws it afresh
     } else if (cacheable && d.cacheValid && key == d.cacheKey) {
         d.copyFrame(d.cacheFbo, d.drawFbo);
@@ -650,6 +688,8 @@ void Renderer::setSceneCacheThreshold(std::size_t triangles)
     m_impl->cacheThreshold = triangles;
     m_impl->cacheValid = false;
 }
+
+void Renderer::setInteractiveTriangleBudget(std::size_t triangles) { m_impl->interactiveTriangles = triangles; }
 
 float Renderer::readDepth(int x, int y, unsigned framebuffer)
 {

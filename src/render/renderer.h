@@ -38,11 +38,17 @@ public:
         std::uint64_t sceneDraws = 0;
         std::uint64_t reusedFrames = 0;
         std::uint64_t interactiveFrames = 0;  // drawn single-sampled while the camera moved
+        std::uint64_t coarseFrames = 0;       // of those, drawn with the coarse triangles (mesh_lod.h)
     };
     // Scenes of at least this many triangles are heavy. They keep their scene layer between frames (about 32
     // bytes a pixel more): a frame whose camera, viewport, scene and mesh settings are unchanged only draws the
     // markers. While RenderSettings::interactive is set they are drawn without multisampling.
     static constexpr std::size_t kDefaultSceneCacheTriangles = 100'000;
+    // While the camera moves, textured and solid frames of a scene of more than twice this many triangles draw
+    // a coarse version of its big surfaces instead, about this many triangles in all (a 2M-triangle scan at a
+    // tenth of the cost); the frame after the camera rests is drawn in full again. Wireframe and points modes
+    // always show every vertex and edge.
+    static constexpr std::size_t kDefaultInteractiveTriangles = 150'000;
 
     // Loads the GL entry points through `getProcAddress`. Returns null and sets `error` when the context is
     // not OpenGL 3.3 core or better.
@@ -78,6 +84,8 @@ public:
     const FrameStats& frameStats() const;
     // 0 keeps every scene's layer; SIZE_MAX none.
     void setSceneCacheThreshold(std::size_t triangles);
+    // The coarse versions' budget (kDefaultInteractiveTriangles); 0 makes none. Applies from the next setScene.
+    void setInteractiveTriangleBudget(std::size_t triangles);
 
     // "OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (...)": for About boxes and bug reports.
     std::string glDescription() const;
