@@ -77,6 +77,13 @@ MainWindow::MainWindow(QWidget* parent)
     createStatusBar();
     connectActions();
     connectPointActions();
+    // The model's first frame before the guide's (GuideView::holdLoading): the guide loads once the main view has
+    // shown a frame with no model loading, or the load failed.
+    m_guide->holdLoading();
+    m_guideRelease = connect(m_viewport, &QOpenGLWidget::frameSwapped, this, [this] {
+        if (!m_loader->isRunning())
+            releaseGuide();
+    });
     m_preferences = Preferences::load();
     applyPreferences();
     applyWorkflowPreferences();
@@ -89,6 +96,7 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_viewport, &ViewportWidget::hoverChanged, this, &MainWindow::onHover);
     connect(m_viewport, &ViewportWidget::vertexPicked, this, &MainWindow::onVertexPicked);
     connect(m_viewport, &ViewportWidget::glFailed, this, [this](const QString& message) {
+        releaseGuide();
         QMessageBox::critical(this, tr("OpenGL"), tr("The 3D view cannot start: %1").arg(message));
     });
 
@@ -623,8 +631,15 @@ void MainWindow::onLoaded(std::shared_ptr<LoadedModel> model)
     emit modelOpened(path);
 }
 
+void MainWindow::releaseGuide()
+{
+    disconnect(m_guideRelease);
+    m_guide->releaseLoading();
+}
+
 void MainWindow::onLoadFailed(const QString& message, bool cancelled)
 {
+    releaseGuide();
     m_progress->hide();
     m_cancel->hide();
     m_modelLabel->setText(cancelled ? tr("Loading cancelled") : tr("Could not open the model"));

@@ -81,6 +81,7 @@ private:
     void applyPreferences();
     void onLoaded(std::shared_ptr<LoadedModel> model);
     void onLoadFailed(const QString& message, bool cancelled);
+    void releaseGuide();
     void onHover(const HoverInfo& hover);
     void chooseModel();
     void saveScreenshot();
@@ -117,6 +118,7 @@ private:
     QDockWidget* m_lipDock = nullptr;
     bool m_allRequiredDefined = false;  // to offer the lip check once, when the last required point is accepted
     bool m_layoutRestored = false;       // the window state of the last session was restored
+    QMetaObject::Connection m_guideRelease;
     bool m_messagesShownBefore = false;
     QString m_pendingPoints;            // to open when the model being loaded arrives
     Autosave* m_autosave;

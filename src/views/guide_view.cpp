@@ -10,6 +10,8 @@
 #include <QVBoxLayout>
 #include <QVariantAnimation>
 
+#include <utility>
+
 namespace fdp {
 
 namespace {
@@ -99,12 +101,22 @@ QString GuideView::guideName() const
     return name;
 }
 
-bool GuideView::isLoading() const { return m_loader->isRunning(); }
+bool GuideView::isLoading() const { return m_loader->isRunning() || m_loadWaiting; }
+
+void GuideView::holdLoading() { m_held = true; }
+
+void GuideView::releaseLoading()
+{
+    m_held = false;
+    if (std::exchange(m_loadWaiting, false))
+        m_loader->start(m_path);
+}
 
 void GuideView::setGuideFace(const QString& wrlPath)
 {
     m_path = wrlPath;
     m_ready = false;
+    m_loadWaiting = false;
     m_aimed = false;
     m_shot.reset();
     m_animation->stop();
@@ -122,7 +134,10 @@ void GuideView::setGuideFace(const QString& wrlPath)
         return;
     }
     showMessage(tr("Loading the guide face %1…").arg(guideName()));
-    m_loader->start(wrlPath);
+    if (m_held)
+        m_loadWaiting = true;
+    else
+        m_loader->start(wrlPath);
     updateCaption();
 }
 

@@ -35,6 +35,11 @@ public:
     // running is cancelled.
     void setGuideFace(const QString& wrlPath);
     QString guidePath() const { return m_path; }
+    // While held, setGuideFace only remembers the face and says it is loading; release starts the load. The main
+    // window holds its guide until its own view has shown the model: on a software rasterizer the guide's load,
+    // context and first frames would otherwise come first and delay it.
+    void holdLoading();
+    void releaseLoading();
     // "standard" for standard.wrl.gz.
     QString guideName() const;
     bool isReady() const { return m_ready; }
@@ -80,6 +85,8 @@ private:
     QVariantAnimation* m_animation;
     QString m_path;
     bool m_ready = false;
+    bool m_held = false;
+    bool m_loadWaiting = false;  // setGuideFace came while held
     bool m_aimed = false;  // the camera was aimed at a point once (the first shot jumps)
     std::optional<FeaturePointId> m_point;
     std::optional<GuideShot> m_shot;

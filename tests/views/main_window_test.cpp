@@ -3,6 +3,7 @@
 #include "app/main_window.h"
 #include "document/document.h"
 #include "document/model_loader.h"
+#include "views/guide_view.h"
 #include "views/surface_panel.h"
 #include "views/viewport_widget.h"
 
@@ -186,6 +187,56 @@ TEST_F(MainWindowTest, BrokenModelReportsItsErrorAndKeepsTheOldOne)
     ASSERT_TRUE(failed.wait(10000));
     EXPECT_NE(failed.front().at(0).toString().indexOf("broken.wrl:4:1"), -1);
     EXPECT_EQ(window->document()->surfaceCount(), 2);
+}
+
+// The guide face waits until the main view has shown the model (GuideView::holdLoading): on a software
+// rasterizer its load, its GL context and its first frames would otherwise come before the model's first frame.
+TEST(MainWindowStart, TheGuideFaceLoadsAfterTheModelsFirstFrame)
+{
+    MainWindow window;
+    window.resize(1000, 700);
+    GuideView* guide = window.guideView();
+    bool modelFrame = false, guideHadFaceThen = true;
+    QObject::connect(window.viewport(), &QOpenGLWidget::frameSwapped, &window, [&] {
+        if (!modelFrame && window.document()->model()) {
+            modelFrame = true;
+            guideHadFaceThen = guide->document()->model() != nullptr;
+        }
+    });
+    QSignalSpy opened(&window, &MainWindow::modelOpened);
+    window.show();
+    window.openModel(kModel);
+    ASSERT_TRUE(opened.wait(10000));
+    EXPECT_TRUE(guide->isLoading()) << "the guide is waiting, and says it is loading";
+    EXPECT_EQ(guide->document()->model(), nullptr);
+    QSignalSpy loaded(guide, &GuideView::guideLoaded);
+    ASSERT_TRUE(loaded.wait(20000)) << guide->message().toStdString();
+    EXPECT_TRUE(modelFrame);
+    EXPECT_FALSE(guideHadFaceThen) << "the guide face was read before the model was shown";
+}
+
+TEST(MainWindowStart, WithoutAModelTheGuideFaceLoadsAtOnce)
+{
+    MainWindow window;
+    window.resize(1000, 700);
+    QSignalSpy loaded(window.guideView(), &GuideView::guideLoaded);
+    window.show();
+    ASSERT_TRUE(loaded.wait(20000)) << window.guideView()->message().toStdString();
+}
+
+TEST(MainWindowStart, AModelThatFailsToLoadReleasesTheGuideFace)
+{
+    MainWindow window;
+    window.resize(1000, 700);
+    QSignalSpy loaded(window.guideView(), &GuideView::guideLoaded);
+    QTimer::singleShot(200, [] {
+        for (QWidget* w : QApplication::topLevelWidgets())
+            if (w->inherits("QMessageBox"))
+                w->close();
+    });
+    window.show();
+    window.openModel(QStringLiteral(FDP_TEST_DATA_DIR "/cli/broken.wrl"));
+    ASSERT_TRUE(loaded.wait(20000)) << window.guideView()->message().toStdString();
 }
 
 }  // namespace
