@@ -1,8 +1,8 @@
 // The editor's start: from launching `fdpedit DEMO` until its first frame with the demo face is on screen
 // (FDP_EXIT_AFTER_FIRST_FRAME makes it print "first frame" then and quit; src/app/main.cpp), against launching
-// `fdptool info DEMO`, which reads the same model without a window, measured in the same run. Needs a display:
-// scripts/bench runs it under xvfb-run. Settings and recovery files go to a fresh folder, so a recovery prompt
-// from the artist's own sessions never waits for an answer.
+// `fdptool info DEMO`, which reads the same model without a window, measured in the same run (both after one
+// untimed start). Needs a display: scripts/bench runs it under xvfb-run. Settings and recovery files go to a
+// fresh folder, so a recovery prompt from the artist's own sessions never waits for an answer.
 
 #include <benchmark/benchmark.h>
 
@@ -117,8 +117,16 @@ double timeUntil(std::vector<std::string> args, const std::string& marker)
     return seconds;
 }
 
+// One start before the timed ones, reported as `cold_ms`: it fills Mesa's shader cache (a fresh folder here) and
+// the page cache, as any earlier start of the editor on the artist's machine has. The timed starts are warm.
 void run(benchmark::State& state, const std::vector<std::string>& args, const std::string& marker)
 {
+    const double cold = timeUntil(args, marker);
+    if (cold < 0.0) {
+        state.SkipWithError((args.front() + " failed or took more than 30 s").c_str());
+        return;
+    }
+    state.counters["cold_ms"] = cold * 1e3;
     for (auto _ : state) {
         const double seconds = timeUntil(args, marker);
         if (seconds < 0.0) {

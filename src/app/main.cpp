@@ -76,8 +76,9 @@ int main(int argc, char** argv)
     fdp::MainWindow window;
     if (qEnvironmentVariableIsSet("FDP_EXIT_AFTER_FIRST_FRAME"))
         exitAfterFirstFrame(window, !model.isEmpty());
-    window.show();
+    // The model is read on the loader's thread while the window shows and draws its first, empty frame.
     if (!model.isEmpty())
         window.openModel(model, points);
+    window.show();
     return app.exec();
 }
