@@ -6,10 +6,12 @@
 #include "views/guide_view.h"
 #include "views/surface_panel.h"
 #include "views/viewport_widget.h"
+#include "when_shown.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QLabel>
+#include <QMessageBox>
 #include <QMouseEvent>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -229,11 +231,7 @@ TEST(MainWindowStart, AModelThatFailsToLoadReleasesTheGuideFace)
     MainWindow window;
     window.resize(1000, 700);
     QSignalSpy loaded(window.guideView(), &GuideView::guideLoaded);
-    QTimer::singleShot(200, [] {
-        for (QWidget* w : QApplication::topLevelWidgets())
-            if (w->inherits("QMessageBox"))
-                w->close();
-    });
+    whenShown<QMessageBox>([](QMessageBox* box) { box->close(); });  // the load's error, modal
     window.show();
     window.openModel(QStringLiteral(FDP_TEST_DATA_DIR "/cli/broken.wrl"));
     ASSERT_TRUE(loaded.wait(20000)) << window.guideView()->message().toStdString();
