@@ -180,11 +180,7 @@ TEST_F(MainWindowTest, BrokenModelReportsItsErrorAndKeepsTheOldOne)
 {
     QSignalSpy failed(window.get(), &MainWindow::modelFailed);
     // A message box would block the test: close it as soon as it opens.
-    QTimer::singleShot(200, [] {
-        for (QWidget* w : QApplication::topLevelWidgets())
-            if (w->inherits("QMessageBox"))
-                w->close();
-    });
+    whenShown<QMessageBox>([](QMessageBox* box) { box->close(); });
     window->openModel(QStringLiteral(FDP_TEST_DATA_DIR "/cli/broken.wrl"));
     ASSERT_TRUE(failed.wait(10000));
     EXPECT_NE(failed.front().at(0).toString().indexOf("broken.wrl:4:1"), -1);
