@@ -69,7 +69,7 @@ const Corners& corners()
         for (std::size_t t = 0; t < skin.triangles.size(); ++t) {
             fdp::vrml::Triangle corner{};
             for (int k = 0; k < 3; ++k) {
-                const std::uint32_t r = skin.render.triangles[t].v[k];
+                const std::uint32_t r = skin.renderTriangles()[t].v[k];
                 corner.v[k] = std::uint32_t(out.positions.size());
                 out.positions.push_back(skin.positions[skin.triangles[t].v[k]]);
                 out.normals.push_back(skin.render.normals[r]);

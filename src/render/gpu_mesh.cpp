@@ -49,7 +49,8 @@ void bufferFilledBy(const GladGLContext& gl, GLenum target, std::size_t bytes, F
     gl.BufferData(target, GLsizeiptr(bytes), nullptr, GL_STATIC_DRAW);
     if (bytes == 0)
         return;
-    if (void* mapped = gl.MapBufferRange(target, 0, GLsizeiptr(bytes), GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT)) {
+    if (void* mapped =
+            gl.MapBufferRange(target, 0, GLsizeiptr(bytes), GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT)) {
         fill(static_cast<char*>(mapped));
         if (gl.UnmapBuffer(target) == GL_TRUE)
             return;
@@ -276,7 +277,7 @@ GpuMesh uploadSurface(const GladGLContext& gl, const vrml::Surface& surface, con
             std::memcpy(v + layout.colorOffset(), &r.colors[i], sizeof(glm::vec4));
     };
     std::vector<std::uint32_t> kept;
-    uploadTriangles(gl, mesh, layout, n, writeVertex, validTriangles(r.triangles, n, kept));
+    uploadTriangles(gl, mesh, layout, n, writeVertex, validTriangles(surface.renderTriangles(), n, kept));
     const bool hadColors = mesh.hasColors;
     uploadPositions(gl, mesh, surface.positions, nullptr);
     mesh.hasColors = hadColors;

@@ -46,7 +46,10 @@ struct RenderMesh {
     std::vector<glm::vec3> normals;
     std::vector<glm::vec2> texCoords;  // empty when the surface has no texture coordinates
     std::vector<glm::vec4> colors;     // empty when the geometry has no Color node
-    std::vector<Triangle> triangles;   // indices into the render vertices
+    // Indices into the render vertices, one triangle per Surface::triangles entry. Empty when render vertex i is
+    // surface vertex i (positionOf[i] == i): the triangles are then the surface's, which a big scan does not
+    // store twice. Read them through Surface::renderTriangles().
+    std::vector<Triangle> triangles;
 };
 
 // One Shape instance that carries an IndexedFaceSet. Its vertices are the points of its Coordinate node in the
@@ -62,6 +65,12 @@ struct Surface {
     Texture texture;
     bool hasTexture = false;
     bool solid = true;
+
+    // The render mesh's triangles: its own list, or `triangles` when the render vertices are the surface's.
+    const std::vector<Triangle>& renderTriangles() const
+    {
+        return render.triangles.empty() ? triangles : render.triangles;
+    }
 };
 
 enum class DecorationKind { Lines, Points, Triangles };

@@ -218,12 +218,13 @@ void writeSurface(std::string& out, const Surface& s, const std::string& outputP
     writeIndex(out, "coordIndex", s.triangles);
     const RenderMesh& r = s.render;
     // The render mesh's triangles run parallel to the surface's, so its vertices index the attributes per corner.
-    if (r.triangles.size() != s.triangles.size() || r.positionOf.empty())
+    const std::vector<Triangle>& renderTriangles = s.renderTriangles();
+    if (renderTriangles.size() != s.triangles.size() || r.positionOf.empty())
         return void(out += "  }\n}\n");
     if (r.normals.size() == r.positionOf.size()) {
         out += "    normal Normal {";
         writePoints(out, "vector", r.normals);
-        writeIndex(out, "normalIndex", r.triangles);
+        writeIndex(out, "normalIndex", renderTriangles);
     }
     if (r.texCoords.size() == r.positionOf.size()) {
         out += "    texCoord TextureCoordinate { point [\n";
@@ -233,7 +234,7 @@ void writeSurface(std::string& out, const Surface& s, const std::string& outputP
             out += ",\n";
         }
         out += "    ] }\n";
-        writeIndex(out, "texCoordIndex", r.triangles);
+        writeIndex(out, "texCoordIndex", renderTriangles);
     }
     if (r.colors.size() == r.positionOf.size()) {
         std::vector<glm::vec3> rgb;
@@ -242,7 +243,7 @@ void writeSurface(std::string& out, const Surface& s, const std::string& outputP
             rgb.emplace_back(c);
         out += "    color Color {";
         writePoints(out, "color", rgb);
-        writeIndex(out, "colorIndex", r.triangles);
+        writeIndex(out, "colorIndex", renderTriangles);
     }
     out += "  }\n}\n";
 }

@@ -55,7 +55,7 @@ TEST(MeshNumbering, IdenticalVerticesShareOneRenderVertex)
     const vrml::Surface s = m.number();
     EXPECT_EQ(s.positions.size(), 4u);
     EXPECT_EQ(s.render.positionOf.size(), 4u);
-    EXPECT_EQ(s.render.triangles[1].v[0], s.render.triangles[0].v[0]);
+    EXPECT_EQ(s.renderTriangles()[1].v[0], s.renderTriangles()[0].v[0]);
 }
 
 TEST(MeshNumbering, DifferentNormalsSplitRenderVerticesOnly)
@@ -92,7 +92,7 @@ TEST(MeshNumbering, TrianglesPastTheVertexListAreDropped)
     const vrml::Surface s = m.number(&dropped);
     EXPECT_EQ(dropped, 1u);
     EXPECT_EQ(s.triangles.size(), 1u);
-    EXPECT_EQ(s.render.triangles.size(), 1u);
+    EXPECT_EQ(s.renderTriangles().size(), 1u);
 }
 
 }  // namespace

@@ -64,11 +64,11 @@ void expectSameSurfaces(const vrml::Scene& a, const vrml::Scene& b)
         for (std::size_t v = 0; v < x.positions.size(); ++v)
             ASSERT_TRUE(sameBits(x.positions[v], y.positions[v])) << "vertex " << v;
         ASSERT_EQ(x.triangles.size(), y.triangles.size());
-        ASSERT_EQ(y.render.triangles.size(), y.triangles.size());
+        ASSERT_EQ(y.renderTriangles().size(), y.triangles.size());
         for (std::size_t t = 0; t < x.triangles.size(); ++t)
             for (int c = 0; c < 3; ++c) {
                 ASSERT_EQ(x.triangles[t].v[c], y.triangles[t].v[c]) << "triangle " << t;
-                const std::uint32_t rx = x.render.triangles[t].v[c], ry = y.render.triangles[t].v[c];
+                const std::uint32_t rx = x.renderTriangles()[t].v[c], ry = y.renderTriangles()[t].v[c];
                 EXPECT_LT(glm::distance(x.render.normals[rx], y.render.normals[ry]), 1e-6f) << "triangle " << t;
                 if (!x.render.texCoords.empty()) {
                     EXPECT_EQ(x.render.texCoords[rx], y.render.texCoords[ry]) << "triangle " << t;

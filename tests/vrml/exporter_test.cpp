@@ -283,9 +283,9 @@ TEST(ExporterModels, Blender27TexturedShapeHasNoMaterialAndFaceColoursElsewhere)
     EXPECT_TRUE(s[0].hasMaterial);
     // colorPerVertex FALSE: the first six triangles of an eye are the iris colour (.2 .35 .6), the rest white.
     ASSERT_FALSE(s[0].render.colors.empty());
-    const Triangle& iris = s[0].render.triangles.front();
+    const Triangle& iris = s[0].renderTriangles().front();
     EXPECT_NEAR(s[0].render.colors[iris.v[0]].b, 0.6f, 1e-6f);
-    const Triangle& white = s[0].render.triangles.back();
+    const Triangle& white = s[0].renderTriangles().back();
     EXPECT_NEAR(s[0].render.colors[white.v[0]].b, 1.0f, 1e-6f);
 }
 

@@ -242,7 +242,8 @@ TEST(Loader, GivenNormalsPerVertexPerFaceAndIndexed)
     EXPECT_EQ(b.render.positionOf.size(), 6u);  // vertices 0 and 2 carry two face normals each
     for (std::size_t t = 0; t < 2; ++t)
         for (int c = 0; c < 3; ++c)
-            expectNear(b.render.normals[b.render.triangles[t].v[c]], t == 0 ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0));
+            expectNear(b.render.normals[b.renderTriangles()[t].v[c]],
+                       t == 0 ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0));
 }
 
 TEST(Loader, TextureCoordinatesSplitAtSeamsAndDefaultMapping)
@@ -280,8 +281,8 @@ TEST(Loader, ColorsPerVertexAndPerFace)
         "  coordIndex [ 0 1 2 -1 0 2 3 ] color Color { color [ 1 0 0, 0 1 0 ] } colorPerVertex FALSE } }");
     const Surface& s = scene.surfaces.at(0);
     ASSERT_FALSE(s.render.colors.empty());
-    EXPECT_EQ(s.render.colors[s.render.triangles[0].v[0]], glm::vec4(1, 0, 0, 1));
-    EXPECT_EQ(s.render.colors[s.render.triangles[1].v[0]], glm::vec4(0, 1, 0, 1));
+    EXPECT_EQ(s.render.colors[s.renderTriangles()[0].v[0]], glm::vec4(1, 0, 0, 1));
+    EXPECT_EQ(s.render.colors[s.renderTriangles()[1].v[0]], glm::vec4(0, 1, 0, 1));
 }
 
 TEST(Loader, MaterialAllFieldsAndPixelTexture)
