@@ -13,6 +13,7 @@ add_library(fdp_vrml STATIC
   scene.cpp
   triangulate.cpp
   normals.cpp
+  page_warmer.cpp
   primitives.cpp
   url.cpp
   scene_writer.cpp

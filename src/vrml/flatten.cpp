@@ -67,8 +67,8 @@ namespace {
 
 class Flattener {
 public:
-    Flattener(const LoadOptions& options, const FileParser& parseInline, Diagnostics& diagnostics)
-        : m_options(options), m_parseInline(parseInline), m_diagnostics(diagnostics)
+    Flattener(const LoadOptions& options, const FileParser& parseInline, Diagnostics& diagnostics, bool consume)
+        : m_options(options), m_parseInline(parseInline), m_diagnostics(diagnostics), m_consume(consume)
     {}
 
     bool run(const ParsedFile& file, Scene& out)
@@ -325,25 +325,71 @@ private:
             walk(*child, m, name);
     }
 
-    // Surfaces are independent: build them on all cores, then merge the warnings in surface order.
+    static std::size_t pointCount(const Node& geometry)
+    {
+        const NodePtr coord = geometry.getNode("coord");
+        const std::vector<float>* points = coord ? coord->getFloats("point") : nullptr;
+        return points ? points->size() / 3 : 0;
+    }
+
+    // Consuming: the geometry nodes and attribute nodes that exactly one instance reads may be emptied by it.
+    void findReleasable()
+    {
+        std::unordered_map<const Node*, int> readers;
+        auto read = [&](const ShapeInstance& job, std::initializer_list<const char*> attributes) {
+            ++readers[job.geometry];
+            for (const char* field : attributes)
+                if (const NodePtr n = job.geometry->getNode(field))
+                    ++readers[n.get()];
+        };
+        for (const ShapeInstance& job : m_surfaceJobs)
+            read(job, {"coord", "normal", "texCoord", "color"});
+        for (const ShapeInstance& job : m_decorationJobs)
+            read(job, {"coord", "color"});
+        for (const auto& [node, count] : readers)
+            if (count == 1)
+                m_releasable.insert(node);
+        for (ShapeInstance& job : m_surfaceJobs)
+            job.releasable = &m_releasable;
+    }
+
+    // Surfaces are independent: build them on all cores, largest first, then merge the warnings in surface order.
+    // The calling thread takes the largest itself, so that its arrays come from the heap the parser's arrays
+    // were in, which a consuming flatten hands back as it goes.
     void build(Scene& out)
     {
+        if (m_consume)
+            findReleasable();
         const std::size_t jobs = m_surfaceJobs.size();
         out.surfaces.resize(jobs);
         std::vector<Diagnostics> perJob(jobs);
+        std::vector<std::size_t> order(jobs);
+        std::vector<std::size_t> points(jobs);
+        for (std::size_t i = 0; i < jobs; ++i) {
+            order[i] = i;
+            points[i] = pointCount(*m_surfaceJobs[i].geometry);
+        }
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::size_t a, std::size_t b) { return points[a] > points[b]; });
         unsigned threads = m_options.threads ? m_options.threads : std::max(1u, std::thread::hardware_concurrency());
         threads = unsigned(std::min<std::size_t>(threads, jobs));
         std::atomic<std::size_t> next{0};
+        auto run = [&](std::size_t o) {
+            const std::size_t i = order[o];
+            out.surfaces[i] = buildSurface(m_surfaceJobs[i], perJob[i]);
+        };
         auto work = [&] {
-            for (std::size_t i; (i = next.fetch_add(1)) < jobs;)
-                out.surfaces[i] = buildSurface(m_surfaceJobs[i], perJob[i]);
+            for (std::size_t o; (o = next.fetch_add(1)) < jobs;)
+                run(o);
         };
         if (threads <= 1) {
             work();
         } else {
+            const std::size_t largest = next.fetch_add(1);
             std::vector<std::thread> pool;
             for (unsigned t = 1; t < threads; ++t)
                 pool.emplace_back(work);
+            run(largest);
             work();
             for (std::thread& t : pool)
                 t.join();
@@ -372,6 +418,8 @@ private:
     std::vector<ShapeInstance> m_surfaceJobs;
     std::vector<ShapeInstance> m_decorationJobs;
     std::unordered_set<std::string> m_warnedGeometry;
+    const bool m_consume;
+    std::unordered_set<const Node*> m_releasable;
 };
 
 }  // namespace
@@ -379,7 +427,14 @@ private:
 bool flattenScene(const ParsedFile& file, const LoadOptions& options, const FileParser& parseInline, Scene& out,
                   Diagnostics& diagnostics)
 {
-    Flattener flattener(options, parseInline, diagnostics);
+    Flattener flattener(options, parseInline, diagnostics, false);
+    return flattener.run(file, out);
+}
+
+bool flattenSceneConsuming(ParsedFile& file, const LoadOptions& options, const FileParser& parseInline, Scene& out,
+                           Diagnostics& diagnostics)
+{
+    Flattener flattener(options, parseInline, diagnostics, true);
     return flattener.run(file, out);
 }
 

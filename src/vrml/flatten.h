@@ -26,4 +26,11 @@ glm::mat4 transformMatrix(const Node& transform);
 bool flattenScene(const ParsedFile& file, const LoadOptions& options, const FileParser& parseInline, Scene& out,
                   Diagnostics& diagnostics);
 
+// The same for a file that the caller drops afterwards (as loadFile does): the parsed arrays of every geometry
+// node and attribute node that only one Shape instance reads (points, normals, texture coordinates, colours and
+// their indices) are emptied while its surface is built, so that the surfaces reuse their memory instead of
+// adding to it. Nodes that DEF/USE or Inline share between instances keep theirs. Inline files are consumed too.
+bool flattenSceneConsuming(ParsedFile& file, const LoadOptions& options, const FileParser& parseInline, Scene& out,
+                           Diagnostics& diagnostics);
+
 }  // namespace fdp::vrml

@@ -87,7 +87,7 @@ LoadResult finish(const std::shared_ptr<ParsedFile>& parsed, const std::string& 
                 d.push_back({Severity::Warning, path, {}, outsideMessage("Inline file", file, folder)});
             return parseFile(inlinePath, options, d);
         };
-        if (flattenScene(*parsed, options, parseInline, scene, diagnostics) && !hasError(diagnostics)) {
+        if (flattenSceneConsuming(*parsed, options, parseInline, scene, diagnostics) && !hasError(diagnostics)) {
             std::set<fs::path> reported;
             for (const Surface& surface : scene.surfaces) {
                 if (surface.texture.path.empty())

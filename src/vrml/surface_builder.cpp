@@ -1,6 +1,7 @@
 #include "surface_builder.h"
 
 #include "normals.h"
+#include "page_warmer.h"
 #include "primitives.h"
 #include "triangulate.h"
 #include "url.h"
@@ -13,6 +14,8 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <string_view>
+#include <utility>
 
 namespace fdp::vrml {
 
@@ -112,6 +115,139 @@ void applyTextureTransform(const Node* tt, std::vector<glm::vec2>& uv)
 
 glm::vec4 colorAt(const std::vector<float>& f, std::size_t i) { return {f[3 * i], f[3 * i + 1], f[3 * i + 2], 1.0f}; }
 
+// Empties the numbers of `field` of `node` when the instance may release them (ShapeInstance::releasable).
+void release(const ShapeInstance& instance, const Node* node, std::string_view field)
+{
+    if (!node || !instance.releasable || !instance.releasable->contains(node))
+        return;
+    // The flattener was handed the file to consume (flattenSceneConsuming), so the node is not const there.
+    if (Field* f = const_cast<Node*>(node)->find(field)) {
+        std::vector<float>().swap(f->value.floats);
+        std::vector<std::int32_t>().swap(f->value.ints);
+    }
+}
+
+// At least as many triangles as the faces of `coordIndex` give: k - 2 for a face of k >= 3 corners.
+std::size_t triangleBound(const std::vector<std::int32_t>& coordIndex)
+{
+    std::size_t bound = 0, run = 0;
+    for (const std::int32_t v : coordIndex) {
+        if (v >= 0) {
+            ++run;
+            continue;
+        }
+        bound += run > 2 ? run - 2 : 0;
+        run = 0;
+    }
+    return bound + (run > 2 ? run - 2 : 0);
+}
+
+// The faces of `coordIndex` split into triangles: calls `emit(a, b, c, face)` with the places in coordIndex of
+// each triangle's corners, wound as the surface is drawn (`flip` reverses them), and the face's number. Faces
+// with a bad index or a non-finite point, and faces of fewer than three corners, are reported and skipped.
+template <typename Emit>
+void forEachTriangle(const std::vector<std::int32_t>& coordIndex, const std::vector<glm::vec3>& positions,
+                     const std::vector<bool>& finite, bool convex, bool flip, WarningSink& warn,
+                     SourcePos coordIndexPos, Emit&& emit)
+{
+    const std::size_t n = positions.size();
+    std::vector<glm::vec3> polygon;
+    std::vector<std::uint32_t> slots;
+    std::vector<std::array<std::uint32_t, 3>> local;
+    std::uint32_t face = 0;
+    std::size_t k = n == 0 ? coordIndex.size() : 0;  // without points every face would be reported: say it once
+    while (k < coordIndex.size()) {
+        slots.clear();
+        bool bad = false;
+        for (; k < coordIndex.size() && coordIndex[k] >= 0; ++k)
+            slots.push_back(std::uint32_t(k));
+        const bool terminated = k < coordIndex.size();
+        if (terminated && coordIndex[k] != -1) {
+            warn.add(coordIndexPos, "face " + std::to_string(face) + " ends with " + std::to_string(coordIndex[k]) +
+                                        " instead of -1; the face is skipped");
+            bad = true;
+        }
+        ++k;
+        for (std::uint32_t s : slots) {
+            const std::int32_t v = coordIndex[s];
+            if (std::size_t(v) >= n) {
+                warn.add(coordIndexPos, "face " + std::to_string(face) + " uses vertex " + std::to_string(v) +
+                                            " but the Coordinate has " + std::to_string(n) +
+                                            " points; the face is skipped");
+                bad = true;
+                break;
+            }
+            if (!finite[std::size_t(v)])
+                bad = true;
+        }
+        if (!bad && slots.size() == 3) {
+            emit(slots[0], slots[flip ? 2 : 1], slots[flip ? 1 : 2], face);
+        } else if (!bad && slots.size() > 3) {
+            polygon.clear();
+            for (std::uint32_t s : slots)
+                polygon.push_back(positions[std::size_t(coordIndex[s])]);
+            local.clear();
+            triangulatePolygon(polygon, convex, local);
+            for (const auto& t : local) {
+                std::array<std::uint32_t, 3> tri{slots[t[0]], slots[t[1]], slots[t[2]]};
+                if (flip)
+                    std::swap(tri[1], tri[2]);
+                emit(tri[0], tri[1], tri[2], face);
+            }
+        } else if (!bad && !slots.empty()) {
+            warn.add(coordIndexPos, "face " + std::to_string(face) + " has " + std::to_string(slots.size()) +
+                                        " vertices; a face needs at least 3 and is skipped");
+        }
+        ++face;
+    }
+}
+
+// The attribute nodes of an IndexedFaceSet whose every attribute is indexed like its points (the common export),
+// or nothing when one is not. Then render vertex i is point i and shares the surface's triangles, which
+// buildPerPointSurface builds without any per-corner table. Decided before the faces are read, from what cannot
+// fail later: given per-vertex normals, texture coordinates and colours (each optional but the normals) of the
+// right node types with at least one entry per point and an index that is empty or equal to coordIndex.
+struct PerPointAttributes {
+    const Node* normal = nullptr;
+    const Node* texCoord = nullptr;  // null: none given (the default mapping when the Shape is textured)
+    const Node* color = nullptr;     // null: no colours
+};
+
+std::optional<PerPointAttributes> perPointAttributes(const Node& ifs, std::size_t n,
+                                                     const std::vector<std::int32_t>& coordIndex)
+{
+    const auto sameAsCoordIndex = [&](std::string_view field) {
+        const std::vector<std::int32_t>* index = ifs.getInts(field);
+        return !index || index->empty() || *index == coordIndex;
+    };
+    PerPointAttributes a;
+    const NodePtr normal = ifs.getNode("normal");
+    if (!normal || normal->type != "Normal" || !normal->getFloats("vector") ||
+        normal->getFloats("vector")->size() / 3 < n || !ifs.getBool("normalPerVertex", true) ||
+        !sameAsCoordIndex("normalIndex"))
+        return std::nullopt;
+    a.normal = normal.get();
+    if (const NodePtr texCoord = ifs.getNode("texCoord")) {
+        if (texCoord->type != "TextureCoordinate")
+            return std::nullopt;
+        if (const std::vector<float>* uv = texCoord->getFloats("point")) {
+            if (uv->size() / 2 < n || !sameAsCoordIndex("texCoordIndex"))
+                return std::nullopt;
+            a.texCoord = texCoord.get();
+        }
+    }
+    if (const NodePtr color = ifs.getNode("color")) {
+        if (color->type != "Color")
+            return std::nullopt;
+        if (const std::vector<float>* c = color->getFloats("color")) {
+            if (c->size() / 3 < n || !ifs.getBool("colorPerVertex", true) || !sameAsCoordIndex("colorIndex"))
+                return std::nullopt;
+            a.color = color.get();
+        }
+    }
+    return a;
+}
+
 }  // namespace
 
 void readAppearance(const Node* appearance, const std::string& modelFile, Material& material, bool& hasMaterial,
@@ -207,7 +343,70 @@ void readAppearance(const Node* appearance, const std::string& modelFile, Materi
     }
 }
 
-Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
+namespace {
+
+// The surface of an IndexedFaceSet whose attributes are all indexed like its points (perPointAttributes): the
+// triangles straight from coordIndex, render vertex i for point i, and no render triangles of its own
+// (Surface::renderTriangles gives the surface's). `surface` holds the positions already; each parsed array is
+// released (when the instance may) as soon as it has been read.
+void buildPerPointSurface(const ShapeInstance& instance, const PerPointAttributes& a, const Node* coordNode,
+                          const std::vector<std::int32_t>& coordIndex, const std::vector<bool>& finite,
+                          Surface& surface, WarningSink& warn)
+{
+    const Node& ifs = *instance.geometry;
+    const glm::mat4& m = instance.matrix;
+    const std::size_t n = surface.positions.size();
+    const bool convex = ifs.getBool("convex", true);
+    const bool flip = !ifs.getBool("ccw", true) != (glm::determinant(glm::mat3(m)) < 0.0f);
+
+    forEachTriangle(coordIndex, surface.positions, finite, convex, flip, warn, fieldPos(ifs, "coordIndex"),
+                    [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t) {
+                        surface.triangles.push_back({{std::uint32_t(coordIndex[a]), std::uint32_t(coordIndex[b]),
+                                                      std::uint32_t(coordIndex[c])}});
+                    });
+    for (const char* index : {"coordIndex", "normalIndex", "texCoordIndex", "colorIndex"})
+        release(instance, &ifs, index);
+
+    RenderMesh& r = surface.render;
+    if (!a.texCoord && surface.hasTexture && n > 0)
+        r.texCoords = defaultTexCoords(*coordNode->getFloats("point"));  // n > 0: the points are there
+    release(instance, coordNode, "point");
+
+    const std::vector<float>& givenNormals = *a.normal->getFloats("vector");
+    const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(m));
+    r.normals.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec3 nrm = normalMatrix * vec3At(givenNormals, i);
+        const float len = glm::length(nrm);
+        r.normals[i] = len > 0.0f && std::isfinite(len) ? nrm / len : glm::vec3(0, 0, 1);
+    }
+    release(instance, a.normal, "vector");
+
+    r.positionOf.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+        r.positionOf[i] = std::uint32_t(i);
+
+    if (a.texCoord) {
+        const std::vector<float>& tp = *a.texCoord->getFloats("point");
+        r.texCoords.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+            r.texCoords[i] = {tp[2 * i], tp[2 * i + 1]};
+        release(instance, a.texCoord, "point");
+    }
+    if (!r.texCoords.empty() && instance.appearance)
+        applyTextureTransform(instance.appearance->getNode("textureTransform").get(), r.texCoords);
+
+    if (a.color) {
+        const std::vector<float>& cf = *a.color->getFloats("color");
+        r.colors.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+            r.colors[i] = colorAt(cf, i);
+        release(instance, a.color, "color");
+    }
+}
+
+// Everything but the release of the parsed arrays.
+Surface buildSurfaceOnly(const ShapeInstance& instance, Diagnostics& diagnostics)
 {
     const Node& ifs = *instance.geometry;
     Surface surface;
@@ -231,6 +430,55 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
     const std::size_t n = points.size() / 3;
 
     const glm::mat4& m = instance.matrix;
+    const std::vector<std::int32_t>& coordIndex = ifs.getInts("coordIndex") ? *ifs.getInts("coordIndex") : kNoInts;
+    const std::optional<PerPointAttributes> perPoint = perPointAttributes(ifs, n, coordIndex);
+    const std::size_t bound = triangleBound(coordIndex);
+    RenderMesh& r = surface.render;
+
+    // What is built below, reserved now, so that the pages of a big surface are faulted in on another core
+    // while this one computes. Render vertices: about one per point or per texture coordinate.
+    std::vector<std::array<std::uint32_t, 3>> cornerSlots;
+    std::vector<std::uint32_t> faceOf;
+    std::vector<std::uint32_t> head, next, renderNormal, renderUv, renderColor;
+    PageWarmer warmer;
+    {
+        surface.triangles.reserve(bound);
+        warmer.add(surface.triangles, bound);
+        std::size_t renderVertices = n;
+        const NodePtr texCoord = ifs.getNode("texCoord");
+        const std::vector<float>* uvs = texCoord ? texCoord->getFloats("point") : nullptr;
+        const bool textured = perPoint ? perPoint->texCoord != nullptr : uvs || surface.hasTexture;
+        if (!perPoint) {
+            renderVertices = std::max(renderVertices, uvs ? uvs->size() / 2 : 0);
+            renderVertices += renderVertices / 64;
+            cornerSlots.reserve(bound);
+            faceOf.reserve(bound);
+            head.reserve(n);
+            r.triangles.reserve(bound);
+            next.reserve(renderVertices);
+            renderNormal.reserve(renderVertices);
+            warmer.add(cornerSlots, bound);
+            warmer.add(faceOf, bound);
+            warmer.add(head, n);
+            warmer.add(r.triangles, bound);
+            warmer.add(next, renderVertices);
+            warmer.add(renderNormal, renderVertices);
+            if (textured) {
+                renderUv.reserve(renderVertices);
+                warmer.add(renderUv, renderVertices);
+            }
+        }
+        r.positionOf.reserve(renderVertices);
+        r.normals.reserve(renderVertices);
+        warmer.add(r.positionOf, renderVertices);
+        warmer.add(r.normals, renderVertices);
+        if (textured) {
+            r.texCoords.reserve(renderVertices);
+            warmer.add(r.texCoords, renderVertices);
+        }
+        warmer.start();
+    }
+
     surface.positions.resize(n);
     std::vector<bool> finite(n, true);
     for (std::size_t i = 0; i < n; ++i) {
@@ -243,64 +491,21 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
         surface.positions[i] = glm::vec3(m * glm::vec4(p, 1.0f));
     }
 
-    const std::vector<std::int32_t>& coordIndex = ifs.getInts("coordIndex") ? *ifs.getInts("coordIndex") : kNoInts;
     const SourcePos coordIndexPos = fieldPos(ifs, "coordIndex");
     const bool convex = ifs.getBool("convex", true);
     const bool flip = !ifs.getBool("ccw", true) != (glm::determinant(glm::mat3(m)) < 0.0f);
 
-    // Triangles with, for each corner, its place k in coordIndex (the attribute indices are read at the same k).
-    std::vector<std::array<std::uint32_t, 3>> cornerSlots;
-    std::vector<std::uint32_t> faceOf;
-    cornerSlots.reserve(coordIndex.size());
-    faceOf.reserve(coordIndex.size());
-    std::vector<glm::vec3> polygon;
-    std::vector<std::uint32_t> slots;
-    std::vector<std::array<std::uint32_t, 3>> local;
-    std::uint32_t face = 0;
-    std::size_t k = n == 0 ? coordIndex.size() : 0;  // without points every face would be reported: say it once
-    while (k < coordIndex.size()) {
-        slots.clear();
-        bool bad = false;
-        for (; k < coordIndex.size() && coordIndex[k] >= 0; ++k)
-            slots.push_back(std::uint32_t(k));
-        const bool terminated = k < coordIndex.size();
-        if (terminated && coordIndex[k] != -1) {
-            warn.add(coordIndexPos, "face " + std::to_string(face) + " ends with " + std::to_string(coordIndex[k]) +
-                                        " instead of -1; the face is skipped");
-            bad = true;
-        }
-        ++k;
-        for (std::uint32_t s : slots) {
-            const std::int32_t v = coordIndex[s];
-            if (std::size_t(v) >= n) {
-                warn.add(coordIndexPos, "face " + std::to_string(face) + " uses vertex " + std::to_string(v) +
-                                            " but the Coordinate has " + std::to_string(n) +
-                                            " points; the face is skipped");
-                bad = true;
-                break;
-            }
-            if (!finite[std::size_t(v)])
-                bad = true;
-        }
-        if (!bad && slots.size() >= 3) {
-            polygon.clear();
-            for (std::uint32_t s : slots)
-                polygon.push_back(surface.positions[std::size_t(coordIndex[s])]);
-            local.clear();
-            triangulatePolygon(polygon, convex, local);
-            for (const auto& t : local) {
-                std::array<std::uint32_t, 3> tri{slots[t[0]], slots[t[1]], slots[t[2]]};
-                if (flip)
-                    std::swap(tri[1], tri[2]);
-                cornerSlots.push_back(tri);
-                faceOf.push_back(face);
-            }
-        } else if (!bad && !slots.empty()) {
-            warn.add(coordIndexPos, "face " + std::to_string(face) + " has " + std::to_string(slots.size()) +
-                                        " vertices; a face needs at least 3 and is skipped");
-        }
-        ++face;
+    if (perPoint) {
+        buildPerPointSurface(instance, *perPoint, coordNode.get(), coordIndex, finite, surface, warn);
+        return surface;
     }
+
+    // Triangles with, for each corner, its place k in coordIndex (the attribute indices are read at the same k).
+    forEachTriangle(coordIndex, surface.positions, finite, convex, flip, warn, coordIndexPos,
+                    [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t face) {
+                        cornerSlots.push_back({a, b, c});
+                        faceOf.push_back(face);
+                    });
 
     surface.triangles.resize(cornerSlots.size());
     for (std::size_t t = 0; t < cornerSlots.size(); ++t)
@@ -405,7 +610,6 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
                                                       " colors); colors are ignored");
     }
 
-    RenderMesh& r = surface.render;
     // The common export: every attribute indexed like the points. Then render vertex i is point i.
     const bool identity = givenNormals && normalPerVertex && sameAsCoordIndex(*normalIndex) &&
                           givenNormals->size() / 3 >= n &&
@@ -422,17 +626,13 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
             r.texCoords.assign(uvTable.begin(), uvTable.begin() + std::ptrdiff_t(n));
         if (hasColor)
             r.colors.assign(colorTable.begin(), colorTable.begin() + std::ptrdiff_t(n));
-        r.triangles = surface.triangles;
+        std::vector<Triangle>().swap(r.triangles);  // reserved above: the surface's are used
         return surface;
     }
 
     // Otherwise corners of one point with equal attributes share one render vertex. The candidates of a point
     // are chained through `next`, so the search stays local and needs no hash map.
-    std::vector<std::uint32_t> head(n, kNone);
-    std::vector<std::uint32_t> next, renderNormal, renderUv, renderColor;
-    next.reserve(n);
-    renderNormal.reserve(n);
-    r.positionOf.reserve(n);
+    head.assign(n, kNone);
     r.triangles.resize(cornerSlots.size());
     for (std::size_t c = 0; c < corners; ++c) {
         const std::uint32_t pos = surface.triangles[c / 3].v[c % 3];
@@ -475,6 +675,23 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
         r.colors.resize(renderColor.size());
         for (std::size_t i = 0; i < renderColor.size(); ++i)
             r.colors[i] = colorTable[renderColor[i]];
+    }
+    return surface;
+}
+
+}  // namespace
+
+Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
+{
+    Surface surface = buildSurfaceOnly(instance, diagnostics);
+    if (instance.releasable) {
+        // Whatever the per-point path has not released yet, and everything after the general one.
+        const Node& ifs = *instance.geometry;
+        for (const char* index : {"coordIndex", "normalIndex", "texCoordIndex", "colorIndex"})
+            release(instance, &ifs, index);
+        for (const auto& [field, values] : {std::pair{"coord", "point"}, std::pair{"normal", "vector"},
+                                            std::pair{"texCoord", "point"}, std::pair{"color", "color"}})
+            release(instance, ifs.getNode(field).get(), values);
     }
     return surface;
 }

@@ -7,6 +7,7 @@
 #include <glm/mat4x4.hpp>
 
 #include <string>
+#include <unordered_set>
 
 namespace fdp::vrml {
 
@@ -18,6 +19,10 @@ struct ShapeInstance {
     const Node* appearance = nullptr;
     glm::mat4 matrix{1.0f};
     std::string name;
+    // Nodes whose parsed arrays no other instance reads, in a file that is dropped after flattening
+    // (flattenSceneConsuming): buildSurface empties them once it has read them, so the arrays it builds next
+    // reuse their memory. Null: every node is kept as it is.
+    const std::unordered_set<const Node*>* releasable = nullptr;
 };
 
 // Builds the surface of a Shape whose geometry is an IndexedFaceSet (ISO/IEC 14772-1, 6.23): world-space

@@ -292,10 +292,14 @@ std::size_t triangulatePolygon(std::span<const glm::vec3> points, bool convex,
         out.push_back({0u, 1u, 2u});
         return 1;
     }
+    if (convex) {
+        appendFan(n, out);
+        return n - 2;
+    }
     const glm::vec3 normal = newellNormal(points);
     const bool usable = std::isfinite(normal.x) && std::isfinite(normal.y) && std::isfinite(normal.z) &&
                         (normal.x != 0.0f || normal.y != 0.0f || normal.z != 0.0f);
-    if (convex || !usable) {
+    if (!usable) {
         // No plane to work in (collinear, coincident or non-finite corners): any n-2 triangles are as good.
         appendFan(n, out);
         return n - 2;
