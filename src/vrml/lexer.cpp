@@ -1,5 +1,7 @@
 #include "lexer.h"
 
+#include "page_warmer.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -591,10 +593,21 @@ bool parseRun(const char* p, const char* end, std::vector<T>& out, std::uint64_t
 
 }  // namespace
 
+// The next, larger block for the array being read: allocated once the array fills half of its own, and faulted in
+// by the helper a slice per window, so that growing is a copy into ready pages instead of this thread waiting
+// for the kernel to clear them.
+template <typename T>
+struct SpareBlock {
+    std::vector<T> block;
+    std::size_t warmed = 0;  // elements from the start whose pages the helper has faulted in
+};
+
 struct Lexer::Bulk {
     HalfWorker worker;
     std::vector<float> floats;
     std::vector<std::int32_t> ints;
+    SpareBlock<float> spareFloats;
+    SpareBlock<std::int32_t> spareInts;
 };
 
 Lexer::~Lexer() = default;
@@ -605,38 +618,44 @@ Lexer::~Lexer() = default;
 template <typename T>
 bool Lexer::readNumbersInBulk(std::vector<T>& out)
 {
-    constexpr std::size_t kMinBulk = 256 * 1024;
+    // Below this many bytes, handing half to the helper costs more than it saves.
+    constexpr std::size_t kMinBulk = 64 * 1024;
+    // After a run that failed, the careful path reads up to its end before bulk is tried again.
+    if (m_input.baseOffset() + std::uint64_t(m_p - m_input.begin()) < m_bulkRetryAt)
+        return false;
+    // Slide the window on rather than read the tail of this one number by number.
+    if (std::size_t(m_input.end() - m_p) < Input::kChunk && !m_input.atEof())
+        ensure(Input::kChunk);
     const char* const begin = m_p;
     const char* const windowEnd = m_input.end();
     if (std::size_t(windowEnd - begin) < kMinBulk)
         return false;
-    // After a run that failed, the careful path reads up to its end before bulk is tried again.
-    const std::uint64_t here = m_input.baseOffset() + std::uint64_t(begin - m_input.begin());
-    if (here < m_bulkRetryAt)
-        return false;
-    // Whatever makes this window unfit for bulk holds for the rest of it: do not look again before its end.
-    const auto notHere = [&] {
-        m_bulkRetryAt = m_input.baseOffset() + std::uint64_t(windowEnd - m_input.begin());
+    // Whatever makes this stretch unfit for bulk holds up to `until`: do not look again before it. (Up to the
+    // end of the array, not of the window: the next array in the window may well be fit.)
+    const auto notBefore = [&](const char* until) {
+        m_bulkRetryAt = m_input.baseOffset() + std::uint64_t(until - m_input.begin());
         return false;
     };
     const std::size_t span = std::size_t(windowEnd - begin);
     const char* stop = static_cast<const char*>(std::memchr(begin, ']', span));
     if (std::memchr(begin, '#', std::size_t((stop ? stop : windowEnd) - begin)))
-        return notHere();  // comments inside the array: the careful path
+        return notBefore(stop ? stop : windowEnd);  // comments inside the array: the careful path
     if (!stop) {
         if (m_input.atEof())
-            return notHere();
+            return notBefore(windowEnd);
         stop = windowEnd;
         while (stop > begin && stop[-1] != '\n')
             --stop;  // a number may continue in the next window: stop at the last line end
+        if (std::size_t(stop - begin) < kMinBulk)
+            return notBefore(windowEnd);  // long lines: this window is read the careful way
     }
     if (std::size_t(stop - begin) < kMinBulk)
-        return notHere();
+        return notBefore(stop);  // the array ends soon: read its tail the careful way, then look again
     const char* middle = begin + (stop - begin) / 2;
     while (middle < stop && *middle != '\n')
         ++middle;
     if (middle == stop)
-        return notHere();
+        return notBefore(stop);
     ++middle;
     if (!m_bulk)
         m_bulk = std::make_unique<Bulk>();
@@ -646,16 +665,50 @@ bool Lexer::readNumbersInBulk(std::vector<T>& out)
         else
             return m_bulk->ints;
     }();
+    SpareBlock<T>& spare = [this]() -> SpareBlock<T>& {
+        if constexpr (std::is_same_v<T, float>)
+            return m_bulk->spareFloats;
+        else
+            return m_bulk->spareInts;
+    }();
     second.clear();
     std::uint64_t secondLines = 0;
     const char* secondLineStart = nullptr;
     bool secondOk = false;
-    m_bulk->worker.start([&] { secondOk = parseRun(middle, stop, second, secondLines, secondLineStart); });
     const std::size_t before = out.size();
     // Grow geometrically: reserving just this window's share each time would copy the whole array each time.
-    const std::size_t needed = before + std::size_t(stop - begin) / 6;
-    if (out.capacity() < needed)
-        out.reserve(std::max(needed, 2 * out.capacity()));
+    const std::size_t share = std::size_t(stop - begin) / 6;
+    const std::size_t needed = before + share;
+    if (out.capacity() < needed) {
+        if (spare.block.capacity() >= needed) {
+            spare.block.assign(out.begin(), out.end());
+            out.swap(spare.block);
+            std::vector<T>().swap(spare.block);
+        } else {
+            out.reserve(std::max(needed, 2 * out.capacity()));
+        }
+        spare.warmed = 0;
+    }
+    if (2 * out.size() >= out.capacity() && spare.block.capacity() < 2 * out.capacity()) {
+        std::vector<T>().swap(spare.block);
+        spare.block.reserve(2 * out.capacity());
+        spare.warmed = 0;
+    }
+    // Having converted its half, the helper faults in the pages the next window will fill, which this thread
+    // would otherwise wait for (it also copies the helper's numbers in), and a slice of the spare block.
+    const std::size_t warmEnd = std::min(out.capacity(), needed + 2 * share);
+    const T* const warmFrom = out.data() + needed;
+    const std::size_t warmBytes = warmEnd > needed ? (warmEnd - needed) * sizeof(T) : 0;
+    const std::size_t spareEnd =
+        std::min(std::min(spare.block.capacity(), out.capacity() + 2 * share), spare.warmed + 4 * share);
+    const T* const spareFrom = spare.block.data() + spare.warmed;
+    const std::size_t spareBytes = spareEnd > spare.warmed ? (spareEnd - spare.warmed) * sizeof(T) : 0;
+    spare.warmed = std::max(spare.warmed, spareEnd);
+    m_bulk->worker.start([&, warmFrom, warmBytes, spareFrom, spareBytes] {
+        secondOk = parseRun(middle, stop, second, secondLines, secondLineStart);
+        prefaultForWriting(warmFrom, warmBytes);
+        prefaultForWriting(spareFrom, spareBytes);
+    });
     std::uint64_t firstLines = 0;
     const char* firstLineStart = nullptr;
     const bool firstOk = parseRun(begin, middle, out, firstLines, firstLineStart);

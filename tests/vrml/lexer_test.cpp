@@ -271,6 +271,52 @@ TEST(Lexer, BulkArraysMatchTheCarefulPath)
     unlink(path.c_str());
 }
 
+// Arrays of every length one after the other, some ending inside a window and the next one starting there, one
+// with a comment and one on a single long line: each must come out whole whichever path reads which part.
+TEST(Lexer, ArraysOfEveryLengthInARowMatchTheCarefulPath)
+{
+    std::string text;
+    std::vector<std::vector<std::int32_t>> expected;
+    int lines = 0;
+    int value = 0;
+    for (const std::size_t bytes :
+         {std::size_t(5000), std::size_t(70000), std::size_t(300000), std::size_t(40), std::size_t(900000),
+          std::size_t(200000), std::size_t(2500000), std::size_t(130000)}) {
+        std::vector<std::int32_t>& array = expected.emplace_back();
+        const bool oneLine = bytes == 200000;
+        const std::size_t start = text.size();
+        for (int i = 0; text.size() - start < bytes; ++i, ++value) {
+            array.push_back(value % 9 == 8 ? -1 : value % 65537);
+            text += std::to_string(array.back());
+            const bool lineEnd = !oneLine && i % 4 == 3;
+            text += lineEnd ? ",\n" : ", ";
+            lines += lineEnd;
+            if (bytes == 300000 && i == 20000) {
+                text += "# a comment in the middle\n";
+                ++lines;
+            }
+        }
+        text += "]\n";
+        ++lines;
+    }
+    text += "end";
+    const std::string path = writeTemp(text);
+    std::string error;
+    auto input = Input::openFile(path, error);
+    ASSERT_TRUE(input) << error;
+    Lexer lexer(*input);
+    for (std::size_t a = 0; a < expected.size(); ++a) {
+        SCOPED_TRACE("array " + std::to_string(a));
+        std::vector<std::int32_t> ints;
+        ASSERT_TRUE(lexer.readInts(ints));
+        EXPECT_EQ(ints, expected[a]);
+        ASSERT_TRUE(lexer.accept(']'));
+    }
+    EXPECT_EQ(lexer.pos().line, lines + 1);
+    EXPECT_EQ(lexer.pos().column, 1);
+    unlink(path.c_str());
+}
+
 TEST(Lexer, BadNumberDeepInABulkArrayIsReportedWhereItIs)
 {
     std::string text;
