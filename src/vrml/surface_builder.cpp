@@ -248,6 +248,28 @@ std::optional<PerPointAttributes> perPointAttributes(const Node& ifs, std::size_
     return a;
 }
 
+// The first attribute index of a surface's corners, in order, that falls outside [0, count): checked while the
+// faces are read instead of in another pass over the corners.
+struct IndexCheck {
+    const std::vector<std::int32_t>* index = nullptr;  // null: the attribute is not given
+    bool perVertex = true;
+    std::size_t count = 0;
+    std::optional<std::int64_t> bad;
+
+    void corner(const std::vector<std::int32_t>& coordIndex, std::uint32_t slot, std::uint32_t face)
+    {
+        if (!index || bad)
+            return;
+        std::int64_t idx;
+        if (perVertex)
+            idx = index->empty() ? coordIndex[slot] : (slot < index->size() ? (*index)[slot] : -1);
+        else
+            idx = index->empty() ? std::int64_t(face) : (face < index->size() ? (*index)[face] : -1);
+        if (idx < 0 || std::size_t(idx) >= count)
+            bad = idx;
+    }
+};
+
 }  // namespace
 
 void readAppearance(const Node* appearance, const std::string& modelFile, Material& material, bool& hasMaterial,
@@ -500,11 +522,30 @@ Surface buildSurfaceOnly(const ShapeInstance& instance, Diagnostics& diagnostics
         return surface;
     }
 
+    // The attributes given, as the checks below will find them (a node of the wrong type is not used).
+    IndexCheck normalCheck, uvCheck, colorCheck;
+    const auto given = [&](IndexCheck& check, const char* field, std::string_view type, const char* values,
+                           std::size_t per, const char* indexField, bool perVertex) {
+        const NodePtr node = ifs.getNode(field);
+        const std::vector<float>* v = node && node->type == type ? node->getFloats(values) : nullptr;
+        if (!v)
+            return;
+        check.index = ifs.getInts(indexField) ? ifs.getInts(indexField) : &kNoInts;
+        check.perVertex = perVertex;
+        check.count = v->size() / per;
+    };
+    given(normalCheck, "normal", "Normal", "vector", 3, "normalIndex", ifs.getBool("normalPerVertex", true));
+    given(uvCheck, "texCoord", "TextureCoordinate", "point", 2, "texCoordIndex", true);
+    given(colorCheck, "color", "Color", "color", 3, "colorIndex", ifs.getBool("colorPerVertex", true));
+
     // Triangles with, for each corner, its place k in coordIndex (the attribute indices are read at the same k).
     forEachTriangle(coordIndex, surface.positions, finite, convex, flip, warn, coordIndexPos,
                     [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t face) {
                         cornerSlots.push_back({a, b, c});
                         faceOf.push_back(face);
+                        for (IndexCheck* check : {&normalCheck, &uvCheck, &colorCheck})
+                            for (const std::uint32_t slot : {a, b, c})
+                                check->corner(coordIndex, slot, face);
                     });
 
     surface.triangles.resize(cornerSlots.size());
@@ -524,16 +565,6 @@ Surface buildSurfaceOnly(const ShapeInstance& instance, Diagnostics& diagnostics
         const std::uint32_t f = faceOf[c / 3];
         return index.empty() ? std::int64_t(f) : (f < index.size() ? index[f] : -1);
     };
-    // The attribute indices of every corner must lie in [0, count); returns the first bad one, if any.
-    auto firstBad = [&](const std::vector<std::int32_t>& index, bool perVertex,
-                        std::size_t count) -> std::optional<std::int64_t> {
-        for (std::size_t c = 0; c < corners; ++c) {
-            const std::int64_t idx = indexAt(index, perVertex, c);
-            if (idx < 0 || std::size_t(idx) >= count)
-                return idx;
-        }
-        return std::nullopt;
-    };
     auto sameAsCoordIndex = [&](const std::vector<std::int32_t>& index) {
         return index.empty() || index == coordIndex;
     };
@@ -547,7 +578,7 @@ Surface buildSurfaceOnly(const ShapeInstance& instance, Diagnostics& diagnostics
         givenNormals = normalNode->getFloats("vector");
         normalIndex = ifs.getInts("normalIndex") ? ifs.getInts("normalIndex") : &kNoInts;
         normalPerVertex = ifs.getBool("normalPerVertex", true);
-        const auto bad = firstBad(*normalIndex, normalPerVertex, givenNormals->size() / 3);
+        const auto bad = normalCheck.bad;
         if (bad) {
             warn.add(fieldPos(ifs, "normalIndex"), "normal index " + std::to_string(*bad) + " is out of range (" +
                                                        std::to_string(givenNormals->size() / 3) +
@@ -576,7 +607,7 @@ Surface buildSurfaceOnly(const ShapeInstance& instance, Diagnostics& diagnostics
         for (std::size_t i = 0; i < uvTable.size(); ++i)
             uvTable[i] = {tp[2 * i], tp[2 * i + 1]};
         texIndex = ifs.getInts("texCoordIndex") ? ifs.getInts("texCoordIndex") : &kNoInts;
-        const auto bad = firstBad(*texIndex, true, uvTable.size());
+        const auto bad = uvCheck.bad;
         hasUv = !bad;
         if (bad) {
             warn.add(fieldPos(ifs, "texCoordIndex"), "texture coordinate index " + std::to_string(*bad) +
@@ -602,7 +633,7 @@ Surface buildSurfaceOnly(const ShapeInstance& instance, Diagnostics& diagnostics
             colorTable[i] = colorAt(cf, i);
         colorIndex = ifs.getInts("colorIndex") ? ifs.getInts("colorIndex") : &kNoInts;
         colorPerVertex = ifs.getBool("colorPerVertex", true);
-        const auto bad = firstBad(*colorIndex, colorPerVertex, colorTable.size());
+        const auto bad = colorCheck.bad;
         hasColor = !bad;
         if (bad)
             warn.add(fieldPos(ifs, "colorIndex"), "color index " + std::to_string(*bad) + " is out of range (" +
