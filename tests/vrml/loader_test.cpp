@@ -385,6 +385,10 @@ TEST(Loader, InlineLoadsRelativeFilesAndGuardsCycles)
     EXPECT_EQ(r.scene->surfaces[0].name, "EyeShape");
     expectNear(r.scene->surfaces[0].positions[0], {0, 0, 5});
     expectNear(r.scene->surfaces[1].positions[0], {0, 0, 0});
+    for (const Surface& s : r.scene->surfaces) {  // loading releases parsed arrays, but not those of a shared file
+        EXPECT_EQ(s.positions.size(), 4u);
+        EXPECT_EQ(s.triangles.size(), 2u);
+    }
     const std::string all = messages(r);
     EXPECT_NE(all.find("is not fetched"), std::string::npos) << all;
     EXPECT_NE(all.find("includes itself"), std::string::npos) << all;
