@@ -9,6 +9,7 @@ add_library(fdp_vrml STATIC
   proto_expansion.cpp
   flatten.cpp
   surface_builder.cpp
+  decoration_builder.cpp
   loader.cpp
   scene.cpp
   triangulate.cpp
