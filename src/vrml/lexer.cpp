@@ -503,11 +503,13 @@ public:
         m_wake.notify_one();
         m_thread.join();
     }
-    void start(std::function<void()> job)
+    // Runs `job`, which wait() waits for, then `after`, which it does not: the next job starts once it is done.
+    void start(std::function<void()> job, std::function<void()> after = {})
     {
         {
             std::lock_guard<std::mutex> lock(m_mutex);
             m_job = std::move(job);
+            m_after = std::move(after);
             m_done = false;
         }
         m_wake.notify_one();
@@ -527,12 +529,19 @@ private:
             if (m_quit)
                 return;
             std::function<void()> job = std::move(m_job);
+            std::function<void()> after = std::move(m_after);
             m_job = nullptr;
+            m_after = nullptr;
             lock.unlock();
             job();
             lock.lock();
             m_done = true;
             m_finished.notify_one();
+            if (after) {
+                lock.unlock();
+                after();
+                lock.lock();
+            }
         }
     }
 
@@ -540,6 +549,7 @@ private:
     std::condition_variable m_wake;
     std::condition_variable m_finished;
     std::function<void()> m_job;
+    std::function<void()> m_after;
     bool m_done = true;
     bool m_quit = false;
     std::thread m_thread;
@@ -704,11 +714,12 @@ bool Lexer::readNumbersInBulk(std::vector<T>& out)
     const T* const spareFrom = spare.block.data() + spare.warmed;
     const std::size_t spareBytes = spareEnd > spare.warmed ? (spareEnd - spare.warmed) * sizeof(T) : 0;
     spare.warmed = std::max(spare.warmed, spareEnd);
-    m_bulk->worker.start([&, warmFrom, warmBytes, spareFrom, spareBytes] {
-        secondOk = parseRun(middle, stop, second, secondLines, secondLineStart);
-        prefaultForWriting(warmFrom, warmBytes);
-        prefaultForWriting(spareFrom, spareBytes);
-    });
+    // The faulting in is not waited for; should the memory be reallocated or freed meanwhile, it only costs time.
+    m_bulk->worker.start([&] { secondOk = parseRun(middle, stop, second, secondLines, secondLineStart); },
+                         [warmFrom, warmBytes, spareFrom, spareBytes] {
+                             prefaultForWriting(warmFrom, warmBytes);
+                             prefaultForWriting(spareFrom, spareBytes);
+                         });
     std::uint64_t firstLines = 0;
     const char* firstLineStart = nullptr;
     const bool firstOk = parseRun(begin, middle, out, firstLines, firstLineStart);
