@@ -9,10 +9,12 @@ add_library(fdp_vrml STATIC
   proto_expansion.cpp
   flatten.cpp
   surface_builder.cpp
+  decoration_builder.cpp
   loader.cpp
   scene.cpp
   triangulate.cpp
   normals.cpp
+  page_warmer.cpp
   primitives.cpp
   url.cpp
   scene_writer.cpp

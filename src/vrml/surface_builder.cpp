@@ -1,7 +1,9 @@
 #include "surface_builder.h"
 
+#include "builder_support.h"
+
 #include "normals.h"
-#include "primitives.h"
+#include "page_warmer.h"
 #include "triangulate.h"
 #include "url.h"
 
@@ -13,58 +15,14 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <string_view>
+#include <utility>
 
 namespace fdp::vrml {
 
 namespace {
 
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-// Past this many warnings of one kind in one surface, the rest are counted in a single line.
-constexpr int kWarningsPerKind = 5;
-
-class WarningSink {
-public:
-    WarningSink(Diagnostics& out, const Node& node) : m_out(out), m_node(node) {}
-    ~WarningSink()
-    {
-        if (m_dropped > 0)
-            m_out.push_back({Severity::Warning, m_node.file, m_node.pos,
-                             std::to_string(m_dropped) + " more problems like these in this " + m_node.type});
-    }
-    void add(SourcePos pos, std::string message)
-    {
-        if (m_count++ < kWarningsPerKind)
-            m_out.push_back({Severity::Warning, m_node.file, pos.line ? pos : m_node.pos, std::move(message)});
-        else
-            ++m_dropped;
-    }
-
-private:
-    Diagnostics& m_out;
-    const Node& m_node;
-    int m_count = 0;
-    int m_dropped = 0;
-};
-
-SourcePos fieldPos(const Node& node, std::string_view name)
-{
-    const Field* f = node.find(name);
-    return f ? f->pos : node.pos;
-}
-
-// The node of an SFNode field when it has the type the field takes; a warning and null otherwise.
-NodePtr typedNode(const Node& owner, std::string_view field, std::string_view type, Diagnostics& diagnostics)
-{
-    NodePtr n = owner.getNode(field);
-    if (!n || n->type == type)
-        return n;
-    diagnostics.push_back({Severity::Warning, owner.file, n->pos,
-                           "'" + std::string(field) + "' of " + owner.type + " takes a " + std::string(type) +
-                               " node but found " + n->type});
-    return nullptr;
-}
-
-glm::vec3 vec3At(const std::vector<float>& f, std::size_t i) { return {f[3 * i], f[3 * i + 1], f[3 * i + 2]}; }
 
 // The texture coordinates VRML97 assigns when none are given: the bounding box's longest side maps to s in
 // [0, 1], the second longest to t, with the same scale (6.23, "texCoord").
@@ -110,7 +68,160 @@ void applyTextureTransform(const Node* tt, std::vector<glm::vec2>& uv)
     }
 }
 
-glm::vec4 colorAt(const std::vector<float>& f, std::size_t i) { return {f[3 * i], f[3 * i + 1], f[3 * i + 2], 1.0f}; }
+// Empties the numbers of `field` of `node` when the instance may release them (ShapeInstance::releasable).
+void release(const ShapeInstance& instance, const Node* node, std::string_view field)
+{
+    if (!node || !instance.releasable || !instance.releasable->contains(node))
+        return;
+    // The flattener was handed the file to consume (flattenSceneConsuming), so the node is not const there.
+    if (Field* f = const_cast<Node*>(node)->find(field)) {
+        std::vector<float>().swap(f->value.floats);
+        std::vector<std::int32_t>().swap(f->value.ints);
+    }
+}
+
+// At least as many triangles as the faces of `coordIndex` give: k - 2 for a face of k >= 3 corners.
+std::size_t triangleBound(const std::vector<std::int32_t>& coordIndex)
+{
+    std::size_t bound = 0, run = 0;
+    for (const std::int32_t v : coordIndex) {
+        if (v >= 0) {
+            ++run;
+            continue;
+        }
+        bound += run > 2 ? run - 2 : 0;
+        run = 0;
+    }
+    return bound + (run > 2 ? run - 2 : 0);
+}
+
+// The faces of `coordIndex` split into triangles: calls `emit(a, b, c, face)` with the places in coordIndex of
+// each triangle's corners, wound as the surface is drawn (`flip` reverses them), and the face's number. Faces
+// with a bad index or a non-finite point, and faces of fewer than three corners, are reported and skipped.
+template <typename Emit>
+void forEachTriangle(const std::vector<std::int32_t>& coordIndex, const std::vector<glm::vec3>& positions,
+                     const std::vector<bool>& finite, bool convex, bool flip, WarningSink& warn,
+                     SourcePos coordIndexPos, Emit&& emit)
+{
+    const std::size_t n = positions.size();
+    std::vector<glm::vec3> polygon;
+    std::vector<std::uint32_t> slots;
+    std::vector<std::array<std::uint32_t, 3>> local;
+    std::uint32_t face = 0;
+    std::size_t k = n == 0 ? coordIndex.size() : 0;  // without points every face would be reported: say it once
+    while (k < coordIndex.size()) {
+        slots.clear();
+        bool bad = false;
+        for (; k < coordIndex.size() && coordIndex[k] >= 0; ++k)
+            slots.push_back(std::uint32_t(k));
+        const bool terminated = k < coordIndex.size();
+        if (terminated && coordIndex[k] != -1) {
+            warn.add(coordIndexPos, "face " + std::to_string(face) + " ends with " + std::to_string(coordIndex[k]) +
+                                        " instead of -1; the face is skipped");
+            bad = true;
+        }
+        ++k;
+        for (std::uint32_t s : slots) {
+            const std::int32_t v = coordIndex[s];
+            if (std::size_t(v) >= n) {
+                warn.add(coordIndexPos, "face " + std::to_string(face) + " uses vertex " + std::to_string(v) +
+                                            " but the Coordinate has " + std::to_string(n) +
+                                            " points; the face is skipped");
+                bad = true;
+                break;
+            }
+            if (!finite[std::size_t(v)])
+                bad = true;
+        }
+        if (!bad && slots.size() == 3) {
+            emit(slots[0], slots[flip ? 2 : 1], slots[flip ? 1 : 2], face);
+        } else if (!bad && slots.size() > 3) {
+            polygon.clear();
+            for (std::uint32_t s : slots)
+                polygon.push_back(positions[std::size_t(coordIndex[s])]);
+            local.clear();
+            triangulatePolygon(polygon, convex, local);
+            for (const auto& t : local) {
+                std::array<std::uint32_t, 3> tri{slots[t[0]], slots[t[1]], slots[t[2]]};
+                if (flip)
+                    std::swap(tri[1], tri[2]);
+                emit(tri[0], tri[1], tri[2], face);
+            }
+        } else if (!bad && !slots.empty()) {
+            warn.add(coordIndexPos, "face " + std::to_string(face) + " has " + std::to_string(slots.size()) +
+                                        " vertices; a face needs at least 3 and is skipped");
+        }
+        ++face;
+    }
+}
+
+// The attribute nodes of an IndexedFaceSet whose every attribute is indexed like its points (the common export),
+// or nothing when one is not. Then render vertex i is point i and shares the surface's triangles, which
+// buildPerPointSurface builds without any per-corner table. Decided before the faces are read, from what cannot
+// fail later: given per-vertex normals, texture coordinates and colours (each optional but the normals) of the
+// right node types with at least one entry per point and an index that is empty or equal to coordIndex.
+struct PerPointAttributes {
+    const Node* normal = nullptr;
+    const Node* texCoord = nullptr;  // null: none given (the default mapping when the Shape is textured)
+    const Node* color = nullptr;     // null: no colours
+};
+
+std::optional<PerPointAttributes> perPointAttributes(const Node& ifs, std::size_t n,
+                                                     const std::vector<std::int32_t>& coordIndex)
+{
+    const auto sameAsCoordIndex = [&](std::string_view field) {
+        const std::vector<std::int32_t>* index = ifs.getInts(field);
+        return !index || index->empty() || *index == coordIndex;
+    };
+    PerPointAttributes a;
+    const NodePtr normal = ifs.getNode("normal");
+    if (!normal || normal->type != "Normal" || !normal->getFloats("vector") ||
+        normal->getFloats("vector")->size() / 3 < n || !ifs.getBool("normalPerVertex", true) ||
+        !sameAsCoordIndex("normalIndex"))
+        return std::nullopt;
+    a.normal = normal.get();
+    if (const NodePtr texCoord = ifs.getNode("texCoord")) {
+        if (texCoord->type != "TextureCoordinate")
+            return std::nullopt;
+        if (const std::vector<float>* uv = texCoord->getFloats("point")) {
+            if (uv->size() / 2 < n || !sameAsCoordIndex("texCoordIndex"))
+                return std::nullopt;
+            a.texCoord = texCoord.get();
+        }
+    }
+    if (const NodePtr color = ifs.getNode("color")) {
+        if (color->type != "Color")
+            return std::nullopt;
+        if (const std::vector<float>* c = color->getFloats("color")) {
+            if (c->size() / 3 < n || !ifs.getBool("colorPerVertex", true) || !sameAsCoordIndex("colorIndex"))
+                return std::nullopt;
+            a.color = color.get();
+        }
+    }
+    return a;
+}
+
+// The first attribute index of a surface's corners, in order, that falls outside [0, count): checked while the
+// faces are read instead of in another pass over the corners.
+struct IndexCheck {
+    const std::vector<std::int32_t>* index = nullptr;  // null: the attribute is not given
+    bool perVertex = true;
+    std::size_t count = 0;
+    std::optional<std::int64_t> bad;
+
+    void corner(const std::vector<std::int32_t>& coordIndex, std::uint32_t slot, std::uint32_t face)
+    {
+        if (!index || bad)
+            return;
+        std::int64_t idx;
+        if (perVertex)
+            idx = index->empty() ? coordIndex[slot] : (slot < index->size() ? (*index)[slot] : -1);
+        else
+            idx = index->empty() ? std::int64_t(face) : (face < index->size() ? (*index)[face] : -1);
+        if (idx < 0 || std::size_t(idx) >= count)
+            bad = idx;
+    }
+};
 
 }  // namespace
 
@@ -207,7 +318,70 @@ void readAppearance(const Node* appearance, const std::string& modelFile, Materi
     }
 }
 
-Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
+namespace {
+
+// The surface of an IndexedFaceSet whose attributes are all indexed like its points (perPointAttributes): the
+// triangles straight from coordIndex, render vertex i for point i, and no render triangles of its own
+// (Surface::renderTriangles gives the surface's). `surface` holds the positions already; each parsed array is
+// released (when the instance may) as soon as it has been read.
+void buildPerPointSurface(const ShapeInstance& instance, const PerPointAttributes& a, const Node* coordNode,
+                          const std::vector<std::int32_t>& coordIndex, const std::vector<bool>& finite,
+                          Surface& surface, WarningSink& warn)
+{
+    const Node& ifs = *instance.geometry;
+    const glm::mat4& m = instance.matrix;
+    const std::size_t n = surface.positions.size();
+    const bool convex = ifs.getBool("convex", true);
+    const bool flip = !ifs.getBool("ccw", true) != (glm::determinant(glm::mat3(m)) < 0.0f);
+
+    forEachTriangle(coordIndex, surface.positions, finite, convex, flip, warn, fieldPos(ifs, "coordIndex"),
+                    [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t) {
+                        surface.triangles.push_back({{std::uint32_t(coordIndex[a]), std::uint32_t(coordIndex[b]),
+                                                      std::uint32_t(coordIndex[c])}});
+                    });
+    for (const char* index : {"coordIndex", "normalIndex", "texCoordIndex", "colorIndex"})
+        release(instance, &ifs, index);
+
+    RenderMesh& r = surface.render;
+    if (!a.texCoord && surface.hasTexture && n > 0)
+        r.texCoords = defaultTexCoords(*coordNode->getFloats("point"));  // n > 0: the points are there
+    release(instance, coordNode, "point");
+
+    const std::vector<float>& givenNormals = *a.normal->getFloats("vector");
+    const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(m));
+    r.normals.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec3 nrm = normalMatrix * vec3At(givenNormals, i);
+        const float len = glm::length(nrm);
+        r.normals[i] = len > 0.0f && std::isfinite(len) ? nrm / len : glm::vec3(0, 0, 1);
+    }
+    release(instance, a.normal, "vector");
+
+    r.positionOf.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+        r.positionOf[i] = std::uint32_t(i);
+
+    if (a.texCoord) {
+        const std::vector<float>& tp = *a.texCoord->getFloats("point");
+        r.texCoords.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+            r.texCoords[i] = {tp[2 * i], tp[2 * i + 1]};
+        release(instance, a.texCoord, "point");
+    }
+    if (!r.texCoords.empty() && instance.appearance)
+        applyTextureTransform(instance.appearance->getNode("textureTransform").get(), r.texCoords);
+
+    if (a.color) {
+        const std::vector<float>& cf = *a.color->getFloats("color");
+        r.colors.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+            r.colors[i] = colorAt(cf, i);
+        release(instance, a.color, "color");
+    }
+}
+
+// Everything but the release of the parsed arrays.
+Surface buildSurfaceOnly(const ShapeInstance& instance, Diagnostics& diagnostics)
 {
     const Node& ifs = *instance.geometry;
     Surface surface;
@@ -231,6 +405,55 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
     const std::size_t n = points.size() / 3;
 
     const glm::mat4& m = instance.matrix;
+    const std::vector<std::int32_t>& coordIndex = ifs.getInts("coordIndex") ? *ifs.getInts("coordIndex") : kNoInts;
+    const std::optional<PerPointAttributes> perPoint = perPointAttributes(ifs, n, coordIndex);
+    const std::size_t bound = triangleBound(coordIndex);
+    RenderMesh& r = surface.render;
+
+    // What is built below, reserved now, so that the pages of a big surface are faulted in on another core
+    // while this one computes. Render vertices: about one per point or per texture coordinate.
+    std::vector<std::array<std::uint32_t, 3>> cornerSlots;
+    std::vector<std::uint32_t> faceOf;
+    std::vector<std::uint32_t> head, next, renderNormal, renderUv, renderColor;
+    PageWarmer warmer;
+    {
+        surface.triangles.reserve(bound);
+        warmer.add(surface.triangles, bound);
+        std::size_t renderVertices = n;
+        const NodePtr texCoord = ifs.getNode("texCoord");
+        const std::vector<float>* uvs = texCoord ? texCoord->getFloats("point") : nullptr;
+        const bool textured = perPoint ? perPoint->texCoord != nullptr : uvs || surface.hasTexture;
+        if (!perPoint) {
+            renderVertices = std::max(renderVertices, uvs ? uvs->size() / 2 : 0);
+            renderVertices += renderVertices / 64;
+            cornerSlots.reserve(bound);
+            faceOf.reserve(bound);
+            head.reserve(n);
+            r.triangles.reserve(bound);
+            next.reserve(renderVertices);
+            renderNormal.reserve(renderVertices);
+            warmer.add(cornerSlots, bound);
+            warmer.add(faceOf, bound);
+            warmer.add(head, n);
+            warmer.add(r.triangles, bound);
+            warmer.add(next, renderVertices);
+            warmer.add(renderNormal, renderVertices);
+            if (textured) {
+                renderUv.reserve(renderVertices);
+                warmer.add(renderUv, renderVertices);
+            }
+        }
+        r.positionOf.reserve(renderVertices);
+        r.normals.reserve(renderVertices);
+        warmer.add(r.positionOf, renderVertices);
+        warmer.add(r.normals, renderVertices);
+        if (textured) {
+            r.texCoords.reserve(renderVertices);
+            warmer.add(r.texCoords, renderVertices);
+        }
+        warmer.start();
+    }
+
     surface.positions.resize(n);
     std::vector<bool> finite(n, true);
     for (std::size_t i = 0; i < n; ++i) {
@@ -243,64 +466,40 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
         surface.positions[i] = glm::vec3(m * glm::vec4(p, 1.0f));
     }
 
-    const std::vector<std::int32_t>& coordIndex = ifs.getInts("coordIndex") ? *ifs.getInts("coordIndex") : kNoInts;
     const SourcePos coordIndexPos = fieldPos(ifs, "coordIndex");
     const bool convex = ifs.getBool("convex", true);
     const bool flip = !ifs.getBool("ccw", true) != (glm::determinant(glm::mat3(m)) < 0.0f);
 
-    // Triangles with, for each corner, its place k in coordIndex (the attribute indices are read at the same k).
-    std::vector<std::array<std::uint32_t, 3>> cornerSlots;
-    std::vector<std::uint32_t> faceOf;
-    cornerSlots.reserve(coordIndex.size());
-    faceOf.reserve(coordIndex.size());
-    std::vector<glm::vec3> polygon;
-    std::vector<std::uint32_t> slots;
-    std::vector<std::array<std::uint32_t, 3>> local;
-    std::uint32_t face = 0;
-    std::size_t k = n == 0 ? coordIndex.size() : 0;  // without points every face would be reported: say it once
-    while (k < coordIndex.size()) {
-        slots.clear();
-        bool bad = false;
-        for (; k < coordIndex.size() && coordIndex[k] >= 0; ++k)
-            slots.push_back(std::uint32_t(k));
-        const bool terminated = k < coordIndex.size();
-        if (terminated && coordIndex[k] != -1) {
-            warn.add(coordIndexPos, "face " + std::to_string(face) + " ends with " + std::to_string(coordIndex[k]) +
-                                        " instead of -1; the face is skipped");
-            bad = true;
-        }
-        ++k;
-        for (std::uint32_t s : slots) {
-            const std::int32_t v = coordIndex[s];
-            if (std::size_t(v) >= n) {
-                warn.add(coordIndexPos, "face " + std::to_string(face) + " uses vertex " + std::to_string(v) +
-                                            " but the Coordinate has " + std::to_string(n) +
-                                            " points; the face is skipped");
-                bad = true;
-                break;
-            }
-            if (!finite[std::size_t(v)])
-                bad = true;
-        }
-        if (!bad && slots.size() >= 3) {
-            polygon.clear();
-            for (std::uint32_t s : slots)
-                polygon.push_back(surface.positions[std::size_t(coordIndex[s])]);
-            local.clear();
-            triangulatePolygon(polygon, convex, local);
-            for (const auto& t : local) {
-                std::array<std::uint32_t, 3> tri{slots[t[0]], slots[t[1]], slots[t[2]]};
-                if (flip)
-                    std::swap(tri[1], tri[2]);
-                cornerSlots.push_back(tri);
-                faceOf.push_back(face);
-            }
-        } else if (!bad && !slots.empty()) {
-            warn.add(coordIndexPos, "face " + std::to_string(face) + " has " + std::to_string(slots.size()) +
-                                        " vertices; a face needs at least 3 and is skipped");
-        }
-        ++face;
+    if (perPoint) {
+        buildPerPointSurface(instance, *perPoint, coordNode.get(), coordIndex, finite, surface, warn);
+        return surface;
     }
+
+    // The attributes given, as the checks below will find them (a node of the wrong type is not used).
+    IndexCheck normalCheck, uvCheck, colorCheck;
+    const auto given = [&](IndexCheck& check, const char* field, std::string_view type, const char* values,
+                           std::size_t per, const char* indexField, bool perVertex) {
+        const NodePtr node = ifs.getNode(field);
+        const std::vector<float>* v = node && node->type == type ? node->getFloats(values) : nullptr;
+        if (!v)
+            return;
+        check.index = ifs.getInts(indexField) ? ifs.getInts(indexField) : &kNoInts;
+        check.perVertex = perVertex;
+        check.count = v->size() / per;
+    };
+    given(normalCheck, "normal", "Normal", "vector", 3, "normalIndex", ifs.getBool("normalPerVertex", true));
+    given(uvCheck, "texCoord", "TextureCoordinate", "point", 2, "texCoordIndex", true);
+    given(colorCheck, "color", "Color", "color", 3, "colorIndex", ifs.getBool("colorPerVertex", true));
+
+    // Triangles with, for each corner, its place k in coordIndex (the attribute indices are read at the same k).
+    forEachTriangle(coordIndex, surface.positions, finite, convex, flip, warn, coordIndexPos,
+                    [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t face) {
+                        cornerSlots.push_back({a, b, c});
+                        faceOf.push_back(face);
+                        for (IndexCheck* check : {&normalCheck, &uvCheck, &colorCheck})
+                            for (const std::uint32_t slot : {a, b, c})
+                                check->corner(coordIndex, slot, face);
+                    });
 
     surface.triangles.resize(cornerSlots.size());
     for (std::size_t t = 0; t < cornerSlots.size(); ++t)
@@ -319,16 +518,6 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
         const std::uint32_t f = faceOf[c / 3];
         return index.empty() ? std::int64_t(f) : (f < index.size() ? index[f] : -1);
     };
-    // The attribute indices of every corner must lie in [0, count); returns the first bad one, if any.
-    auto firstBad = [&](const std::vector<std::int32_t>& index, bool perVertex,
-                        std::size_t count) -> std::optional<std::int64_t> {
-        for (std::size_t c = 0; c < corners; ++c) {
-            const std::int64_t idx = indexAt(index, perVertex, c);
-            if (idx < 0 || std::size_t(idx) >= count)
-                return idx;
-        }
-        return std::nullopt;
-    };
     auto sameAsCoordIndex = [&](const std::vector<std::int32_t>& index) {
         return index.empty() || index == coordIndex;
     };
@@ -342,7 +531,7 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
         givenNormals = normalNode->getFloats("vector");
         normalIndex = ifs.getInts("normalIndex") ? ifs.getInts("normalIndex") : &kNoInts;
         normalPerVertex = ifs.getBool("normalPerVertex", true);
-        const auto bad = firstBad(*normalIndex, normalPerVertex, givenNormals->size() / 3);
+        const auto bad = normalCheck.bad;
         if (bad) {
             warn.add(fieldPos(ifs, "normalIndex"), "normal index " + std::to_string(*bad) + " is out of range (" +
                                                        std::to_string(givenNormals->size() / 3) +
@@ -371,7 +560,7 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
         for (std::size_t i = 0; i < uvTable.size(); ++i)
             uvTable[i] = {tp[2 * i], tp[2 * i + 1]};
         texIndex = ifs.getInts("texCoordIndex") ? ifs.getInts("texCoordIndex") : &kNoInts;
-        const auto bad = firstBad(*texIndex, true, uvTable.size());
+        const auto bad = uvCheck.bad;
         hasUv = !bad;
         if (bad) {
             warn.add(fieldPos(ifs, "texCoordIndex"), "texture coordinate index " + std::to_string(*bad) +
@@ -397,7 +586,7 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
             colorTable[i] = colorAt(cf, i);
         colorIndex = ifs.getInts("colorIndex") ? ifs.getInts("colorIndex") : &kNoInts;
         colorPerVertex = ifs.getBool("colorPerVertex", true);
-        const auto bad = firstBad(*colorIndex, colorPerVertex, colorTable.size());
+        const auto bad = colorCheck.bad;
         hasColor = !bad;
         if (bad)
             warn.add(fieldPos(ifs, "colorIndex"), "color index " + std::to_string(*bad) + " is out of range (" +
@@ -405,7 +594,6 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
                                                       " colors); colors are ignored");
     }
 
-    RenderMesh& r = surface.render;
     // The common export: every attribute indexed like the points. Then render vertex i is point i.
     const bool identity = givenNormals && normalPerVertex && sameAsCoordIndex(*normalIndex) &&
                           givenNormals->size() / 3 >= n &&
@@ -422,17 +610,13 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
             r.texCoords.assign(uvTable.begin(), uvTable.begin() + std::ptrdiff_t(n));
         if (hasColor)
             r.colors.assign(colorTable.begin(), colorTable.begin() + std::ptrdiff_t(n));
-        r.triangles = surface.triangles;
+        std::vector<Triangle>().swap(r.triangles);  // reserved above: the surface's are used
         return surface;
     }
 
     // Otherwise corners of one point with equal attributes share one render vertex. The candidates of a point
     // are chained through `next`, so the search stays local and needs no hash map.
-    std::vector<std::uint32_t> head(n, kNone);
-    std::vector<std::uint32_t> next, renderNormal, renderUv, renderColor;
-    next.reserve(n);
-    renderNormal.reserve(n);
-    r.positionOf.reserve(n);
+    head.assign(n, kNone);
     r.triangles.resize(cornerSlots.size());
     for (std::size_t c = 0; c < corners; ++c) {
         const std::uint32_t pos = surface.triangles[c / 3].v[c % 3];
@@ -479,88 +663,21 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
     return surface;
 }
 
-bool buildDecoration(const ShapeInstance& instance, Decoration& out, Diagnostics& diagnostics)
+}  // namespace
+
+Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics)
 {
-    const Node& g = *instance.geometry;
-    const glm::mat4& m = instance.matrix;
-    const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(m));
-    out = Decoration{};
-    out.name = instance.name;
-    out.nodeType = g.type;
-    Texture unusedTexture;
-    bool unusedHasTexture = false;
-    readAppearance(instance.appearance, g.file, out.material, out.hasMaterial, unusedTexture, unusedHasTexture,
-                   diagnostics);
-    auto placeMesh = [&](const PrimitiveMesh& mesh) {
-        out.kind = DecorationKind::Triangles;
-        if (mesh.unusableField) {
-            diagnostics.push_back({Severity::Warning, g.file, fieldPos(g, mesh.unusableField),
-                                   "'" + std::string(mesh.unusableField) + "' of " + g.type +
-                                       " is not a finite number or is too large; the " + g.type + " is skipped"});
-            return;
-        }
-        out.positions.reserve(mesh.positions.size());
-        for (const glm::vec3& p : mesh.positions)
-            out.positions.push_back(glm::vec3(m * glm::vec4(p, 1.0f)));
-        for (const glm::vec3& nrm : mesh.normals)
-            out.normals.push_back(glm::normalize(normalMatrix * nrm));
-        out.indices = mesh.indices;
-        if (glm::determinant(glm::mat3(m)) < 0.0f)
-            for (std::size_t i = 0; i + 2 < out.indices.size(); i += 3)
-                std::swap(out.indices[i + 1], out.indices[i + 2]);
-    };
-    auto readPoints = [&](const Node& geometry) -> std::size_t {
-        const NodePtr coord = geometry.getNode("coord");
-        const std::vector<float>* points = coord ? coord->getFloats("point") : nullptr;
-        if (!points)
-            return 0;
-        const std::size_t count = points->size() / 3;
-        out.positions.reserve(count);
-        for (std::size_t i = 0; i < count; ++i)
-            out.positions.push_back(glm::vec3(m * glm::vec4(vec3At(*points, i), 1.0f)));
-        if (NodePtr colorNode = geometry.getNode("color"); colorNode && colorNode->getFloats("color")) {
-            const std::vector<float>& cf = *colorNode->getFloats("color");
-            if (cf.size() / 3 >= count && geometry.getBool("colorPerVertex", true) && !geometry.getInts("colorIndex"))
-                for (std::size_t i = 0; i < count; ++i)
-                    out.colors.push_back(colorAt(cf, i));
-        }
-        return count;
-    };
-    if (g.type == "Box") {
-        const std::vector<float>* s = g.getFloats("size");
-        placeMesh(makeBox(s && s->size() == 3 ? glm::vec3((*s)[0], (*s)[1], (*s)[2]) : glm::vec3(2.0f)));
-    } else if (g.type == "Sphere") {
-        placeMesh(makeSphere(g.getFloat("radius", 1.0f)));
-    } else if (g.type == "Cylinder") {
-        placeMesh(makeCylinder(g.getFloat("radius", 1.0f), g.getFloat("height", 2.0f), g.getBool("side", true),
-                               g.getBool("top", true), g.getBool("bottom", true)));
-    } else if (g.type == "Cone") {
-        placeMesh(makeCone(g.getFloat("bottomRadius", 1.0f), g.getFloat("height", 2.0f), g.getBool("side", true),
-                           g.getBool("bottom", true)));
-    } else if (g.type == "PointSet") {
-        out.kind = DecorationKind::Points;
-        readPoints(g);
-    } else if (g.type == "IndexedLineSet") {
-        out.kind = DecorationKind::Lines;
-        const std::size_t count = readPoints(g);
-        const std::vector<std::int32_t>* index = g.getInts("coordIndex");
-        WarningSink warn(diagnostics, g);
-        if (index)
-            for (std::size_t i = 0; i + 1 < index->size(); ++i) {
-                const std::int32_t a = (*index)[i], b = (*index)[i + 1];
-                if (a < 0 || b < 0)
-                    continue;
-                if (std::size_t(a) >= count || std::size_t(b) >= count) {
-                    warn.add(fieldPos(g, "coordIndex"), "line index out of range; the segment is skipped");
-                    continue;
-                }
-                out.indices.push_back(std::uint32_t(a));
-                out.indices.push_back(std::uint32_t(b));
-            }
-    } else {
-        return false;
+    Surface surface = buildSurfaceOnly(instance, diagnostics);
+    if (instance.releasable) {
+        // Whatever the per-point path has not released yet, and everything after the general one.
+        const Node& ifs = *instance.geometry;
+        for (const char* index : {"coordIndex", "normalIndex", "texCoordIndex", "colorIndex"})
+            release(instance, &ifs, index);
+        for (const auto& [field, values] : {std::pair{"coord", "point"}, std::pair{"normal", "vector"},
+                                            std::pair{"texCoord", "point"}, std::pair{"color", "color"}})
+            release(instance, ifs.getNode(field).get(), values);
     }
-    return true;
+    return surface;
 }
 
 }  // namespace fdp::vrml
