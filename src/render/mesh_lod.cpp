@@ -152,7 +152,7 @@ std::vector<std::uint32_t> collapse(const vrml::Surface& s, const Clustering& c)
     std::vector<std::uint32_t> out;
     const std::size_t n = c.clusterOf.size();
     const bool normals = r.normals.size() == n;
-    for (const vrml::Triangle& t : r.triangles) {
+    for (const vrml::Triangle& t : s.renderTriangles()) {
         if (t.v[0] >= n || t.v[1] >= n || t.v[2] >= n)
             continue;
         const std::uint32_t a = c.clusterOf[t.v[0]], b = c.clusterOf[t.v[1]], d = c.clusterOf[t.v[2]];
@@ -176,7 +176,7 @@ CoarseTriangles clusterSurface(const vrml::Surface& s, std::size_t targetTriangl
 {
     const vrml::RenderMesh& r = s.render;
     const std::size_t n = r.positionOf.size();
-    if (targetTriangles == 0 || r.triangles.size() <= 2 * targetTriangles)
+    if (targetTriangles == 0 || s.renderTriangles().size() <= 2 * targetTriangles)
         return {};
 
     // The grid from the surface's area: a surface crosses about 1.5 cells of edge c per c^2 of its area (a plane
@@ -188,7 +188,7 @@ CoarseTriangles clusterSurface(const vrml::Surface& s, std::size_t targetTriangl
             return nullptr;
         return &s.positions[r.positionOf[v]];
     };
-    for (const vrml::Triangle& t : r.triangles) {
+    for (const vrml::Triangle& t : s.renderTriangles()) {
         const glm::vec3 *a = position(t.v[0]), *b = position(t.v[1]), *c = position(t.v[2]);
         if (!a || !b || !c)
             continue;
@@ -215,7 +215,7 @@ CoarseTriangles clusterSurface(const vrml::Surface& s, std::size_t targetTriangl
             break;
         cellSize *= float(std::sqrt(std::clamp(ratio, 0.05, 20.0)));
     }
-    if (result.indices.size() / 3 * 2 > r.triangles.size())
+    if (result.indices.size() / 3 * 2 > s.renderTriangles().size())
         return {};  // no real saving: draw the surface itself
     return result;
 }

@@ -155,6 +155,17 @@ TEST(MeshLod, TheSidesOfATextureSeamStayApartOnTexturedSurfaces)
     EXPECT_GT(across, 0u) << "without the texture-space grouping, the seam's triangles would mix sides";
 }
 
+TEST(MeshLod, ASurfaceWhoseRenderVerticesAreItsPointsIsCoarsenedTheSame)
+{
+    // The loader keeps no render triangles of their own for such surfaces (Surface::renderTriangles).
+    const vrml::Surface withOwn = sphere(100, 200);
+    vrml::Surface perPoint = withOwn;
+    perPoint.render.triangles.clear();
+    const CoarseTriangles a = clusterSurface(withOwn, 3'000, false), b = clusterSurface(perPoint, 3'000, false);
+    ASSERT_FALSE(b.indices.empty());
+    EXPECT_EQ(a.indices, b.indices);
+}
+
 TEST(MeshLod, LeavesASurfaceAloneWhenCoarseningWouldGainLittle)
 {
     const vrml::Surface s = sphere(40, 80);  // 6,320 triangles
