@@ -7,3 +7,5 @@ add_executable(recovery_helper recovery_helper.cpp)
 target_link_libraries(recovery_helper PRIVATE fdp_app Qt6::Test)
 add_dependencies(views_tests recovery_helper)
 target_compile_definitions(views_tests PRIVATE RECOVERY_HELPER_PATH="$<TARGET_FILE:recovery_helper>")
+
+add_subdirectory(no_display)
