@@ -61,6 +61,16 @@ void bufferFilledBy(const GladGLContext& gl, GLenum target, std::size_t bytes, F
     gl.BufferSubData(target, 0, GLsizeiptr(bytes), staging.data());
 }
 
+// Creates an index buffer holding `indices`, bound to the vertex array bound now; returns its count for the draw.
+GLsizei uploadIndices(const GladGLContext& gl, GLuint& buffer, std::span<const std::uint32_t> indices)
+{
+    gl.GenBuffers(1, &buffer);
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffer);
+    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                  GL_STATIC_DRAW);
+    return GLsizei(indices.size());
+}
+
 // The unique edges of a triangle list over `vertexCount` vertices (every index below it), grouped by their low
 // end: the edges of vertex v are (v, high[i]) for i in [start[v], start[v + 1]), the high ends ascending.
 struct EdgeList {
@@ -190,11 +200,7 @@ void uploadEdges(const GladGLContext& gl, GpuMesh& mesh, const EdgeList& edges)
 void uploadEdges(const GladGLContext& gl, GpuMesh& mesh, std::span<const std::uint32_t> pairs)
 {
     gl.BindVertexArray(mesh.edgeVao);
-    gl.GenBuffers(1, &mesh.edgeIbo);
-    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.edgeIbo);
-    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(pairs.size() * sizeof(std::uint32_t)), pairs.data(),
-                  GL_STATIC_DRAW);
-    mesh.edgeIndices = GLsizei(pairs.size());
+    mesh.edgeIndices = uploadIndices(gl, mesh.edgeIbo, pairs);
     gl.BindVertexArray(0);
 }
 
@@ -214,11 +220,7 @@ void uploadTriangles(const GladGLContext& gl, GpuMesh& mesh, const VertexLayout&
             writeVertex(i, out + i * stride);
     });
     setVertexLayout(gl, layout);
-    gl.GenBuffers(1, &mesh.triangleIbo);
-    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.triangleIbo);
-    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)), indices.data(),
-                  GL_STATIC_DRAW);
-    mesh.triangleIndices = GLsizei(indices.size());
+    mesh.triangleIndices = uploadIndices(gl, mesh.triangleIbo, indices);
     gl.BindVertexArray(0);
 }
 
@@ -279,11 +281,7 @@ void uploadCoarseTriangles(const GladGLContext& gl, GpuMesh& mesh, const vrml::S
     gl.BindVertexArray(mesh.coarseVao);
     gl.BindBuffer(GL_ARRAY_BUFFER, mesh.triangleVbo);
     setVertexLayout(gl, layoutOf(surface));
-    gl.GenBuffers(1, &mesh.coarseIbo);
-    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.coarseIbo);
-    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)), indices.data(),
-                  GL_STATIC_DRAW);
-    mesh.coarseIndices = GLsizei(indices.size());
+    mesh.coarseIndices = uploadIndices(gl, mesh.coarseIbo, indices);
     gl.BindVertexArray(0);
 }
 
