@@ -71,6 +71,10 @@ struct RenderSettings {
     // The camera is being moved (a drag or wheel in progress): heavy scenes are drawn single-sampled, several
     // times faster in software rendering. The caller draws once more without it when the camera rests.
     bool interactive = false;
+    // The caller draws again while Renderer::refining(): the full-quality frame at rest of a heavy scene may
+    // then be drawn over several frames, the coarse layer shown meanwhile. Off, every frame is complete (images,
+    // the command line).
+    bool progressive = false;
     // 0..1, advanced by the caller: drives the current marker's pulse.
     float pulsePhase = 0.0f;
     MarkerStyle markers;

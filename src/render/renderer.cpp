@@ -1,5 +1,6 @@
 #include "renderer.h"
 
+#include "draw_window.h"
 #include "gl_program.h"
 #include "gpu_mesh.h"
 #include "marker_pass.h"
@@ -10,6 +11,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <future>
 #include <iterator>
 #include <cstring>
@@ -72,6 +74,17 @@ struct Renderer::Impl {
     // Single-sampled draw target for heavy scenes while the camera moves (RenderSettings::interactive).
     GLuint fastFbo = 0, fastColor = 0, fastDepth = 0;
     SceneKey cacheKey;
+    // The progressive frame at rest (RenderSettings::progressive): a heavy layer is drawn into the cache in slices
+    // of `refineSlice` triangles, as many a frame as `refineMilliseconds` allow; meanwhile frames show `preview`, the single-sampled
+    // coarse layer of the same view (kept from the last moving frame, or drawn first), with the markers over it.
+    GLuint previewFbo = 0, previewColor = 0, previewDepth = 0;
+    bool previewValid = false;
+    SceneKey previewKey;
+    bool refining = false;
+    SceneKey refineKey;
+    std::size_t refined = 0;  // primitives of the layer drawn into the cache so far
+    std::size_t refineSlice = Renderer::kDefaultRefineSlice;
+    double refineMilliseconds = Renderer::kDefaultRefineMilliseconds;
     std::uint64_t sceneGeneration = 0;
     std::size_t sceneTriangles = 0;
     std::size_t cacheThreshold = Renderer::kDefaultSceneCacheTriangles;
@@ -91,6 +104,7 @@ struct Renderer::Impl {
     bool createTarget(GLuint& fbo, GLuint& color, GLuint& depth, int width, int height, int sampleCount);
     bool ensureCache();
     bool ensureFastTarget();
+    bool ensurePreview();
     void copyFrame(GLuint from, GLuint to);
     void clearScene();
 
@@ -100,12 +114,16 @@ struct Renderer::Impl {
         bool ortho;
         glm::vec2 cueRange;
         bool coarse = false;  // draw surfaces' coarse triangles where they have them
+        DrawWindow* window = nullptr;  // the part of the layer to draw
     };
     void drawTriangles(const FrameState& f, const GpuMesh& m, const vrml::Material* material, bool lit);
-    void drawFlat(const GpuMesh& m, GLenum primitive, const glm::vec4& color, float cue, float pointSize);
-    // Background and meshes into the draw target; leaves depth test (GL_LESS), clip distance 0 and depth writes
-    // on, blending off.
+    void drawFlat(const FrameState& f, const GpuMesh& m, GLenum primitive, const glm::vec4& color, float cue,
+                  float pointSize);
+    // Background and meshes into the bound target, or the part of them in f.window; leaves depth test
+    // (GL_LESS), clip distance 0 and depth writes on, blending off.
     void drawSceneLayer(const FrameState& f, const Viewport& viewport, const RenderSettings& settings);
+    // The state the marker pass expects, as drawSceneLayer leaves it, after a layer was copied in.
+    void markerPassState();
 };
 
 bool Renderer::Impl::createPrograms(std::string* error)
@@ -126,13 +144,14 @@ bool Renderer::Impl::createPrograms(std::string* error)
 
 void Renderer::Impl::destroyTargets()
 {
-    const GLuint fbos[] = {drawFbo, resolveFbo, cacheFbo, fastFbo};  // glDelete* ignores the name 0
+    const GLuint fbos[] = {drawFbo, resolveFbo, cacheFbo, fastFbo, previewFbo};  // glDelete* ignores the name 0
     gl.DeleteFramebuffers(GLsizei(std::size(fbos)), fbos);
-    const GLuint rbs[] = {drawColor, drawDepth, cacheColor, cacheDepth, fastColor, fastDepth};
+    const GLuint rbs[] = {drawColor, drawDepth, cacheColor, cacheDepth, fastColor, fastDepth, previewColor, previewDepth};
     gl.DeleteRenderbuffers(GLsizei(std::size(rbs)), rbs);
     cacheFbo = cacheColor = cacheDepth = 0;
     fastFbo = fastColor = fastDepth = 0;
-    cacheValid = false;
+    previewFbo = previewColor = previewDepth = 0;
+    cacheValid = previewValid = refining = false;
     const GLuint textures[] = {resolveColor, resolveDepth};
     gl.DeleteTextures(GLsizei(std::size(textures)), textures);
     drawFbo = drawColor = drawDepth = resolveFbo = resolveColor = resolveDepth = 0;
@@ -188,6 +207,15 @@ bool Renderer::Impl::ensureFastTarget()
     if (fastFbo)
         return true;
     const bool ok = createTarget(fastFbo, fastColor, fastDepth, targetWidth, targetHeight, 0);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo);
+    return ok;
+}
+
+bool Renderer::Impl::ensurePreview()
+{
+    if (previewFbo)
+        return true;
+    const bool ok = createTarget(previewFbo, previewColor, previewDepth, targetWidth, targetHeight, 0);
     gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo);
     return ok;
 }
@@ -250,12 +278,16 @@ void Renderer::Impl::clearScene()
     hasBounds = false;
     sceneTriangles = 0;
     ++sceneGeneration;
-    cacheValid = false;
+    cacheValid = previewValid = refining = false;
 }
 
 void Renderer::Impl::drawTriangles(const FrameState& f, const GpuMesh& m, const vrml::Material* material, bool lit)
 {
     if (!m.triangleVao || m.triangleIndices == 0)
+        return;
+    const bool coarse = f.coarse && m.coarseIndices > 0;
+    const DrawWindow::Range part = f.window->take(std::size_t(coarse ? m.coarseIndices : m.triangleIndices) / 3);
+    if (part.count == 0)
         return;
     const RenderMode mode = f.settings->mode;
     const bool clay = mode != RenderMode::Textured;
@@ -288,15 +320,19 @@ void Renderer::Impl::drawTriangles(const FrameState& f, const GpuMesh& m, const 
         gl.ActiveTexture(GL_TEXTURE0);
         gl.BindTexture(GL_TEXTURE_2D, m.texture);
     }
-    const bool coarse = f.coarse && m.coarseIndices > 0;
     gl.BindVertexArray(coarse ? m.coarseVao : m.triangleVao);
-    gl.DrawElements(GL_TRIANGLES, coarse ? m.coarseIndices : m.triangleIndices, GL_UNSIGNED_INT, nullptr);
+    gl.DrawElements(GL_TRIANGLES, GLsizei(3 * part.count), GL_UNSIGNED_INT,
+                    reinterpret_cast<const void*>(3 * part.first * sizeof(GLuint)));
 }
 
-void Renderer::Impl::drawFlat(const GpuMesh& m, GLenum primitive, const glm::vec4& color, float cue, float pointSize)
+void Renderer::Impl::drawFlat(const FrameState& f, const GpuMesh& m, GLenum primitive, const glm::vec4& color,
+                              float cue, float pointSize)
 {
     const bool points = primitive == GL_POINTS;
     if (points ? m.points == 0 : m.edgeIndices == 0)
+        return;
+    const DrawWindow::Range part = f.window->take(points ? std::size_t(m.points) : std::size_t(m.edgeIndices) / 2);
+    if (part.count == 0)
         return;
     gl.Uniform4fv(flat.location(gl, "uColor"), 1, glm::value_ptr(color));
     gl.Uniform1i(flat.location(gl, "uUseColor"), m.colorVbo != 0);
@@ -305,10 +341,11 @@ void Renderer::Impl::drawFlat(const GpuMesh& m, GLenum primitive, const glm::vec
     gl.Uniform1i(flat.location(gl, "uRoundPoints"), points);
     if (points) {
         gl.BindVertexArray(m.pointVao);
-        gl.DrawArrays(GL_POINTS, 0, m.points);
+        gl.DrawArrays(GL_POINTS, GLint(part.first), GLsizei(part.count));
     } else {
         gl.BindVertexArray(m.edgeVao);
-        gl.DrawElements(GL_LINES, m.edgeIndices, GL_UNSIGNED_INT, nullptr);
+        gl.DrawElements(GL_LINES, GLsizei(2 * part.count), GL_UNSIGNED_INT,
+                        reinterpret_cast<const void*>(2 * part.first * sizeof(GLuint)));
     }
 }
 
@@ -413,15 +450,16 @@ void Renderer::setScene(const vrml::Scene* scene, std::span<const TextureImage> 
 
 void Renderer::Impl::drawSceneLayer(const FrameState& f, const Viewport& viewport, const RenderSettings& settings)
 {
-    gl.ClearDepth(1.0);
-    gl.Clear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-
-    gl.Disable(GL_DEPTH_TEST);
-    gl.UseProgram(background.id());
-    gl.Uniform3fv(background.location(gl, "uTop"), 1, glm::value_ptr(settings.backgroundTop));
-    gl.Uniform3fv(background.location(gl, "uBottom"), 1, glm::value_ptr(settings.backgroundBottom));
-    gl.BindVertexArray(emptyVao);
-    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    if (f.window->startsLayer()) {
+        gl.ClearDepth(1.0);
+        gl.Clear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        gl.Disable(GL_DEPTH_TEST);
+        gl.UseProgram(background.id());
+        gl.Uniform3fv(background.location(gl, "uTop"), 1, glm::value_ptr(settings.backgroundTop));
+        gl.Uniform3fv(background.location(gl, "uBottom"), 1, glm::value_ptr(settings.backgroundBottom));
+        gl.BindVertexArray(emptyVao);
+        gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    }
 
     const RenderMode mode = settings.mode;
     const bool drawSurfaces =
@@ -521,18 +559,18 @@ void Renderer::Impl::drawSceneLayer(const FrameState& f, const Viewport& viewpor
             gl.DepthFunc(GL_LEQUAL);
             const glm::vec4 wire(settings.wireColor, 0.55f);
             for (const Item& item : opaque)
-                drawFlat(*item.mesh, GL_LINES, wire, 0.0f, 1.0f);
+                drawFlat(f, *item.mesh, GL_LINES, wire, 0.0f, 1.0f);
             for (const Item& item : translucent)
-                drawFlat(*item.mesh, GL_LINES, wire, 0.0f, 1.0f);
+                drawFlat(f, *item.mesh, GL_LINES, wire, 0.0f, 1.0f);
             gl.DepthFunc(GL_LESS);
         }
         gl.DepthMask(GL_TRUE);
         gl.Disable(GL_BLEND);
         for (const Item& item : lines)
-            drawFlat(*item.mesh, GL_LINES, decorationColor(item), 0.0f, 1.0f);
+            drawFlat(f, *item.mesh, GL_LINES, decorationColor(item), 0.0f, 1.0f);
         gl.Enable(GL_PROGRAM_POINT_SIZE);
         for (const Item& item : points)
-            drawFlat(*item.mesh, GL_POINTS, decorationColor(item), 0.0f, 3.0f * dpr);
+            drawFlat(f, *item.mesh, GL_POINTS, decorationColor(item), 0.0f, 3.0f * dpr);
     } else {
         // Wireframe and points show everything, hidden or not, dimmed with depth so front reads from back.
         gl.Disable(GL_DEPTH_TEST);
@@ -546,11 +584,11 @@ void Renderer::Impl::drawSceneLayer(const FrameState& f, const Viewport& viewpor
         const float pointSize = 3.0f * dpr;
         for (const auto* list : {&opaque, &translucent})
             for (const Item& item : *list)
-                drawFlat(*item.mesh, primitive, color, 0.65f, pointSize);
+                drawFlat(f, *item.mesh, primitive, color, 0.65f, pointSize);
         for (const Item& item : lines)
-            drawFlat(*item.mesh, GL_LINES, decorationColor(item), 0.65f, pointSize);
+            drawFlat(f, *item.mesh, GL_LINES, decorationColor(item), 0.65f, pointSize);
         for (const Item& item : points)
-            drawFlat(*item.mesh, GL_POINTS, decorationColor(item), 0.65f, pointSize);
+            drawFlat(f, *item.mesh, GL_POINTS, decorationColor(item), 0.65f, pointSize);
         gl.DepthMask(GL_TRUE);
         gl.Disable(GL_BLEND);
         gl.Enable(GL_DEPTH_TEST);
@@ -573,7 +611,7 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
     // Heavy scenes while the camera moves: single-sampled, several times cheaper on a software rasterizer.
     const bool heavy = d.scene && d.sceneTriangles >= d.cacheThreshold;
     const bool fast = heavy && settings.interactive && d.samples > 0 && d.ensureFastTarget();
-    const GLuint target = fast ? d.fastFbo : d.drawFbo;
+    GLuint target = fast ? d.fastFbo : d.drawFbo;
     gl.BindFramebuffer(GL_FRAMEBUFFER, target);
     gl.Viewport(0, 0, viewport.width, viewport.height);
     gl.Disable(GL_SCISSOR_TEST);
@@ -591,7 +629,10 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
     f.settings = &settings;
     f.ortho = camera.projection() == Projection::Orthographic;
     f.cueRange = glm::vec2(0.0f, 1.0f);
-    f.coarse = fast && (settings.mode == RenderMode::Textured || settings.mode == RenderMode::Solid);
+    const bool coarsens = settings.mode == RenderMode::Textured || settings.mode == RenderMode::Solid;
+    f.coarse = fast && coarsens;
+    DrawWindow everything;
+    f.window = &everything;
     if (d.hasBounds) {
         float nearest = 1e30f, farthest = -1e30f;
         for (int c = 0; c < 8; ++c) {
@@ -621,6 +662,10 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
                        settings.wireColor,
                        d.sceneGeneration};
     const bool cacheable = heavy;
+    // At rest, a textured or solid layer of more than a window's triangles is drawn over several frames.
+    const bool progressive = cacheable && !fast && settings.progressive && coarsens && d.refineSlice > 0 &&
+                             d.sceneTriangles > d.refineSlice && d.ensureCache() && d.ensureFastTarget() &&
+                             d.ensurePreview();
     if (fast) {
         d.drawSceneLayer(f, viewport, settings);
         ++d.stats.sceneDraws;
@@ -629,16 +674,68 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
                                     [](const GpuMesh& m) { return m.coarseIndices > 0; }))
             ++d.stats.coarseFrames;
         d.cacheValid = false;  // the layer kept is multisampled; the next frame at rest draws it afresh
+        d.refining = false;
+        // The preview of the progressive frame that follows when the camera rests here.
+        if (settings.progressive && coarsens && d.ensurePreview()) {
+            d.copyFrame(d.fastFbo, d.previewFbo);
+            d.previewKey = key;
+            d.previewValid = true;
+        }
     } else if (cacheable && d.cacheValid && key == d.cacheKey) {
+        d.refining = false;  // a progressive frame, complete, shown from here on
         d.copyFrame(d.cacheFbo, d.drawFbo);
         ++d.stats.reusedFrames;
-        // The state the marker pass finds after a drawn layer.
-        gl.Enable(GL_DEPTH_TEST);
-        gl.DepthFunc(GL_LESS);
-        gl.Enable(GL_CLIP_DISTANCE0);
-        gl.Disable(GL_BLEND);
-        gl.DepthMask(GL_TRUE);
+        d.markerPassState();
+    } else if (progressive) {
+        if (!d.refining || !(key == d.refineKey)) {
+            d.refining = true;
+            d.refineKey = key;
+            d.refined = 0;
+            d.cacheValid = false;
+        }
+        if (!d.previewValid || !(key == d.previewKey)) {
+            // Nothing to show yet for this view: first the coarse layer, single-sampled, as a moving frame.
+            target = d.fastFbo;
+            gl.BindFramebuffer(GL_FRAMEBUFFER, target);
+            Impl::FrameState preview = f;
+            preview.coarse = true;
+            d.drawSceneLayer(preview, viewport, settings);
+            d.copyFrame(d.fastFbo, d.previewFbo);
+            d.previewKey = key;
+            d.previewValid = true;
+            ++d.stats.previewFrames;
+        } else {
+            // Slices of the layer into the cache until this frame's time is spent (waiting for each, to know).
+            gl.BindFramebuffer(GL_FRAMEBUFFER, d.cacheFbo);
+            const auto start = std::chrono::steady_clock::now();
+            for (;;) {
+                DrawWindow window(d.refined, d.refined + d.refineSlice);
+                f.window = &window;
+                d.drawSceneLayer(f, viewport, settings);
+                d.refined = window.end();
+                if (window.finishesLayer()) {
+                    // Complete. It is shown by the next frame, a reused one: copying the multisampled layer out
+                    // and resolving it as well would make this the longest frame of all.
+                    d.cacheValid = true;
+                    d.cacheKey = key;
+                    ++d.stats.sceneDraws;
+                    break;
+                }
+                if (d.refineMilliseconds <= 0.0)
+                    break;
+                gl.Finish();
+                if (std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() >=
+                    d.refineMilliseconds)
+                    break;
+            }
+            ++d.stats.refineSteps;
+            target = d.fastFbo;
+            d.copyFrame(d.previewFbo, d.fastFbo);
+            ++d.stats.previewFrames;
+            d.markerPassState();
+        }
     } else {
+        d.refining = false;
         d.drawSceneLayer(f, viewport, settings);
         ++d.stats.sceneDraws;
         d.cacheValid = false;
@@ -648,6 +745,7 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
             d.cacheValid = true;
         }
     }
+    gl.BindFramebuffer(GL_FRAMEBUFFER, target);
 
     const auto resolve = [&](GLbitfield buffers) {
         gl.BindFramebuffer(GL_READ_FRAMEBUFFER, target);
@@ -681,7 +779,25 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
     gl.Enable(GL_DEPTH_TEST);
 }
 
+void Renderer::Impl::markerPassState()
+{
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.Enable(GL_CLIP_DISTANCE0);
+    gl.Disable(GL_BLEND);
+    gl.DepthMask(GL_TRUE);
+}
+
 const Renderer::FrameStats& Renderer::frameStats() const { return m_impl->stats; }
+
+bool Renderer::refining() const { return m_impl->refining; }
+
+void Renderer::setRefineBudget(std::size_t sliceTriangles, double milliseconds)
+{
+    m_impl->refineSlice = sliceTriangles;
+    m_impl->refineMilliseconds = milliseconds;
+    m_impl->refining = false;
+}
 
 void Renderer::setSceneCacheThreshold(std::size_t triangles)
 {

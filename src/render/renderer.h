@@ -39,6 +39,8 @@ public:
         std::uint64_t reusedFrames = 0;
         std::uint64_t interactiveFrames = 0;  // drawn single-sampled while the camera moved
         std::uint64_t coarseFrames = 0;       // of those, drawn with the coarse triangles (mesh_lod.h)
+        std::uint64_t refineSteps = 0;        // frames that drew slices of a progressive frame at rest
+        std::uint64_t previewFrames = 0;      // frames that showed the preview while a progressive frame was drawn
     };
     // Scenes of at least this many triangles are heavy. They keep their scene layer between frames (about 32
     // bytes a pixel more): a frame whose camera, viewport, scene and mesh settings are unchanged only draws the
@@ -49,6 +51,13 @@ public:
     // tenth of the cost); the frame after the camera rests is drawn in full again. Wireframe and points modes
     // always show every vertex and edge.
     static constexpr std::size_t kDefaultInteractiveTriangles = 150'000;
+    // With RenderSettings::progressive, the full-quality frame of a heavy textured or solid scene whose camera
+    // has come to rest is drawn over several frames, in slices of this many triangles, as many slices a frame
+    // as kDefaultRefineMilliseconds allow (a 2M-triangle scan on llvmpipe: about 30 frames of 35-40 ms instead
+    // of one of 0.7 s). Until it is complete, frames show the coarse single-sampled layer of the same view with
+    // the markers over it, so the window keeps answering; on a GPU the first frame usually finishes it.
+    static constexpr std::size_t kDefaultRefineSlice = 20'000;
+    static constexpr double kDefaultRefineMilliseconds = 20.0;
 
     // Loads the GL entry points through `getProcAddress`. Returns null and sets `error` when the context is
     // not OpenGL 3.3 core or better.
@@ -82,6 +91,11 @@ public:
     void releaseGL();
 
     const FrameStats& frameStats() const;
+    // A progressive frame at rest is incomplete: the caller should draw again (the next window) soon.
+    bool refining() const;
+    // The slices of a progressive frame at rest (kDefaultRefineSlice triangles, kDefaultRefineMilliseconds a
+    // frame). A slice of 0 draws every frame whole; 0 milliseconds draws exactly one slice a frame.
+    void setRefineBudget(std::size_t sliceTriangles, double milliseconds);
     // 0 keeps every scene's layer; SIZE_MAX none.
     void setSceneCacheThreshold(std::size_t triangles);
     // The coarse versions' budget (kDefaultInteractiveTriangles); 0 makes none. Applies from the next setScene.
