@@ -58,6 +58,9 @@ ViewportWidget::ViewportWidget(Document* document, QWidget* parent) : QOpenGLWid
     m_settleTimer.setInterval(200);
     connect(&m_settleTimer, &QTimer::timeout, this, qOverload<>(&QWidget::update));
     m_clock.start();
+    // A heavy scan's full-quality frame when the camera rests is drawn over several frames (paintGL asks for
+    // the next while the renderer refines), the coarse one shown meanwhile: the window never stalls on it.
+    m_settings.progressive = true;
 }
 
 ViewportWidget::~ViewportWidget()
@@ -139,6 +142,8 @@ void ViewportWidget::paintGL()
                                   render::MarkerKind::Hover,
                                   {}});
     m_renderer->render(m_camera, viewport(), m_settings, m_frameMarkers, defaultFramebufferObject());
+    if (m_renderer->refining())
+        update();
 }
 
 void ViewportWidget::onSceneReplaced()
@@ -424,7 +429,14 @@ QPointF ViewportWidget::screenPosition(int surface, int vertex) const
     return {p.x / dpr, p.y / dpr};
 }
 
-QImage ViewportWidget::screenshot() { return grabFramebuffer(); }
+QImage ViewportWidget::screenshot()
+{
+    // The whole picture, never a frame of it still being refined.
+    m_settings.progressive = false;
+    QImage image = grabFramebuffer();
+    m_settings.progressive = true;
+    return image;
+}
 
 void ViewportWidget::setHover(const HoverInfo& hover)
 {

@@ -1,6 +1,7 @@
 // The viewport on a heavy model (over Renderer::kDefaultSceneCacheTriangles) in the real widget under Xvfb:
 // while a drag moves the camera it asks for interactive (single-sampled) frames, the frame after the release is
-// drawn at full quality, and frames in which only the markers change reuse the scene layer.
+// drawn at full quality, over several frames the widget asks for itself (the progressive frame at rest), and
+// frames in which only the markers change reuse the scene layer.
 #include "document/document.h"
 #include "document/model_loader.h"
 #include "facegen/face_generator.h"
@@ -51,7 +52,11 @@ TEST(ViewportQuality, DragsDrawFastTheRestingFrameFullAndMarkerFramesReuse)
     QTest::mouseRelease(&view, Qt::MiddleButton, {}, centre + QPoint(30, 0));
     paint();
     EXPECT_EQ(stats->interactiveFrames, interactive) << "the frame after the release is at full quality";
-    EXPECT_GT(stats->sceneDraws, drawsWhileMoving);
+    EXPECT_GT(stats->refineSteps, before.refineSteps) << "drawn progressively, the coarse layer shown meanwhile";
+    // Nobody asks for frames now: the widget does, until the full-quality layer is finished and shown.
+    EXPECT_TRUE(QTest::qWaitFor(
+        [&] { return stats->sceneDraws > drawsWhileMoving && stats->reusedFrames > before.reusedFrames; }, 10000));
+    EXPECT_EQ(stats->interactiveFrames, interactive);
 
     const std::uint64_t reusedBefore = stats->reusedFrames;
     paint();  // nothing moved: only the markers and the pulse could have changed
