@@ -22,14 +22,17 @@ STAGES = [
     ("frame", "BM_Frame", "V"),
     ("moving frame", "BM_InteractiveFrame", "V"),
     ("frame at rest", "BM_MarkerFrame", "V"),
+    ("camera stops: full picture after", "BM_CameraStops", "V"),
     ("pick", "BM_Pick", "V"),
     ("suggestion update", "BM_SuggestAfterAccept", "V"),
 ]
 
 
 def load(paths):
-    """The fastest repetition of every benchmark, by (name, size)."""
+    """The fastest repetition of every benchmark, by (name, size); its longest_frame_ms is the longest of every
+    repetition's, since that counter is a worst case."""
     best = {}
+    longest = {}
     for path in paths:
         try:
             with open(path) as f:
@@ -45,8 +48,12 @@ def load(paths):
             size = int(parts[1]) if len(parts) > 1 and parts[1].isdigit() else 0
             b["ms"] = b["real_time"] * UNIT_MS[b.get("time_unit", "ns")]
             key = (name, size)
+            if "longest_frame_ms" in b:
+                longest[key] = max(longest.get(key, 0.0), b["longest_frame_ms"])
             if key not in best or b["ms"] < best[key]["ms"]:
                 best[key] = b
+    for key, ms in longest.items():
+        best[key]["longest_frame_ms"] = ms
     return best
 
 
@@ -152,18 +159,24 @@ def main():
          (fmt_ms(p["ms"]) + (f" ({p['ms'] / tp['ms']:.2f} x one transform pass, {fmt_ms(tp['ms'])})" if tp else ""))
          if p else "not measured")
     # The 2M-triangle face: the 1M-vertex model. A frame while the camera moves (coarse triangles, single-sampled),
-    # a frame at rest that only changes the markers (the kept scene layer), and the one full frame drawn when the
-    # camera stops.
+    # a frame at rest that only changes the markers (the kept scene layer), and the frames drawn once the camera
+    # stops, until the full-quality picture is finished (the progressive frame: its longest frame counts).
     empty = get("BM_EmptyFrame", 0)
-    for name, what in (("BM_InteractiveFrame", "while the camera moves"), ("BM_MarkerFrame", "at rest, markers changing"),
-                       ("BM_Frame", "in full, once the camera stops")):
-        frames = [b for b in (get(name, s) for s in SIZES) if b and b.get("triangles", 0) >= 1.9e6]
-        fr = frames[0] if frames else None
+    two_million = lambda name: next((b for b in (get(name, s) for s in SIZES) if b and b.get("triangles", 0) >= 1.9e6),
+                                    None)
+    for name, what in (("BM_InteractiveFrame", "while the camera moves"), ("BM_MarkerFrame", "at rest, markers changing")):
+        fr = two_million(name)
         goal(f"a solid frame of a 2M-triangle face under 50 ms (OSMesa, 1280x800), {what}",
              (fr["ms"] < 50) if fr else None,
              (f"{fmt_ms(fr['ms'])} at {fr['triangles'] / 1e6:.2f}M triangles"
               + (f" ({fr['ms'] / empty['ms']:.1f} x an empty frame, {fmt_ms(empty['ms'])})" if empty else ""))
              if fr else "not measured")
+    stop, whole = two_million("BM_CameraStops"), two_million("BM_Frame")
+    goal("a solid frame of a 2M-triangle face under 50 ms (OSMesa, 1280x800), once the camera stops, until the "
+         "full-quality picture is shown", (stop["longest_frame_ms"] < 50) if stop else None,
+         (f"longest frame {fmt_ms(stop['longest_frame_ms'])} of {stop['frames']:.0f}; the full picture after "
+          f"{fmt_ms(stop['ms'])}" + (f" ({stop['ms'] / whole['ms']:.2f} x one whole frame, {fmt_ms(whole['ms'])})"
+                                      if whole else "")) if stop else "not measured")
     for size in (1_000_000, 3_000_000):
         r = get("BM_ResidentWithModelShown", size)
         m = marginal(r)

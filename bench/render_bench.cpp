@@ -18,6 +18,7 @@
 #include <malloc.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -165,6 +166,7 @@ void orbitingFrames(benchmark::State& state, bool interactive)
         return;
     View view(*s);
     view.settings.interactive = interactive;
+    view.settings.progressive = interactive;  // as the editor: moving frames keep the preview of the next rest
     renderer->setScene(s);
     drawFrame(*renderer, view);
     const glm::vec2 centre(kWidth / 2.0f, kHeight / 2.0f);
@@ -179,6 +181,60 @@ void orbitingFrames(benchmark::State& state, bool interactive)
 void BM_Frame(benchmark::State& state) { orbitingFrames(state, false); }
 void BM_InteractiveFrame(benchmark::State& state) { orbitingFrames(state, true); }
 
+// 84 markers spread over the first surface (the skin), the first of them current.
+std::vector<render::Marker> spreadMarkers(const vrml::Scene& s)
+{
+    std::vector<render::Marker> markers(84);
+    const vrml::Surface& skin = s.surfaces.front();
+    for (std::size_t i = 0; i < markers.size(); ++i)
+        markers[i].position = skin.positions[i * skin.positions.size() / markers.size()];
+    markers[0].kind = render::MarkerKind::Current;
+    return markers;
+}
+
+// The camera comes to rest after a drag: the frames the editor draws from then on (RenderSettings::progressive,
+// the markers pulsing), until the full-quality picture is complete. The time of an iteration is that wait; the
+// counters give the frames it took and the longest of them, which is how long the window cannot answer.
+void BM_CameraStops(benchmark::State& state)
+{
+    const vrml::Scene* s = scene(state);
+    std::unique_ptr<render::Renderer> renderer = s ? makeRenderer(state) : nullptr;
+    if (!renderer)
+        return;
+    View view(*s);
+    view.settings.progressive = true;
+    renderer->setScene(s);
+    const std::vector<render::Marker> markers = spreadMarkers(*s);
+    const auto frame = [&] {
+        renderer->render(view.camera, view.viewport, view.settings, markers);
+        benchmark::DoNotOptimize(renderer->readDepth(kWidth / 2, kHeight / 2));
+    };
+    frame();
+    const glm::vec2 centre(kWidth / 2.0f, kHeight / 2.0f);
+    double longest = 0.0;
+    std::uint64_t frames = 0;
+    int phase = 0;
+    for (auto _ : state) {
+        state.PauseTiming();
+        view.camera.orbit(centre, centre + glm::vec2(2.0f, 0.0f), view.viewport);
+        view.settings.interactive = true;  // the drag's last frame
+        frame();
+        view.settings.interactive = false;
+        state.ResumeTiming();
+        do {
+            const auto start = std::chrono::steady_clock::now();
+            view.settings.pulsePhase = float(++phase % 30) / 30.0f;
+            frame();
+            longest = std::max(longest, std::chrono::duration<double, std::milli>(
+                                            std::chrono::steady_clock::now() - start).count());
+            ++frames;
+        } while (renderer->refining());
+    }
+    counters(state, *s, 0);
+    state.counters["frames"] = double(frames) / double(std::max<benchmark::IterationCount>(1, state.iterations()));
+    state.counters["longest_frame_ms"] = longest;
+}
+
 // A frame in which only the markers change (the current point pulses at 30 Hz, the hover ring follows the
 // cursor) while the camera rests: heavy scenes reuse their scene layer (Renderer::kDefaultSceneCacheTriangles).
 void BM_MarkerFrame(benchmark::State& state)
@@ -190,11 +246,7 @@ void BM_MarkerFrame(benchmark::State& state)
     View view(*s);
     renderer->setScene(s);
     drawFrame(*renderer, view);
-    std::vector<render::Marker> markers(84);
-    const vrml::Surface& skin = s->surfaces.front();
-    for (std::size_t i = 0; i < markers.size(); ++i)
-        markers[i].position = skin.positions[i * skin.positions.size() / markers.size()];
-    markers[0].kind = render::MarkerKind::Current;
+    std::vector<render::Marker> markers = spreadMarkers(*s);
     int phase = 0;
     const std::size_t peak = measured(state, [&] {
         view.settings.pulsePhase = float(++phase % 30) / 30.0f;
@@ -278,6 +330,7 @@ BENCHMARK(BM_FirstFrame)->Apply(sizes);
 BENCHMARK(BM_Frame)->Apply(sizes);
 BENCHMARK(BM_InteractiveFrame)->Apply(sizes);
 BENCHMARK(BM_MarkerFrame)->Apply(sizes);
+BENCHMARK(BM_CameraStops)->Apply(sizes);
 BENCHMARK(BM_EmptyFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ResidentWithModelShown)->Apply(sizes)->Iterations(1);
 
