@@ -1,7 +1,9 @@
 #include "lexer.h"
 
+#include "digits.h"
 #include "page_warmer.h"
 
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -19,11 +21,15 @@ namespace {
 constexpr std::size_t kMaxToken = 4096;
 
 // Character classes of annex A: IdFirstChar and IdRestChar.
+// And, for runs of numbers: what separates them (blanks and commas, line ends), and what may not follow one.
+enum Separator : std::uint8_t { kNotSeparator, kBlank, kLineEnd };
 struct CharTable {
     bool idFirst[256];
     bool idRest[256];
     bool number[256];
-    constexpr CharTable() : idFirst(), idRest(), number()
+    bool gluedToNumber[256];  // number or idRest: "12a", "1.5.3"
+    Separator separator[256];
+    constexpr CharTable() : idFirst(), idRest(), number(), gluedToNumber(), separator()
     {
         for (int c = 0; c < 256; ++c) {
             const bool excluded = c <= 0x20 || c == '"' || c == '#' || c == '\'' || c == ',' || c == '.' || c == '[' ||
@@ -32,6 +38,8 @@ struct CharTable {
             idFirst[c] = !excluded && !(c >= '0' && c <= '9') && c != '+' && c != '-';
             number[c] = (c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.' || c == 'e' || c == 'E' ||
                         c == 'x' || c == 'X' || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
+            gluedToNumber[c] = number[c] || idRest[c];
+            separator[c] = c == ' ' || c == '\t' || c == ',' ? kBlank : c == '\n' || c == '\r' ? kLineEnd : kNotSeparator;
         }
     }
 };
@@ -42,15 +50,62 @@ inline bool isDigit(char c) { return c >= '0' && c <= '9'; }
 constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                              1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
-// The decimals exporters write ("-0.123456", "6.13594e-005") have at most 19 significant digits and a small
-// exponent: then mantissa and power of ten are exact doubles and one multiplication or division rounds
-// correctly. Anything else goes to from_chars. Returns false for a malformed token.
+// The digits of a decimal as they are read: at most 19 significant ones in `value` (exact in 64 bits), the power
+// of ten that goes with them, and whether a non-zero digit had to be dropped.
+struct Mantissa {
+    std::uint64_t value = 0;
+    int significant = 0;
+    int exponent = 0;
+    bool any = false;
+    bool lost = false;
+};
+
+// The digits from `s` into `m`, eight at a time while the mantissa has room for them, one at a time after
+// that; `Fraction`: after the point. Returns where the digits end. (Inlined, so `m` stays in registers.)
+template <bool Fraction>
+[[gnu::always_inline]] inline const char* readDigits(const char* s, const char* end, Mantissa& m)
+{
+    for (;;) {
+        if (end - s >= 8 && m.significant <= 11) {
+            std::uint64_t v;
+            const int n = digits::leadingDigits8(s, v);
+            if (n == 0)
+                return s;
+            m.any = true;
+            m.value = m.value * digits::kPow10[n] + v;
+            if (m.value)
+                m.significant += n;  // leading zeros of the chunk may count: a bound, never too few
+            if (Fraction)
+                m.exponent -= n;
+            s += n;
+            if (n < 8)
+                return s;
+            continue;
+        }
+        if (s == end || !isDigit(*s))
+            return s;
+        m.any = true;
+        if (m.significant < 19) {
+            m.value = m.value * 10 + unsigned(*s - '0');
+            if (m.value)
+                ++m.significant;
+            if (Fraction)
+                --m.exponent;
+        } else {
+            if (!Fraction)
+                ++m.exponent;
+            m.lost |= *s != '0';
+        }
+        ++s;
+    }
+}
+
 // Converts the number at `s` (sign, digits, point, exponent) and returns where it ends, or null when no
 // number starts there. The decimals exporters write ("-0.123456", "6.13594e-005") have at most 19
 // significant digits and a small exponent: then mantissa and power of ten are exact doubles and one
 // multiplication or division rounds correctly. Anything else goes to from_chars.
 template <typename T>
-const char* scanNumber(const char* s, const char* end, T& out)
+[[gnu::always_inline]] inline const char* scanNumber(const char* s, const char* end, T& out)
 {
     const char* const start = s;
     bool negative = false;
@@ -58,36 +113,13 @@ const char* scanNumber(const char* s, const char* end, T& out)
         negative = *s == '-';
         ++s;
     }
-    std::uint64_t mantissa = 0;
-    int significant = 0;
-    int exponent = 0;
-    bool anyDigit = false;
-    bool lost = false;
-    for (; s < end && isDigit(*s); ++s) {
-        anyDigit = true;
-        if (significant < 19) {
-            mantissa = mantissa * 10 + unsigned(*s - '0');
-            if (mantissa)
-                ++significant;
-        } else {
-            ++exponent;
-            lost |= *s != '0';
-        }
-    }
-    if (s < end && *s == '.') {
-        ++s;
-        for (; s < end && isDigit(*s); ++s) {
-            anyDigit = true;
-            if (significant < 19) {
-                mantissa = mantissa * 10 + unsigned(*s - '0');
-                if (mantissa)
-                    ++significant;
-                --exponent;
-            } else {
-                lost |= *s != '0';
-            }
-        }
-    }
+    Mantissa m;
+    s = readDigits<false>(s, end, m);
+    if (s < end && *s == '.')
+        s = readDigits<true>(s + 1, end, m);
+    std::uint64_t mantissa = m.value;
+    int exponent = m.exponent;
+    const bool anyDigit = m.any, lost = m.lost;
     if (!anyDigit)
         return nullptr;
     if (s < end && (*s == 'e' || *s == 'E')) {
@@ -124,6 +156,36 @@ const char* scanNumber(const char* s, const char* end, T& out)
         value = exponent > 0 ? std::numeric_limits<T>::infinity() : T(0);
     out = negative ? -value : value;
     return s;
+}
+
+// The decimal digits from `s`, at most `limit` of them (eight read at once where eight bytes remain): returns
+// where they end, their value in `v`.
+[[gnu::always_inline]] inline const char* scanDigits(const char* s, const char* end, std::uint64_t& v,
+                                                    std::ptrdiff_t limit)
+{
+    const char* q = s;
+    v = 0;
+    if (end - s >= 8) {
+        const int n = digits::leadingDigits8(s, v);
+        q += n;
+        if (n < 8)
+            return q;
+    }
+    while (q < end && isDigit(*q) && q - s < limit)
+        v = v * 10 + unsigned(*q++ - '0');
+    return q;
+}
+
+// A decimal int32 without its sign, from `s`: where its digits end, or null when there are none or it is out
+// of range (the caller's careful path then says why).
+[[gnu::always_inline]] inline const char* scanInt(const char* s, const char* end, bool negative, std::int32_t& out)
+{
+    std::uint64_t v;
+    const char* q = scanDigits(s, end, v, 11);
+    if (q == s || q - s >= 11 || v > (negative ? 2147483648ULL : 2147483647ULL))
+        return nullptr;
+    out = negative ? std::int32_t(-std::int64_t(v)) : std::int32_t(v);
+    return q;
 }
 
 template <typename T>
@@ -555,6 +617,26 @@ private:
     std::thread m_thread;
 };
 
+// Past the spaces at `p`, eight at a time.
+inline const char* skipSpaces(const char* p, const char* end)
+{
+    while (end - p >= 8) {
+        std::uint64_t word;
+        std::memcpy(&word, p, 8);
+        if constexpr (std::endian::native == std::endian::big)
+            word = __builtin_bswap64(word);
+        const std::uint64_t x = word ^ 0x2020202020202020ULL;  // zero bytes where the spaces are
+        // The top bit of each byte that is not zero (no carry leaves a byte: at most 0x7F + 0x7F).
+        const std::uint64_t notSpace = (((x & 0x7F7F7F7F7F7F7F7FULL) + 0x7F7F7F7F7F7F7F7FULL) | x) & 0x8080808080808080ULL;
+        if (notSpace)
+            return p + (std::countr_zero(notSpace) >> 3);
+        p += 8;
+    }
+    while (p < end && *p == ' ')
+        ++p;
+    return p;
+}
+
 // Numbers and separators only, from `p` to `end` (which the caller cut at white space). Returns false at
 // anything else: the caller then reads the run again the careful way, which reports the exact problem.
 template <typename T>
@@ -562,38 +644,32 @@ bool parseRun(const char* p, const char* end, std::vector<T>& out, std::uint64_t
 {
     while (p < end) {
         const char c = *p;
-        if (c == ' ' || c == '\t' || c == ',') {
+        const Separator separator = kChars.separator[static_cast<unsigned char>(c)];
+        if (separator == kBlank) {
             ++p;
             continue;
         }
-        if (c == '\n' || c == '\r') {
+        if (separator == kLineEnd) {
             ++p;
             if (c == '\r' && p < end && *p == '\n')
                 ++p;
             ++lines;
             lineStart = p;
+            p = skipSpaces(p, end);  // the indentation of the next line
             continue;
         }
         T value;
         const char* after;
         if constexpr (std::is_same_v<T, std::int32_t>) {
-            const bool negative = c == '-';
-            const char* s = p + (c == '-' || c == '+');
-            std::int64_t v = 0;
-            const char* q = s;
-            while (q < end && isDigit(*q) && q - s < 11)
-                v = v * 10 + (*q++ - '0');
-            if (q == s || q - s >= 11 || (negative ? -v < INT32_MIN : v > INT32_MAX))
+            after = scanInt(p + (c == '-' || c == '+'), end, c == '-', value);
+            if (!after)
                 return false;
-            value = std::int32_t(negative ? -v : v);
-            after = q;
         } else {
             after = scanNumber(p, end, value);
             if (!after)
                 return false;
         }
-        if (after < end &&
-            (kChars.number[static_cast<unsigned char>(*after)] || kChars.idRest[static_cast<unsigned char>(*after)]))
+        if (after < end && kChars.gluedToNumber[static_cast<unsigned char>(*after)])
             return false;
         out.push_back(value);
         p = after;
@@ -773,14 +849,8 @@ bool Lexer::readNumbers(std::vector<T>& out)
         const char* after = nullptr;
         if constexpr (std::is_same_v<T, std::int32_t>) {
             // Decimal integers in range; anything else (hexadecimal, a point, overflow) takes readInt's path.
-            const char* s = p + (c == '-' || c == '+');
-            std::int64_t v = 0;
-            const char* q = s;
-            while (q < end && isDigit(*q) && q - s < 11)
-                v = v * 10 + (*q++ - '0');
-            const bool plain = q > s && q - s < 11 && (q == end || !kChars.number[static_cast<unsigned char>(*q)]);
-            if (plain && (c == '-' ? -v >= INT32_MIN : v <= INT32_MAX)) {
-                value = std::int32_t(c == '-' ? -v : v);
+            const char* q = scanInt(p + (c == '-' || c == '+'), end, c == '-', value);
+            if (q && (q == end || !kChars.number[static_cast<unsigned char>(*q)])) {
                 after = q;
             } else {
                 std::int32_t slow;

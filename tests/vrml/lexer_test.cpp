@@ -1,8 +1,11 @@
+#include "vrml/digits.h"
 #include "vrml/input.h"
 #include "vrml/lexer.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdlib>
 #include <unistd.h>
@@ -339,6 +342,100 @@ TEST(Lexer, BadNumberDeepInABulkArrayIsReportedWhereItIs)
     EXPECT_EQ(lexer.lastFound(), "the invalid number '1.2.3'");
     EXPECT_EQ(lexer.pos().line, line);
     EXPECT_EQ(lexer.pos().column, 6);
+    unlink(path.c_str());
+}
+
+// The eight-at-a-time digit reader against the obvious loop: every count of leading digits, followed by every
+// byte that is not a digit (the borrows and carries of the word arithmetic start there).
+TEST(Lexer, EightDigitsAtATimeMatchOneAtATime)
+{
+    std::mt19937 rng(11);
+    std::uniform_int_distribution<int> digit(0, 9), byte(0, 255);
+    for (int n = 0; n <= 8; ++n)
+        for (int stop = 0; stop < 256; ++stop) {
+            if (stop >= '0' && stop <= '9')
+                continue;
+            for (int round = 0; round < 20; ++round) {
+                char text[8];
+                std::uint64_t expected = 0;
+                for (int i = 0; i < 8; ++i) {
+                    const int d = digit(rng);
+                    text[i] = i < n ? char('0' + d) : i == n ? char(stop) : char(byte(rng));
+                    if (i < n)
+                        expected = expected * 10 + std::uint64_t(d);
+                }
+                if (round == 0 && n < 8)
+                    std::fill(text + n + 1, text + 8, char(stop));
+                std::uint64_t value = 12345;
+                ASSERT_EQ(digits::leadingDigits8(text, value), n) << std::string(text, 8);
+                ASSERT_EQ(value, expected) << std::string(text, 8);
+            }
+        }
+}
+
+// A large array (the bulk path, eight digits and eight spaces at a time) of numbers of every shape an exporter
+// or a hand might write: 1 to 20 significant digits, leading zeros, signs, exponents; lines indented by 0 to 19
+// spaces or a tab, Unix and Windows line ends. Each must convert to what std::from_chars gives.
+TEST(Lexer, BulkNumbersOfEveryShapeConvertLikeFromChars)
+{
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    std::uniform_int_distribution<int> power(-30, 30), any(0, 1 << 30);
+    std::string floatText, intText;
+    std::vector<float> expectedFloats;
+    std::vector<std::int32_t> expectedInts;
+    const auto separate = [&](std::string& text, int i) {
+        if (i % 5 != 4) {
+            text += (i % 3) ? ", " : " ";
+            return;
+        }
+        text += (i % 2) ? ",\r\n" : "\n";
+        text += (i % 21 == 4) ? std::string("\t") : std::string(std::size_t(i % 20), ' ');
+    };
+    char buf[64];
+    for (int i = 0; floatText.size() < 4 * Input::kChunk; ++i) {
+        const double x = unit(rng) * std::pow(10.0, power(rng) / 3);
+        const int digits = 1 + i % 20;
+        const char* format = (i % 4 == 0) ? "%.*e" : (i % 4 == 1) ? "%.*f" : "%.*g";
+        int n = std::snprintf(buf, sizeof buf, format, digits, x);
+        if (i % 7 == 0 && buf[0] != '-')
+            n = std::snprintf(buf, sizeof buf, "+%s", std::string(buf, std::size_t(n)).c_str());
+        const char* digitsFrom = buf + (buf[0] == '-' || buf[0] == '+');
+        float expected = 0;
+        const auto r = std::from_chars(digitsFrom, buf + n, expected);
+        ASSERT_EQ(r.ptr, buf + n) << buf;
+        expectedFloats.push_back(buf[0] == '-' ? -expected : expected);
+        floatText.append(buf, std::size_t(n));
+        separate(floatText, i);
+    }
+    for (int i = 0; intText.size() < 4 * Input::kChunk; ++i) {
+        const int digits = 1 + i % 10;
+        std::int64_t v = any(rng) % (digits >= 10 ? 2147483647LL : std::int64_t(std::pow(10.0, digits)));
+        if (i % 3 == 0)
+            v = -v;
+        expectedInts.push_back(std::int32_t(v));
+        intText += (i % 11 == 0 && v >= 0 ? "+" : "") + std::to_string(v);
+        separate(intText, i);
+    }
+    expectedInts.push_back(INT32_MIN);
+    intText += " -2147483648 ";
+    expectedInts.push_back(INT32_MAX);
+    intText += "2147483647 ";
+    const std::string path = writeTemp(floatText + "]\n" + intText + "]\nend");
+    std::string error;
+    auto input = Input::openFile(path, error);
+    ASSERT_TRUE(input) << error;
+    Lexer lexer(*input);
+    std::vector<float> floats;
+    ASSERT_TRUE(lexer.readFloats(floats)) << lexer.lastFound();
+    ASSERT_EQ(floats.size(), expectedFloats.size());
+    for (std::size_t i = 0; i < floats.size(); ++i)
+        ASSERT_EQ(std::bit_cast<std::uint32_t>(floats[i]), std::bit_cast<std::uint32_t>(expectedFloats[i])) << i;
+    ASSERT_TRUE(lexer.accept(']'));
+    std::vector<std::int32_t> ints;
+    ASSERT_TRUE(lexer.readInts(ints)) << lexer.lastFound();
+    EXPECT_EQ(ints, expectedInts);
+    ASSERT_TRUE(lexer.accept(']'));
     unlink(path.c_str());
 }
 
