@@ -15,8 +15,11 @@ void relaunchWithMemoryTuning(char** argv)
         return;
     std::string tunables = current && *current ? std::string(current) + ":" : std::string();
     // hugetlb=1: madvise(MADV_HUGEPAGE) on the heap; a high mmap threshold keeps big blocks in the heap, so
-    // memory freed after parsing is reused by flattening instead of being faulted in again.
-    tunables += "glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=4294967295";
+    // memory freed after parsing is reused by flattening instead of being faulted in again. arena_max=1: the
+    // threads that build surfaces and coarse triangles allocate from that same heap too, instead of arenas of
+    // their own whose fresh 4 KiB pages cost a page fault each (a tenth of a 100k load, a quarter of an upload).
+    // The few large blocks each of them allocates make the shared lock cheap.
+    tunables += "glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=4294967295:glibc.malloc.arena_max=1";
     if (::setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0)
         return;
     ::execv("/proc/self/exe", argv);
