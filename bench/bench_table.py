@@ -29,8 +29,8 @@ STAGES = [
 
 
 def load(paths):
-    """The fastest repetition of every benchmark, by (name, size); its longest_frame_ms is the longest of every
-    repetition's, since that counter is a worst case."""
+    """The fastest repetition of every benchmark, by (name, size); its longest_frame_ms and first_load_ms are the
+    largest of every repetition's, since those counters are worst cases."""
     best = {}
     longest = {}
     for path in paths:
@@ -48,12 +48,13 @@ def load(paths):
             size = int(parts[1]) if len(parts) > 1 and parts[1].isdigit() else 0
             b["ms"] = b["real_time"] * UNIT_MS[b.get("time_unit", "ns")]
             key = (name, size)
-            if "longest_frame_ms" in b:
-                longest[key] = max(longest.get(key, 0.0), b["longest_frame_ms"])
+            for counter in ("longest_frame_ms", "first_load_ms"):
+                if counter in b:
+                    longest.setdefault(key, {})[counter] = max(longest.get(key, {}).get(counter, 0.0), b[counter])
             if key not in best or b["ms"] < best[key]["ms"]:
                 best[key] = b
-    for key, ms in longest.items():
-        best[key]["longest_frame_ms"] = ms
+    for key, counters in longest.items():
+        best[key].update(counters)
     return best
 
 
@@ -114,9 +115,9 @@ def main():
             return None
         return (r["rss_MB"] - small["rss_MB"]) * 1e6 / (r["vertices"] - small["vertices"])
 
-    print("| size | load / floor | parse / floor | flatten / floor | Coin3D / load | pick / transform pass |"
+    print("| size | load / floor | load / floor, alternated (fastest; medians) | parse / floor | flatten / floor | Coin3D / load | pick / transform pass |"
           " suggestion update / nearest-vertex pass | resident: process B/vertex (MB), model B/vertex | triangles |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for size in SIZES:
         floor, load_, parse, flat = (get(n, size) for n in ("BM_Floor", "BM_Load", "BM_Parse", "BM_Flatten"))
         coin, rss, frame = get("BM_CoinLoad", size), get("BM_ResidentWithModelShown", size), get("BM_Frame", size)
@@ -132,7 +133,9 @@ def main():
         tris = f"{frame['triangles']:,.0f}" if frame and "triangles" in frame else "-"
         pick, passes = get("BM_Pick", size), get("BM_TransformPass", size)
         suggest, nearest = get("BM_SuggestAfterAccept", size), get("BM_NearestVertexPass", size)
-        print(f"| {label(size)} | {ratio(load_, floor)} | {ratio(parse, floor)} | {ratio(flat, floor)} | "
+        pair = get("BM_LoadVsFloor", size)
+        alternated = f"{pair['fastest_ratio']:.2f}; {pair['median_ratio']:.2f}" if pair else "-"
+        print(f"| {label(size)} | {ratio(load_, floor)} | {alternated} | {ratio(parse, floor)} | {ratio(flat, floor)} | "
               f"{ratio(coin, load_)} | {ratio(pick, passes)} | {ratio(suggest, nearest)} | {resident} | {tris} |")
     print()
 
@@ -142,7 +145,16 @@ def main():
         status = "-" if ok is None else ("met" if ok else "NOT MET")
         goals.append((text, status, figure))
 
+    # Load against the floor from BM_LoadVsFloor, which alternates them iteration by iteration (the machine's speed
+    # drifts between BM_Floor's minute and BM_Load's); BM_Floor and BM_Load only where it did not run.
     for size in (1_000_000, 3_000_000):
+        pair = get("BM_LoadVsFloor", size)
+        if pair:
+            goal(f"load (parse + flatten) no slower than the floor, {label(size)}", pair["fastest_ratio"] <= 1.0,
+                 f"{pair['fastest_ratio']:.2f} x floor ({fmt_ms(pair['load_ms'])} / {fmt_ms(pair['floor_ms'])}, "
+                 f"alternated; medians {pair['median_ratio']:.2f} x; the first load of the process "
+                 f"{fmt_ms(pair['first_load_ms'])})")
+            continue
         f, l = get("BM_Floor", size), get("BM_Load", size)
         goal(f"load (parse + flatten) no slower than the floor, {label(size)}", (l["ms"] <= f["ms"]) if f and l else None,
              f"{l['ms'] / f['ms']:.2f} x floor ({fmt_ms(l['ms'])} / {fmt_ms(f['ms'])})" if f and l else "not measured")

@@ -16,6 +16,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -134,6 +137,7 @@ void runStage(benchmark::State& state, const std::string& path, Stage&& stage)
 {
     std::int64_t vertices = 0;
     std::size_t peak = 0;
+    double firstMs = 0.0;
     bool first = true;
     for (auto _ : state) {
         PeakProbe probe;
@@ -142,10 +146,12 @@ void runStage(benchmark::State& state, const std::string& path, Stage&& stage)
             probe.start();
             state.ResumeTiming();
         }
+        const auto start = std::chrono::steady_clock::now();
         vertices = stage();
         if (vertices < 0)
             return;
         if (first) {
+            firstMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             state.PauseTiming();
             peak = probe.peakDelta();
             state.ResumeTiming();
@@ -158,6 +164,10 @@ void runStage(benchmark::State& state, const std::string& path, Stage&& stage)
     state.counters["vertices"] = double(vertices);
     state.counters["file_MB"] = double(fileBytes) / 1e6;
     state.counters["peak_MB"] = double(peak) / 1e6;
+    // The first iteration of a repetition. In the first repetition it grows the heap into memory the process has
+    // not held before, as the first load after the editor starts; on this VM those pages are dear
+    // (docs/performance.md), later iterations reuse them.
+    state.counters["first_iteration_ms"] = firstMs;
     state.counters["peak_B_per_vertex"] = vertices > 0 ? double(peak) / double(vertices) : 0.0;
 }
 
@@ -266,6 +276,54 @@ void BM_Load(benchmark::State& state)
     });
 }
 
+// The load and the floor alternated within one benchmark, iteration by iteration, so that both see the machine
+// in the same state: its speed drifts by up to 1.7x from one minute to the next, and BM_Floor runs minutes
+// before BM_Load. The goal's ratio comes from here: the fastest load over the fastest floor, and the medians.
+void BM_LoadVsFloor(benchmark::State& state)
+{
+    const std::string* path = model(state);
+    if (!path)
+        return;
+    std::vector<char> buffer(kPiece + kCarry);
+    std::vector<double> floors, loads;
+    std::int64_t vertices = 0;
+    const auto since = [](std::chrono::steady_clock::time_point t) {
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+    };
+    for (auto _ : state) {
+        auto start = std::chrono::steady_clock::now();
+        Tally tally;
+        if (!readAndConvert(*path, buffer, tally)) {
+            state.SkipWithError("cannot read the model file");
+            return;
+        }
+        benchmark::DoNotOptimize(tally.sum);
+        floors.push_back(since(start));
+        start = std::chrono::steady_clock::now();
+        {
+            fdp::vrml::LoadResult result = fdp::vrml::loadFile(*path);
+            if (!result.ok()) {
+                state.SkipWithError(result.errorMessage().c_str());
+                return;
+            }
+            vertices = std::int64_t(result.scene->vertexCount());
+        }
+        loads.push_back(since(start));
+    }
+    const auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v.empty() ? 0.0 : v[v.size() / 2];
+    };
+    const double fastestFloor = *std::min_element(floors.begin(), floors.end());
+    const double fastestLoad = *std::min_element(loads.begin(), loads.end());
+    state.counters["vertices"] = double(vertices);
+    state.counters["floor_ms"] = fastestFloor;
+    state.counters["load_ms"] = fastestLoad;
+    state.counters["fastest_ratio"] = fastestLoad / fastestFloor;
+    state.counters["median_ratio"] = median(loads) / median(floors);
+    state.counters["first_load_ms"] = loads.front();
+}
+
 void sizes(benchmark::internal::Benchmark* b)
 {
     for (std::size_t n : fdp::bench::kSizes)
@@ -279,6 +337,7 @@ BENCHMARK(BM_Floor)->Apply(sizes);
 BENCHMARK(BM_Parse)->Apply(sizes);
 BENCHMARK(BM_Flatten)->Apply(sizes);
 BENCHMARK(BM_Load)->Apply(sizes);
+BENCHMARK(BM_LoadVsFloor)->Apply(sizes)->Iterations(6);
 
 // The same memory set-up as fdptool and fdpedit (src/sys/memory_tuning.h), so the figures are the programs'.
 int main(int argc, char** argv)
