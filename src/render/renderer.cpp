@@ -102,9 +102,10 @@ struct Renderer::Impl {
     bool ensureTargets(int width, int height);
     bool createDrawTarget(int width, int height, int sampleCount);
     bool createTarget(GLuint& fbo, GLuint& color, GLuint& depth, int width, int height, int sampleCount);
-    bool ensureCache();
-    bool ensureFastTarget();
-    bool ensurePreview();
+    bool ensureTarget(GLuint& fbo, GLuint& color, GLuint& depth, int sampleCount);
+    bool ensureCache() { return ensureTarget(cacheFbo, cacheColor, cacheDepth, samples); }
+    bool ensureFastTarget() { return ensureTarget(fastFbo, fastColor, fastDepth, 0); }
+    bool ensurePreview() { return ensureTarget(previewFbo, previewColor, previewDepth, 0); }
     void copyFrame(GLuint from, GLuint to);
     void clearScene();
 
@@ -192,30 +193,13 @@ bool Renderer::Impl::createDrawTarget(int width, int height, int sampleCount)
     return createTarget(drawFbo, drawColor, drawDepth, width, height, sampleCount);
 }
 
-// The cache has the draw target's size and sample count, so a frame copies into and out of it with one blit.
-bool Renderer::Impl::ensureCache()
+// A target of the draw target's size, made on first use; leaves the draw target bound. The cache has the draw
+// target's sample count too, so a frame copies into and out of it with one blit.
+bool Renderer::Impl::ensureTarget(GLuint& fbo, GLuint& color, GLuint& depth, int sampleCount)
 {
-    if (cacheFbo)
+    if (fbo)
         return true;
-    const bool ok = createTarget(cacheFbo, cacheColor, cacheDepth, targetWidth, targetHeight, samples);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo);
-    return ok;
-}
-
-bool Renderer::Impl::ensureFastTarget()
-{
-    if (fastFbo)
-        return true;
-    const bool ok = createTarget(fastFbo, fastColor, fastDepth, targetWidth, targetHeight, 0);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo);
-    return ok;
-}
-
-bool Renderer::Impl::ensurePreview()
-{
-    if (previewFbo)
-        return true;
-    const bool ok = createTarget(previewFbo, previewColor, previewDepth, targetWidth, targetHeight, 0);
+    const bool ok = createTarget(fbo, color, depth, targetWidth, targetHeight, sampleCount);
     gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo);
     return ok;
 }

@@ -1,10 +1,7 @@
 // While the camera moves over a heavy scene, textured and solid frames draw the surfaces' coarse triangles
 // (src/render/mesh_lod.h): the picture must stay the same shape, the frame at rest must be the full one bit for
 // bit, and the modes that show the real vertices and edges must never be coarsened.
-#include "render/osmesa_context.h"
-#include "render/renderer.h"
-
-#include "test_meshes.h"
+#include "heavy_sphere_fixture.h"
 
 #include <gtest/gtest.h>
 
@@ -17,47 +14,16 @@
 namespace fdp::render {
 namespace {
 
-constexpr int kSize = 160;
-
-class InteractiveLodTest : public ::testing::Test {
+class InteractiveLodTest : public test::HeavySphereTest {
 protected:
-    void SetUp() override
-    {
-        std::string error;
-        context = OsMesaContext::create(kSize, kSize, &error);
-        ASSERT_TRUE(context) << error;
-        scene.surfaces.push_back(test::sphere(150, 300));  // 89,400 triangles
-        scene.surfaces.back().hasMaterial = true;
-        camera.frame(glm::vec3(-1.0f), glm::vec3(1.0f));
-        camera.orbit(glm::vec2(80.0f, 80.0f), glm::vec2(95.0f, 70.0f), viewport);
-        settings.mode = RenderMode::Solid;
-    }
-
-    // A renderer for the scene with the given interactive budget, heavy whatever the scene's size.
-    std::unique_ptr<Renderer> rendererWithBudget(std::size_t budget)
-    {
-        std::string error;
-        auto r = Renderer::create(OsMesaContext::procAddress(), &error);
-        EXPECT_TRUE(r) << error;
-        if (!r)
-            return r;
-        r->setSceneCacheThreshold(0);
-        r->setInteractiveTriangleBudget(budget);
-        r->setScene(&scene);
-        return r;
-    }
+    // Without progressive frames at rest: the frame at rest is drawn whole.
+    std::unique_ptr<Renderer> rendererWithBudget(std::size_t budget) { return heavyRenderer(budget); }
     std::vector<std::uint8_t> frame(Renderer& r, bool interactive)
     {
         settings.interactive = interactive;
         r.render(camera, viewport, settings, {});
         return r.readPixels(viewport);
     }
-
-    std::unique_ptr<OsMesaContext> context;
-    vrml::Scene scene;
-    Camera camera;
-    const Viewport viewport{kSize, kSize, 1.0f};
-    RenderSettings settings;
 };
 
 // Pixels where any channel differs by more than `tolerance`.

@@ -4,10 +4,8 @@
 // while it is drawn starts it again; and callers that need a whole frame at once (images, the command line) get
 // one.
 #include "render/draw_window.h"
-#include "render/osmesa_context.h"
-#include "render/renderer.h"
 
-#include "test_meshes.h"
+#include "heavy_sphere_fixture.h"
 
 #include <gtest/gtest.h>
 
@@ -48,37 +46,20 @@ TEST(DrawWindow, ConsecutiveWindowsDrawEveryPrimitiveOnceInOrder)
     EXPECT_TRUE(all.finishesLayer());
 }
 
-constexpr int kSize = 160;
-
-class ProgressiveFrameTest : public ::testing::Test {
+class ProgressiveFrameTest : public test::HeavySphereTest {
 protected:
     void SetUp() override
     {
-        std::string error;
-        context = OsMesaContext::create(kSize, kSize, &error);
-        ASSERT_TRUE(context) << error;
-        scene.surfaces.push_back(test::sphere(150, 300));  // 89,400 triangles
-        scene.surfaces.back().hasMaterial = true;
-        camera.frame(glm::vec3(-1.0f), glm::vec3(1.0f));
-        camera.orbit(glm::vec2(80.0f, 80.0f), glm::vec2(95.0f, 70.0f), viewport);
-        settings.mode = RenderMode::Solid;
+        HeavySphereTest::SetUp();
         markers.push_back({glm::vec3(0.0f, 0.0f, 1.0f), MarkerKind::Current, {}});
         markers.push_back({glm::vec3(0.6f, 0.6f, 0.5f), MarkerKind::Defined, {}});
     }
 
-    // A renderer, heavy whatever the scene's size, drawing `slice` triangles a frame at rest when progressive.
+    // A renderer drawing `slice` triangles a frame at rest when progressive (coarse triangles of 4,000 for the
+    // preview).
     std::unique_ptr<Renderer> makeRenderer(std::size_t slice, double milliseconds = 0.0)
     {
-        std::string error;
-        auto r = Renderer::create(OsMesaContext::procAddress(), &error);
-        EXPECT_TRUE(r) << error;
-        if (!r)
-            return r;
-        r->setSceneCacheThreshold(0);
-        r->setInteractiveTriangleBudget(4'000);
-        r->setRefineBudget(slice, milliseconds);
-        r->setScene(&scene);
-        return r;
+        return heavyRenderer(4'000, slice, milliseconds);
     }
     std::vector<std::uint8_t> frame(Renderer& r, bool interactive, bool progressive = true)
     {
@@ -99,11 +80,6 @@ protected:
         return image;
     }
 
-    std::unique_ptr<OsMesaContext> context;
-    vrml::Scene scene;
-    Camera camera;
-    const Viewport viewport{kSize, kSize, 1.0f};
-    RenderSettings settings;
     std::vector<Marker> markers;
 };
 
