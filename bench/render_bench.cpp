@@ -23,6 +23,7 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -88,9 +89,9 @@ struct View {
 };
 
 // Draws one frame and waits until it is done.
-void drawFrame(render::Renderer& renderer, const View& view)
+void drawFrame(render::Renderer& renderer, const View& view, std::span<const render::Marker> markers = {})
 {
-    renderer.render(view.camera, view.viewport, view.settings, {});
+    renderer.render(view.camera, view.viewport, view.settings, markers);
     benchmark::DoNotOptimize(renderer.readDepth(kWidth / 2, kHeight / 2));
 }
 
@@ -205,10 +206,7 @@ void BM_CameraStops(benchmark::State& state)
     view.settings.progressive = true;
     renderer->setScene(s);
     const std::vector<render::Marker> markers = spreadMarkers(*s);
-    const auto frame = [&] {
-        renderer->render(view.camera, view.viewport, view.settings, markers);
-        benchmark::DoNotOptimize(renderer->readDepth(kWidth / 2, kHeight / 2));
-    };
+    const auto frame = [&] { drawFrame(*renderer, view, markers); };
     frame();
     const glm::vec2 centre(kWidth / 2.0f, kHeight / 2.0f);
     double longest = 0.0;
@@ -250,8 +248,7 @@ void BM_MarkerFrame(benchmark::State& state)
     int phase = 0;
     const std::size_t peak = measured(state, [&] {
         view.settings.pulsePhase = float(++phase % 30) / 30.0f;
-        renderer->render(view.camera, view.viewport, view.settings, markers);
-        benchmark::DoNotOptimize(renderer->readDepth(kWidth / 2, kHeight / 2));
+        drawFrame(*renderer, view, markers);
     });
     counters(state, *s, peak);
     state.counters["reused_frames"] = double(renderer->frameStats().reusedFrames);

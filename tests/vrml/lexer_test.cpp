@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <unistd.h>
 #include <charconv>
+#include <memory>
 #include <random>
 #include <string>
 
@@ -80,6 +81,22 @@ std::string writeTemp(const std::string& text)
     close(fd);
     return path;
 }
+
+// `text` in a temporary file, opened as the loader opens files (read in windows, large arrays on the bulk path);
+// the file is removed when done, whether the test passed or not.
+struct TempFile {
+    const std::string path;
+    std::string error;
+    std::unique_ptr<Input> input;
+    std::unique_ptr<Lexer> lexer;
+    explicit TempFile(const std::string& text) : path(writeTemp(text))
+    {
+        input = Input::openFile(path, error);
+        if (input)
+            lexer = std::make_unique<Lexer>(*input);
+    }
+    ~TempFile() { unlink(path.c_str()); }
+};
 
 struct Lexed {
     std::string text;
@@ -208,18 +225,15 @@ TEST(Lexer, TokensAcrossWindowBoundaries)
         text += (i % 7 == 0) ? "\n" : " ";
         expected.push_back(v);
     }
-    const std::string path = writeTemp(text);
-    std::string error;
-    auto input = Input::openFile(path, error);
-    ASSERT_TRUE(input) << error;
-    Lexer lexer(*input);
+    const TempFile file(text);
+    ASSERT_TRUE(file.lexer) << file.error;
+    Lexer& lexer = *file.lexer;
     for (std::size_t i = 0; i < expected.size(); ++i) {
         float f;
         ASSERT_TRUE(lexer.readFloat(f)) << "number " << i;
         ASSERT_EQ(f, expected[i]) << "number " << i;
     }
     EXPECT_EQ(lexer.peek(), Lexer::Token::End);
-    unlink(path.c_str());
 }
 
 }  // namespace
@@ -255,11 +269,9 @@ TEST(Lexer, BulkArraysMatchTheCarefulPath)
     }
     text += "]\nend";
     ++lines;
-    const std::string path = writeTemp(text);
-    std::string error;
-    auto input = Input::openFile(path, error);
-    ASSERT_TRUE(input) << error;
-    Lexer lexer(*input);
+    const TempFile file(text);
+    ASSERT_TRUE(file.lexer) << file.error;
+    Lexer& lexer = *file.lexer;
     std::vector<float> floats;
     ASSERT_TRUE(lexer.readFloats(floats));
     ASSERT_EQ(floats.size(), expected.size());
@@ -271,7 +283,6 @@ TEST(Lexer, BulkArraysMatchTheCarefulPath)
     ASSERT_TRUE(lexer.accept(']'));
     EXPECT_EQ(lexer.pos().line, lines + 1);
     EXPECT_EQ(lexer.pos().column, 1);
-    unlink(path.c_str());
 }
 
 // Arrays of every length one after the other, some ending inside a window and the next one starting there, one
@@ -303,11 +314,9 @@ TEST(Lexer, ArraysOfEveryLengthInARowMatchTheCarefulPath)
         ++lines;
     }
     text += "end";
-    const std::string path = writeTemp(text);
-    std::string error;
-    auto input = Input::openFile(path, error);
-    ASSERT_TRUE(input) << error;
-    Lexer lexer(*input);
+    const TempFile file(text);
+    ASSERT_TRUE(file.lexer) << file.error;
+    Lexer& lexer = *file.lexer;
     for (std::size_t a = 0; a < expected.size(); ++a) {
         SCOPED_TRACE("array " + std::to_string(a));
         std::vector<std::int32_t> ints;
@@ -317,7 +326,6 @@ TEST(Lexer, ArraysOfEveryLengthInARowMatchTheCarefulPath)
     }
     EXPECT_EQ(lexer.pos().line, lines + 1);
     EXPECT_EQ(lexer.pos().column, 1);
-    unlink(path.c_str());
 }
 
 TEST(Lexer, BadNumberDeepInABulkArrayIsReportedWhereItIs)
@@ -332,17 +340,14 @@ TEST(Lexer, BadNumberDeepInABulkArrayIsReportedWhereItIs)
     for (int i = 0; i < 1000; ++i)
         text += "1 2 3\n";
     text += "]";
-    const std::string path = writeTemp(text);
-    std::string error;
-    auto input = Input::openFile(path, error);
-    ASSERT_TRUE(input) << error;
-    Lexer lexer(*input);
+    const TempFile file(text);
+    ASSERT_TRUE(file.lexer) << file.error;
+    Lexer& lexer = *file.lexer;
     std::vector<float> floats;
     EXPECT_FALSE(lexer.readFloats(floats));
     EXPECT_EQ(lexer.lastFound(), "the invalid number '1.2.3'");
     EXPECT_EQ(lexer.pos().line, line);
     EXPECT_EQ(lexer.pos().column, 6);
-    unlink(path.c_str());
 }
 
 // The eight-at-a-time digit reader against the obvious loop: every count of leading digits, followed by every
@@ -421,11 +426,9 @@ TEST(Lexer, BulkNumbersOfEveryShapeConvertLikeFromChars)
     intText += " -2147483648 ";
     expectedInts.push_back(INT32_MAX);
     intText += "2147483647 ";
-    const std::string path = writeTemp(floatText + "]\n" + intText + "]\nend");
-    std::string error;
-    auto input = Input::openFile(path, error);
-    ASSERT_TRUE(input) << error;
-    Lexer lexer(*input);
+    const TempFile file(floatText + "]\n" + intText + "]\nend");
+    ASSERT_TRUE(file.lexer) << file.error;
+    Lexer& lexer = *file.lexer;
     std::vector<float> floats;
     ASSERT_TRUE(lexer.readFloats(floats)) << lexer.lastFound();
     ASSERT_EQ(floats.size(), expectedFloats.size());
@@ -436,7 +439,6 @@ TEST(Lexer, BulkNumbersOfEveryShapeConvertLikeFromChars)
     ASSERT_TRUE(lexer.readInts(ints)) << lexer.lastFound();
     EXPECT_EQ(ints, expectedInts);
     ASSERT_TRUE(lexer.accept(']'));
-    unlink(path.c_str());
 }
 
 }  // namespace
