@@ -2,6 +2,7 @@
 add_library(fdp_vrml STATIC
   diagnostic.cpp
   input.cpp
+  read_ahead.cpp
   lexer.cpp
   node_spec.cpp
   node.cpp

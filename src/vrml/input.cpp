@@ -2,8 +2,8 @@
 
 #include <zlib.h>
 
-#include <cerrno>
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -13,51 +13,38 @@ namespace fdp::vrml {
 
 namespace {
 
-class MemoryInput final : public Input {
+class PlainFileStream final : public ByteStream {
 public:
-    explicit MemoryInput(std::string_view text)
-    {
-        m_begin = text.data();
-        m_end = text.data() + text.size();
-        m_eof = true;
-    }
+    explicit PlainFileStream(int fd) : m_fd(fd) {}
+    ~PlainFileStream() override { ::close(m_fd); }
 
-protected:
-    long readSome(char*, std::size_t) override { return 0; }
-};
-
-class PlainFileInput final : public Input {
-public:
-    explicit PlainFileInput(int fd) : m_fd(fd) {}
-    ~PlainFileInput() override { ::close(m_fd); }
-
-protected:
-    long readSome(char* dst, std::size_t size) override
+    long read(char* dst, std::size_t size, std::string& error) override
     {
         for (;;) {
             const ssize_t n = ::read(m_fd, dst, size);
-            if (n >= 0)
+            if (n >= 0) {
+                m_position += std::uint64_t(n);
                 return long(n);
+            }
             if (errno == EINTR)
                 continue;
-            m_error = std::strerror(errno);
+            error = std::strerror(errno);
             return -1;
         }
     }
+    std::uint64_t position() const override { return m_position; }
 
 private:
     int m_fd;
+    std::uint64_t m_position = 0;
 };
 
-class GzipFileInput final : public Input {
+class GzipFileStream final : public ByteStream {
 public:
-    explicit GzipFileInput(gzFile file) : m_file(file) { gzbuffer(m_file, 1 << 18); }
-    ~GzipFileInput() override { gzclose(m_file); }
+    explicit GzipFileStream(gzFile file) : m_file(file) { gzbuffer(m_file, 1 << 18); }
+    ~GzipFileStream() override { gzclose(m_file); }
 
-    std::uint64_t sourcePosition() const override { return std::uint64_t(gzoffset(m_file)); }
-
-protected:
-    long readSome(char* dst, std::size_t size) override
+    long read(char* dst, std::size_t size, std::string& error) override
     {
         const int n = gzread(m_file, dst, unsigned(size));
         int code = Z_OK;
@@ -66,16 +53,17 @@ protected:
             return n;
         // A stream cut short reads as a normal end unless the error state is asked.
         if (code == Z_BUF_ERROR) {
-            m_error = "gzip data is damaged: unexpected end of file";
+            error = "gzip data is damaged: unexpected end of file";
             return -1;
         }
         std::string text = message ? message : "unknown zlib error";
         if (text.starts_with("<fd:"))  // zlib names the stream "<fd:3>: ..."; the file is named elsewhere
             if (const std::size_t colon = text.find(": "); colon != std::string::npos)
                 text.erase(0, colon + 2);
-        m_error = "gzip data is damaged: " + text;
+        error = "gzip data is damaged: " + text;
         return -1;
     }
+    std::uint64_t position() const override { return std::uint64_t(gzoffset(m_file)); }
 
 private:
     gzFile m_file;
@@ -85,7 +73,15 @@ private:
 
 Input::~Input() = default;
 
-std::unique_ptr<Input> Input::fromText(std::string_view text) { return std::make_unique<MemoryInput>(text); }
+std::unique_ptr<Input> Input::fromText(std::string_view text)
+{
+    std::unique_ptr<Input> input(new Input);
+    input->m_begin = text.data();
+    input->m_end = text.data() + text.size();
+    input->m_eof = true;
+    input->m_position = text.size();
+    return input;
+}
 
 std::unique_ptr<Input> Input::openFile(const std::string& path, std::string& error)
 {
@@ -98,23 +94,71 @@ std::unique_ptr<Input> Input::openFile(const std::string& path, std::string& err
     const std::uint64_t size = ::fstat(fd, &info) == 0 ? std::uint64_t(info.st_size) : 0;
     unsigned char magic[2] = {0, 0};
     const ssize_t got = ::pread(fd, magic, 2, 0);
-    if (got == 2 && magic[0] == 0x1f && magic[1] == 0x8b) {
+    const bool gzip = got == 2 && magic[0] == 0x1f && magic[1] == 0x8b;
+    std::unique_ptr<ByteStream> stream;
+    if (gzip) {
         gzFile gz = gzdopen(fd, "rb");
         if (!gz) {
             ::close(fd);
             error = "cannot start the gzip decoder";
             return nullptr;
         }
-        auto input = std::make_unique<GzipFileInput>(gz);
-        input->m_sourceSize = size;
-        return input;
-    }
+        stream = std::make_unique<GzipFileStream>(gz);
+    } else {
 #ifdef POSIX_FADV_SEQUENTIAL
-    ::posix_fadvise(fd, 0, 0, POSIX_FADV_SEQUENTIAL);
+        ::posix_fadvise(fd, 0, 0, POSIX_FADV_SEQUENTIAL);
 #endif
-    auto input = std::make_unique<PlainFileInput>(fd);
-    input->m_sourceSize = size;
+        stream = std::make_unique<PlainFileStream>(fd);
+    }
+    // A small file is read on the parsing thread: starting a thread would cost more than reading ahead saves.
+    // A gzip file's text is some four times its size, and inflating it is slow.
+    const bool threaded = size >= (gzip ? 1 : 4) * kChunk;
+    return fromStream(std::move(stream), size, kChunk, kChunk, threaded);
+}
+
+std::unique_ptr<Input> Input::fromStream(std::unique_ptr<ByteStream> stream, std::uint64_t sourceSize,
+                                         std::size_t pieceSize, std::size_t front, bool threaded)
+{
+    std::unique_ptr<Input> input(new Input);
+    input->m_ahead = std::make_unique<ReadAhead>(std::move(stream), pieceSize, front, threaded);
+    input->m_sourceSize = sourceSize;
     return input;
+}
+
+void Input::takeWindow(const char* keepFrom, std::size_t kept, std::size_t want, Piece next)
+{
+    const std::size_t front = m_ahead->front();
+    if (kept <= front && (kept + next.size >= want || next.end)) {
+        char* const start = next.buffer.data() + front - kept;
+        if (kept > 0)
+            std::memcpy(start, keepFrom, kept);
+        m_begin = start;
+        m_end = start + kept + next.size;
+        m_eof = next.end;
+        m_position = next.position;
+        m_error = next.error;
+        m_ahead->giveBack(std::move(m_window));  // `keepFrom` lay in it, or in m_joined
+        m_window = std::move(next);              // the vector's bytes stay where they are
+        return;
+    }
+    std::vector<char> joined;
+    joined.reserve(std::max(want, kept + next.size));
+    joined.assign(keepFrom, keepFrom + kept);
+    for (;;) {
+        joined.insert(joined.end(), next.data(front), next.data(front) + next.size);
+        m_eof = next.end;
+        m_position = next.position;
+        m_error = next.error;
+        m_ahead->giveBack(std::move(next));
+        if (m_eof || joined.size() >= want)
+            break;
+        next = m_ahead->take();
+    }
+    m_ahead->giveBack(std::move(m_window));
+    m_window = Piece{};
+    m_joined.swap(joined);
+    m_begin = m_joined.data();
+    m_end = m_joined.data() + m_joined.size();
 }
 
 bool Input::refill(const char* keepFrom, std::size_t want)
@@ -122,45 +166,19 @@ bool Input::refill(const char* keepFrom, std::size_t want)
     if (m_eof)
         return false;
     const std::size_t kept = std::size_t(m_end - keepFrom);
-    const std::size_t capacity = std::max(kChunk, want) + kChunk;
-    if (m_buffer.size() < capacity) {
-        std::vector<char> bigger(capacity);
-        if (kept > 0)
-            std::memcpy(bigger.data(), keepFrom, kept);
-        m_buffer.swap(bigger);
-    } else if (kept > 0) {
-        std::memmove(m_buffer.data(), keepFrom, kept);
-    }
     m_base += std::uint64_t(keepFrom - m_begin);
-    char* data = m_buffer.data();
-    std::size_t filled = kept;
-    // Fill the window, not just `want`, so that refills stay rare.
-    while (filled < m_buffer.size()) {
-        const long n = readSome(data + filled, m_buffer.size() - filled);
-        if (n < 0) {
-            m_eof = true;
-            break;
-        }
-        if (n == 0) {
-            m_eof = true;
-            break;
-        }
-        filled += std::size_t(n);
-        if (filled >= kept + want && filled >= kChunk)
-            break;
-    }
-    m_begin = data;
-    m_end = data + filled;
+    takeWindow(keepFrom, kept, want, m_ahead->take());
     if (m_progress && m_sourceSize > 0) {
-        const double fraction = std::min(1.0, double(sourcePosition()) / double(m_sourceSize));
+        const double fraction = std::min(1.0, double(m_position) / double(m_sourceSize));
         if (!m_progress(fraction)) {
             m_cancelled = true;
             m_eof = true;
             m_error = "cancelled";  // what is in the window is still parsed; then the input ends
+            m_ahead.reset();        // stop reading
             return false;
         }
     }
-    return filled > kept;
+    return std::size_t(m_end - m_begin) > kept;
 }
 
 }  // namespace fdp::vrml
