@@ -97,7 +97,8 @@ std::size_t triangleBound(const std::vector<std::int32_t>& coordIndex)
 
 // The faces of `coordIndex` split into triangles: calls `emit(a, b, c, face)` with the places in coordIndex of
 // each triangle's corners, wound as the surface is drawn (`flip` reverses them), and the face's number. Faces
-// with a bad index or a non-finite point, and faces of fewer than three corners, are reported and skipped.
+// with a bad index or a non-finite point (`finite` is empty when every point is), and faces of fewer than three
+// corners, are reported and skipped.
 template <typename Emit>
 void forEachTriangle(const std::vector<std::int32_t>& coordIndex, const std::vector<glm::vec3>& positions,
                      const std::vector<bool>& finite, bool convex, bool flip, WarningSink& warn,
@@ -109,7 +110,22 @@ void forEachTriangle(const std::vector<std::int32_t>& coordIndex, const std::vec
     std::vector<std::array<std::uint32_t, 3>> local;
     std::uint32_t face = 0;
     std::size_t k = n == 0 ? coordIndex.size() : 0;  // without points every face would be reported: say it once
-    while (k < coordIndex.size()) {
+    const std::int32_t* const index = coordIndex.data();
+    const std::size_t size = coordIndex.size();
+    const bool allFinite = finite.empty();
+    while (k < size) {
+        // The common face first: a triangle of points in range (a negative one fails the unsigned test) and
+        // finite, ended by -1.
+        if (k + 3 < size && index[k + 3] == -1) {
+            const auto a = std::uint32_t(index[k]), b = std::uint32_t(index[k + 1]), c = std::uint32_t(index[k + 2]);
+            if (a < n && b < n && c < n && (allFinite || (finite[a] && finite[b] && finite[c]))) {
+                const auto slot = std::uint32_t(k);
+                emit(slot, flip ? slot + 2 : slot + 1, flip ? slot + 1 : slot + 2, face);
+                k += 4;
+                ++face;
+                continue;
+            }
+        }
         slots.clear();
         bool bad = false;
         for (; k < coordIndex.size() && coordIndex[k] >= 0; ++k)
@@ -130,7 +146,7 @@ void forEachTriangle(const std::vector<std::int32_t>& coordIndex, const std::vec
                 bad = true;
                 break;
             }
-            if (!finite[std::size_t(v)])
+            if (!allFinite && !finite[std::size_t(v)])
                 bad = true;
         }
         if (!bad && slots.size() == 3) {
@@ -204,10 +220,42 @@ std::optional<PerPointAttributes> perPointAttributes(const Node& ifs, std::size_
 // The first attribute index of a surface's corners, in order, that falls outside [0, count): checked while the
 // faces are read instead of in another pass over the corners.
 struct IndexCheck {
-    const std::vector<std::int32_t>* index = nullptr;  // null: the attribute is not given
+    static constexpr std::size_t kBlock = 4096;
+
+    const std::vector<std::int32_t>* index = nullptr;  // null: the attribute is not given, or cannot be wrong
     bool perVertex = true;
     std::size_t count = 0;
     std::optional<std::int64_t> bad;
+
+    // Stops checking (index = null) when no corner of any face can be out of range, which one pass over the
+    // index tells at a fraction of the cost of looking at every corner.
+    void skipWhenAllInRange(const std::vector<std::int32_t>& coordIndex, std::size_t points)
+    {
+        if (!index)
+            return;
+        bool inRange = true;
+        if (perVertex && index->empty()) {
+            inRange = count >= points;  // the points' own indices, which the faces check
+        } else if (perVertex) {
+            inRange = index->size() >= coordIndex.size();
+            for (std::size_t k = 0; inRange && k < coordIndex.size(); k += kBlock) {
+                bool bad = false;
+                for (std::size_t e = std::min(k + kBlock, coordIndex.size()), j = k; j < e; ++j)
+                    bad |= coordIndex[j] >= 0 && std::uint64_t(std::uint32_t((*index)[j])) >= count;
+                inRange = !bad;
+            }
+        } else {
+            std::size_t faces = 0;
+            for (const std::int32_t v : coordIndex)
+                faces += v < 0;
+            faces += !coordIndex.empty() && coordIndex.back() >= 0;
+            inRange = index->empty() ? count >= faces : index->size() >= faces;
+            for (std::size_t f = 0; inRange && !index->empty() && f < faces; ++f)
+                inRange = std::uint64_t(std::uint32_t((*index)[f])) < count;
+        }
+        if (inRange)
+            index = nullptr;
+    }
 
     void corner(const std::vector<std::int32_t>& coordIndex, std::uint32_t slot, std::uint32_t face)
     {
@@ -455,10 +503,12 @@ Surface buildSurfaceOnly(const ShapeInstance& instance, Diagnostics& diagnostics
     }
 
     surface.positions.resize(n);
-    std::vector<bool> finite(n, true);
+    std::vector<bool> finite;  // empty while every point is finite
     for (std::size_t i = 0; i < n; ++i) {
         const glm::vec3 p = vec3At(points, i);
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+            if (finite.empty())
+                finite.assign(n, true);
             finite[i] = false;
             warn.add(fieldPos(*coordNode, "point"),
                      "coordinate point " + std::to_string(i) + " is not a finite number; faces using it are skipped");
@@ -490,15 +540,22 @@ Surface buildSurfaceOnly(const ShapeInstance& instance, Diagnostics& diagnostics
     given(normalCheck, "normal", "Normal", "vector", 3, "normalIndex", ifs.getBool("normalPerVertex", true));
     given(uvCheck, "texCoord", "TextureCoordinate", "point", 2, "texCoordIndex", true);
     given(colorCheck, "color", "Color", "color", 3, "colorIndex", ifs.getBool("colorPerVertex", true));
+    IndexCheck* checks[3];
+    std::size_t checking = 0;
+    for (IndexCheck* check : {&normalCheck, &uvCheck, &colorCheck}) {
+        check->skipWhenAllInRange(coordIndex, n);
+        if (check->index)
+            checks[checking++] = check;
+    }
 
     // Triangles with, for each corner, its place k in coordIndex (the attribute indices are read at the same k).
     forEachTriangle(coordIndex, surface.positions, finite, convex, flip, warn, coordIndexPos,
                     [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t face) {
                         cornerSlots.push_back({a, b, c});
                         faceOf.push_back(face);
-                        for (IndexCheck* check : {&normalCheck, &uvCheck, &colorCheck})
+                        for (std::size_t i = 0; i < checking; ++i)
                             for (const std::uint32_t slot : {a, b, c})
-                                check->corner(coordIndex, slot, face);
+                                checks[i]->corner(coordIndex, slot, face);
                     });
 
     surface.triangles.resize(cornerSlots.size());

@@ -354,6 +354,47 @@ TEST(Loader, BadFacesAreSkippedWithWarningsAndTheRestLoads)
     EXPECT_EQ(r.diagnostics[1].message, "face 2 has 2 vertices; a face needs at least 3 and is skipped");
 }
 
+// The attribute indices of every corner drawn are checked: the first one out of range, in corner order, is
+// reported and that attribute is dropped; indices of faces that are skipped do not count.
+TEST(Loader, AttributeIndicesOutOfRangeAreReportedOnce)
+{
+    const auto warnings = [](const std::string& attributes, const std::string& coordIndex = "0 1 2 -1 0 2 3 -1") {
+        const LoadResult r = loadText("#VRML V2.0 utf8\nShape { geometry IndexedFaceSet {\n"
+                                      "coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0, 0 1 0 ] }\n"
+                                      "coordIndex [ " + coordIndex + " ]\n" + attributes + " } }",
+                                      "bad.wrl");
+        EXPECT_TRUE(r.ok()) << messages(r);
+        std::string text;
+        for (const Diagnostic& d : r.diagnostics)
+            text += d.message + "\n";
+        return text;
+    };
+    const std::string normals = "normal Normal { vector [ 0 0 1, 0 0 1, 0 0 1 ] } ";
+    EXPECT_EQ(warnings(normals + "normalIndex [ 0 1 2 -1 0 2 7 -1 0 9 -1 ]"),
+              "normal index 7 is out of range (3 normals); normals are computed instead\n");
+    EXPECT_EQ(warnings(normals + "normalIndex [ 0 1 2 -1 0 2 ]"),
+              "normal index -1 is out of range (3 normals); normals are computed instead\n")
+        << "an index shorter than coordIndex";
+    EXPECT_EQ(warnings(normals + "normalPerVertex FALSE normalIndex [ 2 3 ]"),
+              "normal index 3 is out of range (3 normals); normals are computed instead\n");
+    EXPECT_EQ(warnings(normals + "normalPerVertex FALSE", "0 1 2 -1 0 2 3 -1 0 3 1 -1 1 2 3 -1"),
+              "normal index 3 is out of range (3 normals); normals are computed instead\n")
+        << "per face without an index: face 3 has no normal";
+    EXPECT_EQ(warnings(normals), "normal index 3 is out of range (3 normals); normals are computed instead\n")
+        << "per vertex without an index: point 3 has no normal";
+    EXPECT_EQ(warnings(normals + "normalIndex [ 0 1 2 -1 0 2 1 -1 5 5 5 -1 ]", "0 1 2 -1 0 2 3 -1 0 9 1 -1"),
+              "face 2 uses vertex 9 but the Coordinate has 4 points; the face is skipped\n")
+        << "the bad normal indices belong to a face that is skipped";
+    EXPECT_EQ(warnings("texCoord TextureCoordinate { point [ 0 0, 1 0, 1 1, 0 1 ] } texCoordIndex [ 0 1 2 -1 0 2 4 ]"),
+              "texture coordinate index 4 is out of range (4 coordinates); texture coordinates are ignored\n");
+    EXPECT_EQ(warnings("color Color { color [ 1 0 0, 0 1 0 ] } colorPerVertex FALSE colorIndex [ 1 2 ]"),
+              "color index 2 is out of range (2 colors); colors are ignored\n");
+    EXPECT_EQ(warnings(normals + "normalIndex [ 0 1 2 -1 0 2 1 -1 ] "
+                                 "texCoord TextureCoordinate { point [ 0 0, 1 0, 1 1, 0 1 ] } "
+                                 "color Color { color [ 1 0 0, 0 1 0 ] } colorPerVertex FALSE"),
+              "") << "all in range";
+}
+
 TEST(Loader, UseBombIsRefusedQuickly)
 {
     std::string text = "#VRML V2.0 utf8\nDEF L0 Shape { geometry " + std::string(kQuad) + " }\n";
