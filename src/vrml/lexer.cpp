@@ -637,12 +637,62 @@ inline const char* skipSpaces(const char* p, const char* end)
     return p;
 }
 
+// How many bytes after `p` the common numbers below may read: a sign, eight bytes of digits, a point, eight more.
+constexpr std::ptrdiff_t kCommonNumberReach = 18;
+
+// The number exporters write almost always, at `p`: an optional '-', one to seven digits and, for a float,
+// optionally a point and up to seven more, then a separator. Converted exactly as scanInt and scanNumber convert
+// it (the same digits, the same one division), in fewer steps. Returns where it ends, or null for anything else
+// (a '+', eight digits or more, an exponent, no digit before the point), which the caller reads the general way.
+// `p` must have kCommonNumberReach readable bytes.
+template <typename T>
+[[gnu::always_inline]] inline const char* scanCommonNumber(const char* p, T& out)
+{
+    const bool negative = *p == '-';
+    const char* s = p + negative;
+    std::uint64_t whole;
+    const int n = digits::leadingDigits8(s, whole);
+    if (n == 0 || n == 8)
+        return nullptr;
+    s += n;
+    if constexpr (std::is_same_v<T, std::int32_t>) {
+        if (kChars.separator[static_cast<unsigned char>(*s)] == kNotSeparator)
+            return nullptr;
+        out = negative ? std::int32_t(-std::int64_t(whole)) : std::int32_t(whole);  // fewer than 8 digits: in range
+        return s;
+    } else {
+        std::uint64_t mantissa = whole;
+        int decimals = 0;
+        if (*s == '.') {
+            std::uint64_t fraction;
+            decimals = digits::leadingDigits8(s + 1, fraction);
+            if (decimals == 8)
+                return nullptr;
+            mantissa = mantissa * digits::kPow10[decimals] + fraction;
+            s += 1 + decimals;
+        }
+        if (kChars.separator[static_cast<unsigned char>(*s)] == kNotSeparator)
+            return nullptr;
+        const double value = double(mantissa) / kPow10[decimals];  // both exact: one correctly rounded division
+        out = T(negative ? -value : value);
+        return s;
+    }
+}
+
 // Numbers and separators only, from `p` to `end` (which the caller cut at white space). Returns false at
 // anything else: the caller then reads the run again the careful way, which reports the exact problem.
 template <typename T>
 bool parseRun(const char* p, const char* end, std::vector<T>& out, std::uint64_t& lines, const char*& lineStart)
 {
     while (p < end) {
+        if (end - p >= kCommonNumberReach && (isDigit(*p) || *p == '-')) {
+            T value;
+            if (const char* after = scanCommonNumber(p, value)) {
+                out.push_back(value);
+                p = after + (after[0] == ',' && after[1] == ' ') * 2;  // the usual ", " at once
+                continue;
+            }
+        }
         const char c = *p;
         const Separator separator = kChars.separator[static_cast<unsigned char>(c)];
         if (separator == kBlank) {

@@ -398,6 +398,19 @@ TEST(Lexer, BulkNumbersOfEveryShapeConvertLikeFromChars)
         text += (i % 21 == 4) ? std::string("\t") : std::string(std::size_t(i % 20), ' ');
     };
     char buf[64];
+    // The edges of the common numbers' short path: seven and eight digits on either side of the point, a point
+    // with no digit after it, negative zeros, leading zeros. First, where the bulk path reads them (the tail of
+    // an array is read the careful way).
+    for (const char* token : {"5.", "-5.", "-0", "-0.0", "0.0000000", "0.00000000", "9999999.9999999",
+                              "9999999.99999999", "99999999.9", "1234567", "12345678", "-0001234.5000", "0.5e1"}) {
+        const std::string t = token;
+        const bool minus = t[0] == '-';
+        float expected = 0;
+        const auto r = std::from_chars(t.data() + minus, t.data() + t.size(), expected);
+        ASSERT_EQ(r.ptr, t.data() + t.size()) << t;
+        expectedFloats.push_back(minus ? -expected : expected);
+        floatText += t + " ";
+    }
     for (int i = 0; floatText.size() < 4 * Input::kChunk; ++i) {
         const double x = unit(rng) * std::pow(10.0, power(rng) / 3);
         const int digits = 1 + i % 20;
@@ -413,6 +426,9 @@ TEST(Lexer, BulkNumbersOfEveryShapeConvertLikeFromChars)
         floatText.append(buf, std::size_t(n));
         separate(floatText, i);
     }
+    for (const std::int32_t v : {0, 1234567, -1234567, 12345678, -12345678, 7})
+        expectedInts.push_back(v);
+    intText += " -0 1234567,-1234567\t012345678 -12345678\n0000007 ";
     for (int i = 0; intText.size() < 4 * Input::kChunk; ++i) {
         const int digits = 1 + i % 10;
         std::int64_t v = any(rng) % (digits >= 10 ? 2147483647LL : std::int64_t(std::pow(10.0, digits)));
