@@ -25,6 +25,7 @@
 #include <array>
 #include <charconv>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -184,9 +185,9 @@ std::int64_t& knownVertices(std::size_t size)
     return n;
 }
 
-bool parse(const std::string& path, fdp::vrml::ParsedFile& out, std::string& error)
+bool parse(const std::string& path, fdp::vrml::ParsedFile& out, std::string& error, bool readAhead = true)
 {
-    std::unique_ptr<fdp::vrml::Input> input = fdp::vrml::Input::openFile(path, error);
+    std::unique_ptr<fdp::vrml::Input> input = fdp::vrml::Input::openFile(path, error, readAhead);
     if (!input)
         return false;
     fdp::vrml::Diagnostics diagnostics;
@@ -324,6 +325,49 @@ void BM_LoadVsFloor(benchmark::State& state)
     state.counters["first_load_ms"] = loads.front();
 }
 
+// The file read a few pieces ahead on a thread of its own against read on the parsing thread, alternated
+// parse by parse, for the plain model and the same model gzip-compressed (written once beside it). Counters:
+// the fastest parse each way and their ratio.
+void BM_ReadAhead(benchmark::State& state)
+{
+    const std::string* plain = model(state);
+    if (!plain)
+        return;
+    const std::string gzip = *plain + ".gz";
+    if (!fs::exists(gzip) || fs::last_write_time(gzip) < fs::last_write_time(*plain)) {
+        const std::string part = gzip + ".part";
+        const std::string command = "gzip -c -6 '" + *plain + "' > '" + part + "' && mv '" + part + "' '" + gzip + "'";
+        if (std::system(command.c_str()) != 0) {
+            state.SkipWithError("cannot write the gzip model");
+            return;
+        }
+    }
+    std::map<std::string, double> fastest;
+    const auto since = [](std::chrono::steady_clock::time_point t) {
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+    };
+    for (auto _ : state) {
+        for (const auto& [name, path] : {std::pair{"plain", *plain}, std::pair{"gzip", gzip}}) {
+            for (const bool ahead : {false, true}) {
+                const auto start = std::chrono::steady_clock::now();
+                fdp::vrml::ParsedFile parsed;
+                std::string error;
+                if (!parse(path, parsed, error, ahead)) {
+                    state.SkipWithError(error.c_str());
+                    return;
+                }
+                const std::string key = std::string(name) + (ahead ? "_ahead_ms" : "_same_thread_ms");
+                const double ms = since(start);
+                fastest[key] = fastest.contains(key) ? std::min(fastest[key], ms) : ms;
+            }
+        }
+    }
+    for (const auto& [key, ms] : fastest)
+        state.counters[key] = ms;
+    state.counters["plain_ratio"] = fastest["plain_ahead_ms"] / fastest["plain_same_thread_ms"];
+    state.counters["gzip_ratio"] = fastest["gzip_ahead_ms"] / fastest["gzip_same_thread_ms"];
+}
+
 void sizes(benchmark::internal::Benchmark* b)
 {
     for (std::size_t n : fdp::bench::kSizes)
@@ -338,6 +382,7 @@ BENCHMARK(BM_Parse)->Apply(sizes);
 BENCHMARK(BM_Flatten)->Apply(sizes);
 BENCHMARK(BM_Load)->Apply(sizes);
 BENCHMARK(BM_LoadVsFloor)->Apply(sizes)->Iterations(6);
+BENCHMARK(BM_ReadAhead)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(4);
 
 // The same memory set-up as fdptool and fdpedit (src/sys/memory_tuning.h), so the figures are the programs'.
 int main(int argc, char** argv)

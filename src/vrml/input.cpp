@@ -83,7 +83,7 @@ std::unique_ptr<Input> Input::fromText(std::string_view text)
     return input;
 }
 
-std::unique_ptr<Input> Input::openFile(const std::string& path, std::string& error)
+std::unique_ptr<Input> Input::openFile(const std::string& path, std::string& error, bool readAhead)
 {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) {
@@ -112,7 +112,7 @@ std::unique_ptr<Input> Input::openFile(const std::string& path, std::string& err
     }
     // A small file is read on the parsing thread: starting a thread would cost more than reading ahead saves.
     // A gzip file's text is some four times its size, and inflating it is slow.
-    const bool threaded = size >= (gzip ? 1 : 4) * kChunk;
+    const bool threaded = readAhead && size >= (gzip ? 1 : 4) * kChunk;
     return fromStream(std::move(stream), size, kChunk, kChunk, threaded);
 }
 

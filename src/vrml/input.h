@@ -20,8 +20,9 @@ class Input {
 public:
     static constexpr std::size_t kChunk = std::size_t(1) << 20;
 
-    // Opens `path`. Returns null and sets `error` when the file cannot be opened.
-    static std::unique_ptr<Input> openFile(const std::string& path, std::string& error);
+    // Opens `path`. Returns null and sets `error` when the file cannot be opened. `readAhead` false reads every
+    // piece on the caller's thread when it is needed (what the benchmark compares reading ahead with).
+    static std::unique_ptr<Input> openFile(const std::string& path, std::string& error, bool readAhead = true);
     // Wraps text in memory; the text must outlive the Input.
     static std::unique_ptr<Input> fromText(std::string_view text);
     // Reads `stream` in pieces of `pieceSize` bytes with `front` bytes of room before each (a window that keeps
