@@ -689,7 +689,15 @@ bool parseRun(const char* p, const char* end, std::vector<T>& out, std::uint64_t
             T value;
             if (const char* after = scanCommonNumber(p, value)) {
                 out.push_back(value);
-                p = after + (after[0] == ',' && after[1] == ' ') * 2;  // the usual ", " at once
+                // The usual separators at once: ", ", or ",\n" or "\n" and the next line's indentation.
+                const bool comma = after[0] == ',';
+                if (after[comma] == '\n') {
+                    p = lineStart = after + comma + 1;
+                    ++lines;
+                    p = skipSpaces(p, end);
+                } else {
+                    p = after + (comma && after[1] == ' ') * 2;
+                }
                 continue;
             }
         }
