@@ -49,6 +49,7 @@ public:
 
     std::size_t front() const { return m_front; }
     // The next piece, waiting for it if need be. After a piece with `end` set, returns empty pieces with `end`.
+    // A caller holds at most kPieces - 1 pieces at a time (the reading thread needs a free one to go on).
     Piece take();
     // Gives a piece's buffer back to be filled again.
     void giveBack(Piece&& piece);
