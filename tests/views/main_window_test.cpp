@@ -106,6 +106,29 @@ TEST_F(MainWindowTest, HiddenVertexIsNotPickableInSolidButIsInWireframe)
     EXPECT_EQ(clickAt(behind), std::make_pair(1, 4));
 }
 
+// A wheel step moves the camera before the next frame is drawn, and the hover is found at once, against the
+// depth of the frame on screen (drawn from nearer): the vertex under the cursor must stay hovered and in front.
+TEST_F(MainWindowTest, HoverAfterAWheelZoomSeesTheNewFramesDepth)
+{
+    window->actions().solid->trigger();
+    repaint();
+    const QPointF centre = view->screenPosition(0, 4);  // the front sheet's centre vertex
+    ASSERT_GE(centre.x(), 0);
+    hoverAt(centre);
+    ASSERT_EQ(view->hover().surface, 0);
+    ASSERT_EQ(view->hover().vertex, 4);
+    for (int step = 0; step < 4; ++step) {
+        QWheelEvent wheel(centre, view->mapToGlobal(centre), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier,
+                          Qt::NoScrollPhase, false);
+        QApplication::sendEvent(view, &wheel);
+    }
+    QTest::qWait(400);  // the frames after the steps, and the one when the camera settles
+    QApplication::processEvents();
+    EXPECT_EQ(view->hover().surface, 0) << "the front sheet's vertex is still under the cursor, in front";
+    EXPECT_EQ(view->hover().vertex, 4);
+    EXPECT_FALSE(view->hover().occluded);
+}
+
 TEST_F(MainWindowTest, IsolatingTheBackSurfaceMakesItsVerticesPickable)
 {
     window->surfacePanel()->selectSurface(1);
