@@ -33,6 +33,4 @@ private:
     bool m_afterKey = false;
 };
 
-std::string jsonEscape(std::string_view s);
-
 }  // namespace fdp::cli

@@ -12,6 +12,7 @@ add_library(fdp_fdp STATIC
   validate.cpp
   vertex_grid.cpp
   point_formats.cpp
+  json_text.cpp
 )
 target_include_directories(fdp_fdp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(fdp_fdp PUBLIC glm::glm)
