@@ -1,6 +1,7 @@
 # fdptool: the command line. Each command is a function in its own file; main.cpp only dispatches.
 add_executable(fdptool
   main.cpp
+  arguments.cpp
   command_inputs.cpp
   info_command.cpp
   make_face_command.cpp

@@ -1,5 +1,7 @@
 #include "commands.h"
 
+#include "arguments.h"
+
 #include "import/model_import.h"
 #include "vrml/scene_writer.h"
 
@@ -34,26 +36,16 @@ int runConvert(std::span<const std::string_view> args, std::ostream& out, std::o
         err << "fdptool convert: " << message << "\n" << kConvertUsage;
         return 2;
     };
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string_view a = args[i];
-        if (a == "--help" || a == "-h") {
-            out << kConvertUsage;
-            return 0;
-        }
-        if (a == "-o") {
-            if (i + 1 >= args.size())
-                return wrong("option '-o' needs a value");
-            output = std::string(args[++i]);
-        } else if (a == "--gzip") {
-            gzip = true;
-        } else if (a.starts_with("-")) {
-            return wrong("unknown option '" + std::string(a) + "'");
-        } else if (input.empty()) {
-            input = std::string(a);
-        } else {
-            return wrong("'" + std::string(a) + "' is extra: give one input model");
-        }
-    }
+    int exitCode = 0;
+    const std::optional<Arguments> read = readArguments(
+        args, {{"--gzip"}, {"-o"}, 1, "give one input model", false}, {"convert", kConvertUsage}, out, err, exitCode);
+    if (!read)
+        return exitCode;
+    if (!read->inputs.empty())
+        input = read->inputs.front();
+    if (const std::string* o = read->value({"-o"}))
+        output = *o;
+    gzip = read->flag("--gzip");
     if (input.empty())
         return wrong("give the model to convert");
     if (output.empty())

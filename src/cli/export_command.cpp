@@ -1,5 +1,7 @@
 #include "commands.h"
 
+#include "arguments.h"
+
 #include "command_inputs.h"
 
 #include "fdp/fdp_file.h"
@@ -43,29 +45,17 @@ int runExport(std::span<const std::string_view> args, std::ostream& out, std::os
         err << "fdptool export: " << message << "\n" << kExportUsage;
         return 2;
     };
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string_view a = args[i];
-        if (a == "--help" || a == "-h") {
-            out << kExportUsage;
-            return 0;
-        }
-        if (a == "--format" || a == "-o") {
-            if (i + 1 >= args.size())
-                return wrong("option '" + std::string(a) + "' needs a value");
-            const std::string_view v = args[++i];
-            if (a == "-o") {
-                output = std::string(v);
-            } else if (!(format = parsePointFormat(v))) {
-                return wrong("unknown format '" + std::string(v) + "'");
-            }
-        } else if (a.starts_with("-") && a != "-") {
-            return wrong("unknown option '" + std::string(a) + "'");
-        } else if (inputs.size() < 2) {
-            inputs.emplace_back(a);
-        } else {
-            return wrong("'" + std::string(a) + "' is extra: give one model and one .fdp file");
-        }
-    }
+    int exitCode = 0;
+    const std::optional<Arguments> read = readArguments(
+        args, {{}, {"--format", "-o"}, 2, "give one model and one .fdp file"}, {"export", kExportUsage}, out, err,
+        exitCode);
+    if (!read)
+        return exitCode;
+    inputs = read->inputs;
+    if (const std::string* o = read->value({"-o"}))
+        output = *o;
+    if (const std::string* v = read->value({"--format"}); v && !(format = parsePointFormat(*v)))
+        return wrong("unknown format '" + *v + "'");
     if (inputs.size() < 2)
         return wrong("give a model and a .fdp file");
     if (!format)

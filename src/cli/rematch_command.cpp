@@ -1,5 +1,7 @@
 #include "commands.h"
 
+#include "arguments.h"
+
 #include "command_inputs.h"
 
 #include "fdp/fdp_file.h"
@@ -70,24 +72,14 @@ int runRematch(std::span<const std::string_view> args, std::ostream& out, std::o
         err << "fdptool rematch: " << message << "\n" << kRematchUsage;
         return 2;
     };
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string_view a = args[i];
-        if (a == "--help" || a == "-h") {
-            out << kRematchUsage;
-            return 0;
-        }
-        if (a == "-o" || a == "--output") {
-            if (i + 1 >= args.size())
-                return wrong("option '" + std::string(a) + "' needs a value");
-            output = std::string(args[++i]);
-        } else if (a.starts_with("-") && a != "-") {
-            return wrong("unknown option '" + std::string(a) + "'");
-        } else if (inputs.size() < 2) {
-            inputs.emplace_back(a);
-        } else {
-            return wrong("'" + std::string(a) + "' is extra: give one model and one .fdp file");
-        }
-    }
+    int exitCode = 0;
+    const ArgumentSpec spec{{}, {"-o", "--output"}, 2, "give one model and one .fdp file"};
+    const std::optional<Arguments> read = readArguments(args, spec, {"rematch", kRematchUsage}, out, err, exitCode);
+    if (!read)
+        return exitCode;
+    inputs = read->inputs;
+    if (const std::string* o = read->value({"-o", "--output"}))
+        output = *o;
     if (inputs.size() < 2)
         return wrong("give a model and a .fdp file");
     if (output.empty())

@@ -1,5 +1,7 @@
 #include "commands.h"
 
+#include "arguments.h"
+
 #include "fdp/fdp_file.h"
 #include "fdp/feature_points.h"
 
@@ -175,41 +177,34 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
         err << "fdptool render: " << message << "\n" << kRenderUsage;
         return 2;
     };
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string_view a = args[i];
-        const bool hasValue = i + 1 < args.size();
-        if (a == "--help" || a == "-h") {
-            out << kRenderUsage;
-            return 0;
-        }
-        if (a == "--ortho") {
-            ortho = true;
-        } else if (a == "--labels") {
-            settings.markers.labels = true;
-        } else if (a == "-o" || a == "--output" || a == "--size" || a == "--mode" || a == "--view" ||
-                   a == "--surface" || a == "--fdp") {
-            if (!hasValue)
-                return wrong("option '" + std::string(a) + "' needs a value");
-            const std::string_view v = args[++i];
-            if (a == "--fdp")
-                fdpPath = std::string(v);
-            else if (a == "-o" || a == "--output")
-                output = std::string(v);
-            else if (a == "--size" && !parseSize(v, width, height))
-                return wrong("bad size '" + std::string(v) + "' (WxH, 1..8192 each)");
-            else if (a == "--mode" && !parseMode(v, settings.mode))
-                return wrong("unknown mode '" + std::string(v) + "'");
-            else if (a == "--view" && !parseView(v, view))
-                return wrong("unknown view '" + std::string(v) + "'");
-            else if (a == "--surface" && (!parseInt(v, surface) || surface < 0))
-                return wrong("bad surface number '" + std::string(v) + "'");
-        } else if (a.starts_with("-")) {
-            return wrong("unknown option '" + std::string(a) + "'");
-        } else if (model.empty()) {
-            model = std::string(a);
-        } else {
-            return wrong("one model at a time ('" + std::string(a) + "' is extra)");
-        }
+    int exitCode = 0;
+    const std::optional<Arguments> read =
+        readArguments(args,
+                      {{"--ortho", "--labels"},
+                       {"-o", "--output", "--size", "--mode", "--view", "--surface", "--fdp"},
+                       1,
+                       "give one model",
+                       false},
+                      {"render", kRenderUsage}, out, err, exitCode);
+    if (!read)
+        return exitCode;
+    if (!read->inputs.empty())
+        model = read->inputs.front();
+    ortho = read->flag("--ortho");
+    settings.markers.labels = read->flag("--labels");
+    for (const auto& [a, v] : read->values) {
+        if (a == "--fdp")
+            fdpPath = v;
+        else if (a == "-o" || a == "--output")
+            output = v;
+        else if (a == "--size" && !parseSize(v, width, height))
+            return wrong("bad size '" + v + "' (WxH, 1..8192 each)");
+        else if (a == "--mode" && !parseMode(v, settings.mode))
+            return wrong("unknown mode '" + v + "'");
+        else if (a == "--view" && !parseView(v, view))
+            return wrong("unknown view '" + v + "'");
+        else if (a == "--surface" && (!parseInt(v, surface) || surface < 0))
+            return wrong("bad surface number '" + v + "'");
     }
     if (model.empty())
         return wrong("no model given");

@@ -1,5 +1,7 @@
 #include "commands.h"
 
+#include "arguments.h"
+
 #include "command_inputs.h"
 
 #include "assist/suggest.h"
@@ -87,25 +89,16 @@ int runSuggest(std::span<const std::string_view> args, std::ostream& out, std::o
         err << "fdptool suggest: " << message << "\n" << kSuggestUsage;
         return 2;
     };
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string_view a = args[i];
-        if (a == "--help" || a == "-h") {
-            out << kSuggestUsage;
-            return 0;
-        }
-        if (a == "-o" || a == "--output" || a == "--guide" || a == "--fdp") {
-            if (i + 1 >= args.size())
-                return wrong("option '" + std::string(a) + "' needs a value");
-            std::string& value = a == "--guide" ? guidePath : a == "--fdp" ? partialPath : output;
-            value = std::string(args[++i]);
-        } else if (a.starts_with("-") && a != "-") {
-            return wrong("unknown option '" + std::string(a) + "'");
-        } else if (model.empty()) {
-            model = std::string(a);
-        } else {
-            return wrong("'" + std::string(a) + "' is extra: give one model");
-        }
-    }
+    int exitCode = 0;
+    const std::optional<Arguments> read = readArguments(
+        args, {{}, {"-o", "--output", "--guide", "--fdp"}, 1, "give one model"}, {"suggest", kSuggestUsage}, out, err,
+        exitCode);
+    if (!read)
+        return exitCode;
+    if (!read->inputs.empty())
+        model = read->inputs.front();
+    for (const auto& [option, value] : read->values)
+        (option == "--guide" ? guidePath : option == "--fdp" ? partialPath : output) = value;
     if (model.empty())
         return wrong("give a model");
     if (output.empty())

@@ -1,5 +1,7 @@
 #include "commands.h"
 
+#include "arguments.h"
+
 #include "command_inputs.h"
 #include "json_writer.h"
 
@@ -83,26 +85,15 @@ int runValidate(std::span<const std::string_view> args, std::ostream& out, std::
         err << "fdptool validate: " << message << "\n" << kValidateUsage;
         return 2;
     };
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string_view a = args[i];
-        if (a == "--help" || a == "-h") {
-            out << kValidateUsage;
-            return 0;
-        }
-        if (a == "--json") {
-            asJson = true;
-        } else if (a == "--profile") {
-            if (i + 1 >= args.size())
-                return wrong("option '--profile' needs a value");
-            profilePath = std::string(args[++i]);
-        } else if (a.starts_with("-") && a != "-") {
-            return wrong("unknown option '" + std::string(a) + "'");
-        } else if (inputs.size() < 2) {
-            inputs.emplace_back(a);
-        } else {
-            return wrong("'" + std::string(a) + "' is extra: give one model and one .fdp file");
-        }
-    }
+    int exitCode = 0;
+    const ArgumentSpec spec{{"--json"}, {"--profile"}, 2, "give one model and one .fdp file"};
+    const std::optional<Arguments> read = readArguments(args, spec, {"validate", kValidateUsage}, out, err, exitCode);
+    if (!read)
+        return exitCode;
+    inputs = read->inputs;
+    asJson = read->flag("--json");
+    if (const std::string* p = read->value({"--profile"}))
+        profilePath = *p;
     if (inputs.size() < 2)
         return wrong("give a model and a .fdp file");
 
