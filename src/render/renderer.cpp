@@ -80,6 +80,7 @@ struct Renderer::Impl {
     GLuint previewFbo = 0, previewColor = 0, previewDepth = 0;
     bool previewValid = false;
     SceneKey previewKey;
+    bool previewDepthResolved = false;  // the resolve target holds the preview's depth, from an earlier frame
     bool refining = false;
     SceneKey refineKey;
     std::size_t refined = 0;  // primitives of the layer drawn into the cache so far
@@ -152,7 +153,7 @@ void Renderer::Impl::destroyTargets()
     cacheFbo = cacheColor = cacheDepth = 0;
     fastFbo = fastColor = fastDepth = 0;
     previewFbo = previewColor = previewDepth = 0;
-    cacheValid = previewValid = refining = false;
+    cacheValid = previewValid = previewDepthResolved = refining = false;
     const GLuint textures[] = {resolveColor, resolveDepth};
     gl.DeleteTextures(GLsizei(std::size(textures)), textures);
     drawFbo = drawColor = drawDepth = resolveFbo = resolveColor = resolveDepth = 0;
@@ -262,7 +263,7 @@ void Renderer::Impl::clearScene()
     hasBounds = false;
     sceneTriangles = 0;
     ++sceneGeneration;
-    cacheValid = previewValid = refining = false;
+    cacheValid = previewValid = previewDepthResolved = refining = false;
 }
 
 void Renderer::Impl::drawTriangles(const FrameState& f, const GpuMesh& m, const vrml::Material* material, bool lit)
@@ -617,6 +618,8 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
     f.coarse = fast && coarsens;
     DrawWindow everything;
     f.window = &everything;
+    bool showsPreview = false;  // the target holds the preview layer (then its depth may be resolved already)
+    bool depthResolved = false;
     if (d.hasBounds) {
         float nearest = 1e30f, farthest = -1e30f;
         for (int c = 0; c < 8; ++c) {
@@ -664,6 +667,8 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
             d.copyFrame(d.fastFbo, d.previewFbo);
             d.previewKey = key;
             d.previewValid = true;
+            d.previewDepthResolved = false;
+            showsPreview = true;
         }
     } else if (cacheable && d.cacheValid && key == d.cacheKey) {
         d.refining = false;  // a progressive frame, complete, shown from here on
@@ -687,6 +692,8 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
             d.copyFrame(d.fastFbo, d.previewFbo);
             d.previewKey = key;
             d.previewValid = true;
+            d.previewDepthResolved = false;
+            showsPreview = true;
             ++d.stats.previewFrames;
         } else {
             // Slices of the layer into the cache until this frame's time is spent (waiting for each, to know).
@@ -715,6 +722,8 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
             ++d.stats.refineSteps;
             target = d.fastFbo;
             d.copyFrame(d.previewFbo, d.fastFbo);
+            showsPreview = true;
+            depthResolved = d.previewDepthResolved;  // the markers' depth: the preview's, as in the last frame
             ++d.stats.previewFrames;
             d.markerPassState();
         }
@@ -738,7 +747,9 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
                            GL_NEAREST);
         gl.BindFramebuffer(GL_FRAMEBUFFER, target);
     };
-    resolve(GL_DEPTH_BUFFER_BIT);
+    if (!depthResolved)
+        resolve(GL_DEPTH_BUFFER_BIT);
+    d.previewDepthResolved = showsPreview;
     MarkerPass::Frame mf;
     mf.view = f.view;
     mf.projection = f.projection;

@@ -122,6 +122,23 @@ TEST_F(ProgressiveFrameTest, WhileItIsBuiltFramesShowTheLastMovingFrameWithTheMa
     const std::vector<std::uint8_t> moved = frame(*r, false);
     ASSERT_TRUE(r->refining());
     EXPECT_FALSE(moved == first);
+    // After a drag elsewhere, the markers are hidden behind the new view's depth, not the last one's.
+    camera.pan(glm::vec2(80.0f, 80.0f), glm::vec2(100.0f, 60.0f), viewport);
+    const std::vector<std::uint8_t> movedCamera = frame(*r, true);
+    const std::vector<std::uint8_t> restedThere = frame(*r, false);
+    ASSERT_TRUE(r->refining());
+    EXPECT_TRUE(restedThere == movedCamera);
+    EXPECT_TRUE(frame(*r, false) == movedCamera) << "and in the frames after";
+    // A whole frame of another view in between (a screenshot, say) leaves its depth in the resolve target; back at
+    // this view, a marker on the far side of the sphere is hidden behind the preview's depth again.
+    markers.push_back({glm::vec3(0.0f, 0.0f, -1.0f), MarkerKind::Defined, {}});
+    const std::vector<std::uint8_t> withHidden = frame(*r, true);
+    ASSERT_TRUE(withHidden == movedCamera) << "the far marker is hidden";
+    const Camera here = camera;
+    camera.pan(glm::vec2(80.0f, 80.0f), glm::vec2(20.0f, 130.0f), viewport);  // the sphere moves off the markers
+    frame(*r, false, false);
+    camera = here;
+    EXPECT_TRUE(frame(*r, false) == withHidden);
 }
 
 TEST_F(ProgressiveFrameTest, WithoutAMovingFrameTheCoarseLayerIsDrawnFirst)
