@@ -26,6 +26,12 @@ const std::string* Arguments::value(std::initializer_list<std::string_view> name
     return nullptr;
 }
 
+std::string Arguments::valueOr(std::initializer_list<std::string_view> names) const
+{
+    const std::string* v = value(names);
+    return v ? *v : std::string();
+}
+
 std::optional<Arguments> readArguments(std::span<const std::string_view> args, const ArgumentSpec& spec,
                                        const CommandText& command, std::ostream& out, std::ostream& err,
                                        int& exitCode)

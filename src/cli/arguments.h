@@ -29,6 +29,10 @@ struct Arguments {
     bool flag(std::string_view name) const;
     // The value of the last of `names` given, or null.
     const std::string* value(std::initializer_list<std::string_view> names) const;
+    // The same, or empty when none was given.
+    std::string valueOr(std::initializer_list<std::string_view> names) const;
+    // Input `i`, or empty when there are fewer.
+    std::string input(std::size_t i) const { return i < inputs.size() ? inputs[i] : std::string(); }
 };
 
 // The command's name and usage text, for the help and the mistakes.

@@ -30,8 +30,6 @@ bool endsWith(const std::string& s, const std::string& suffix)
 
 int runConvert(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
 {
-    std::string input, output;
-    bool gzip = false;
     const auto wrong = [&](const std::string& message) {
         err << "fdptool convert: " << message << "\n" << kConvertUsage;
         return 2;
@@ -41,11 +39,8 @@ int runConvert(std::span<const std::string_view> args, std::ostream& out, std::o
         args, {{"--gzip"}, {"-o"}, 1, "give one input model", false}, {"convert", kConvertUsage}, out, err, exitCode);
     if (!read)
         return exitCode;
-    if (!read->inputs.empty())
-        input = read->inputs.front();
-    if (const std::string* o = read->value({"-o"}))
-        output = *o;
-    gzip = read->flag("--gzip");
+    const std::string input = read->input(0), output = read->valueOr({"-o"});
+    const bool gzip = read->flag("--gzip");
     if (input.empty())
         return wrong("give the model to convert");
     if (output.empty())

@@ -38,8 +38,6 @@ names. FORMAT is one of:
 
 int runExport(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
 {
-    std::vector<std::string> inputs;
-    std::string output;
     std::optional<PointFormat> format;
     const auto wrong = [&](const std::string& message) {
         err << "fdptool export: " << message << "\n" << kExportUsage;
@@ -51,9 +49,8 @@ int runExport(std::span<const std::string_view> args, std::ostream& out, std::os
         exitCode);
     if (!read)
         return exitCode;
-    inputs = read->inputs;
-    if (const std::string* o = read->value({"-o"}))
-        output = *o;
+    const std::vector<std::string>& inputs = read->inputs;
+    const std::string output = read->valueOr({"-o"});
     if (const std::string* v = read->value({"--format"}); v && !(format = parsePointFormat(*v)))
         return wrong("unknown format '" + *v + "'");
     if (inputs.size() < 2)

@@ -34,8 +34,6 @@ unreadable model.
 
 int runImport(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
 {
-    std::vector<std::string> inputs;
-    std::string output;
     std::optional<PointFormat> format;
     const auto wrong = [&](const std::string& message) {
         err << "fdptool import: " << message << "\n" << kImportUsage;
@@ -47,9 +45,8 @@ int runImport(std::span<const std::string_view> args, std::ostream& out, std::os
         exitCode);
     if (!read)
         return exitCode;
-    inputs = read->inputs;
-    if (const std::string* o = read->value({"-o"}))
-        output = *o;
+    const std::vector<std::string>& inputs = read->inputs;
+    const std::string output = read->valueOr({"-o"});
     if (const std::string* v = read->value({"--format"}))
         if (!(format = parsePointFormat(*v)) || !canImport(*format))
             return wrong("cannot import format '" + *v + "' (json, csv or pp)");

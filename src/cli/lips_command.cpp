@@ -35,8 +35,6 @@ an input that cannot be read (the messages name file, line and column).
 
 int runLips(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
 {
-    std::vector<std::string> inputs;
-    std::string output;
     const auto wrong = [&](const std::string& message) {
         err << "fdptool lips: " << message << "\n" << kLipsUsage;
         return 2;
@@ -46,9 +44,8 @@ int runLips(std::span<const std::string_view> args, std::ostream& out, std::ostr
     const std::optional<Arguments> read = readArguments(args, spec, {"lips", kLipsUsage}, out, err, exitCode);
     if (!read)
         return exitCode;
-    inputs = read->inputs;
-    if (const std::string* o = read->value({"-o", "--output"}))
-        output = *o;
+    const std::vector<std::string>& inputs = read->inputs;
+    const std::string output = read->valueOr({"-o", "--output"});
     if (inputs.size() < 2)
         return wrong("give a model and a .fdp file");
 

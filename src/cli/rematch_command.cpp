@@ -66,8 +66,6 @@ std::string describe(const std::string& label, const Match& m, const char* flagg
 
 int runRematch(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
 {
-    std::vector<std::string> inputs;
-    std::string output;
     const auto wrong = [&](const std::string& message) {
         err << "fdptool rematch: " << message << "\n" << kRematchUsage;
         return 2;
@@ -77,9 +75,8 @@ int runRematch(std::span<const std::string_view> args, std::ostream& out, std::o
     const std::optional<Arguments> read = readArguments(args, spec, {"rematch", kRematchUsage}, out, err, exitCode);
     if (!read)
         return exitCode;
-    inputs = read->inputs;
-    if (const std::string* o = read->value({"-o", "--output"}))
-        output = *o;
+    const std::vector<std::string>& inputs = read->inputs;
+    const std::string output = read->valueOr({"-o", "--output"});
     if (inputs.size() < 2)
         return wrong("give a model and a .fdp file");
     if (output.empty())

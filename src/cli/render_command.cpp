@@ -167,11 +167,10 @@ std::vector<render::TextureImage> loadTextures(const vrml::Scene& scene, std::os
 
 int runRender(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
 {
-    std::string model, output;
+    std::string output;
     int width = 800, height = 600, surface = -1;
     render::RenderSettings settings;
     render::ViewPreset view = render::ViewPreset::Front;
-    bool ortho = false;
     std::string fdpPath;
     const auto wrong = [&](const std::string& message) {
         err << "fdptool render: " << message << "\n" << kRenderUsage;
@@ -188,9 +187,8 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
                       {"render", kRenderUsage}, out, err, exitCode);
     if (!read)
         return exitCode;
-    if (!read->inputs.empty())
-        model = read->inputs.front();
-    ortho = read->flag("--ortho");
+    const std::string model = read->input(0);
+    const bool ortho = read->flag("--ortho");
     settings.markers.labels = read->flag("--labels");
     for (const auto& [a, v] : read->values) {
         if (a == "--fdp")

@@ -84,7 +84,7 @@ const char* alignmentText(assist::AlignmentSource source)
 
 int runSuggest(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
 {
-    std::string model, guidePath, partialPath, output;
+    std::string guidePath, partialPath, output;
     const auto wrong = [&](const std::string& message) {
         err << "fdptool suggest: " << message << "\n" << kSuggestUsage;
         return 2;
@@ -95,8 +95,7 @@ int runSuggest(std::span<const std::string_view> args, std::ostream& out, std::o
         exitCode);
     if (!read)
         return exitCode;
-    if (!read->inputs.empty())
-        model = read->inputs.front();
+    const std::string model = read->input(0);
     for (const auto& [option, value] : read->values)
         (option == "--guide" ? guidePath : option == "--fdp" ? partialPath : output) = value;
     if (model.empty())

@@ -78,9 +78,6 @@ void writeJson(const std::string& model, const std::string& fdp, const PointProf
 
 int runValidate(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
 {
-    std::vector<std::string> inputs;
-    std::string profilePath;
-    bool asJson = false;
     const auto wrong = [&](const std::string& message) {
         err << "fdptool validate: " << message << "\n" << kValidateUsage;
         return 2;
@@ -90,21 +87,20 @@ int runValidate(std::span<const std::string_view> args, std::ostream& out, std::
     const std::optional<Arguments> read = readArguments(args, spec, {"validate", kValidateUsage}, out, err, exitCode);
     if (!read)
         return exitCode;
-    inputs = read->inputs;
-    asJson = read->flag("--json");
-    if (const std::string* p = read->value({"--profile"}))
-        profilePath = *p;
+    const std::vector<std::string>& inputs = read->inputs;
+    const bool asJson = read->flag("--json");
+    const std::string profilePath = read->valueOr({"--profile"});
     if (inputs.size() < 2)
         return wrong("give a model and a .fdp file");
 
     PointProfile profile = PointProfile::allStandard();
     if (!profilePath.empty()) {
-        const ProfileReadResult read = readProfileFile(profilePath);
-        for (const FdpDiagnostic& d : read.diagnostics)
+        const ProfileReadResult profileRead = readProfileFile(profilePath);
+        for (const FdpDiagnostic& d : profileRead.diagnostics)
             err << d.format() << '\n';
-        if (!read.ok)
+        if (!profileRead.ok)
             return 2;
-        profile = read.profile;
+        profile = profileRead.profile;
     }
     const std::optional<vrml::Scene> scene = loadModel(inputs[0], err);
     if (!scene)
