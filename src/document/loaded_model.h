@@ -1,5 +1,6 @@
 #pragma once
 
+#include "file_stamp.h"
 #include "render/renderer.h"
 #include "vrml/loader.h"
 
@@ -15,6 +16,9 @@ struct LoadedModel {
     vrml::Scene scene;
     std::vector<render::TextureImage> textures;  // one per surface, empty where it has none
     vrml::Diagnostics diagnostics;               // warnings of the reader and of texture decoding
+    // The files it was read from as they were then: the model file first (stamped before it was read, so a write
+    // during the read is seen as a change), then its Inline files and textures. Live reload compares against it.
+    std::vector<FileStamp> inputs;
 };
 
 }  // namespace fdp

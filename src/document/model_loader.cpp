@@ -11,6 +11,30 @@
 
 namespace fdp {
 
+namespace {
+
+// The model file as stamped before reading, then each Inline file and texture once, in the order first met.
+std::vector<FileStamp> inputStamps(FileStamp model, const vrml::Scene& scene)
+{
+    std::vector<FileStamp> stamps{std::move(model)};
+    const auto add = [&stamps](const std::string& path) {
+        if (path.empty())
+            return;
+        for (const FileStamp& s : stamps)
+            if (s.path == path)
+                return;
+        stamps.push_back(stampFile(path));
+    };
+    for (const std::string& file : scene.inlineFiles)
+        add(file);
+    for (const vrml::Surface& s : scene.surfaces)
+        if (s.hasTexture)
+            add(s.texture.path);
+    return stamps;
+}
+
+}  // namespace
+
 ModelLoader::ModelLoader(QObject* parent) : QObject(parent) { qRegisterMetaType<std::shared_ptr<fdp::LoadedModel>>(); }
 
 ModelLoader::~ModelLoader()
@@ -70,6 +94,7 @@ std::shared_ptr<LoadedModel> ModelLoader::loadNow(const QString& path, QString* 
             onProgress(f);
         return !(cancelFlag && cancelFlag->load());
     };
+    const FileStamp modelStamp = stampFile(path.toStdString());
     vrml::LoadResult result = import::loadModel(path.toStdString(), options);
     if (cancelled)
         *cancelled = result.cancelled;
@@ -82,6 +107,7 @@ std::shared_ptr<LoadedModel> ModelLoader::loadNow(const QString& path, QString* 
     model->path = path.toStdString();
     model->scene = std::move(*result.scene);
     model->diagnostics = std::move(result.diagnostics);
+    model->inputs = inputStamps(modelStamp, model->scene);
     model->textures.resize(model->scene.surfaces.size());
     for (std::size_t i = 0; i < model->scene.surfaces.size(); ++i) {
         if (cancelFlag && cancelFlag->load()) {

@@ -85,6 +85,7 @@ LoadResult finish(const std::shared_ptr<ParsedFile>& parsed, const std::string& 
         const FileParser parseInline = [&](const std::string& inlinePath, Diagnostics& d) {
             if (const fs::path file = absoluteNormal(inlinePath); isOutside(file, folder))
                 d.push_back({Severity::Warning, path, {}, outsideMessage("Inline file", file, folder)});
+            scene.inlineFiles.push_back(inlinePath);
             return parseFile(inlinePath, options, d);
         };
         if (flattenSceneConsuming(*parsed, options, parseInline, scene, diagnostics) && !hasError(diagnostics)) {

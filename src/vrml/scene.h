@@ -101,6 +101,9 @@ struct Bounds {
 
 struct Scene {
     std::string sourcePath;
+    // Every other file the model was read from (Inline files, as resolved, in the order first read); textures are
+    // named by their surfaces. What live reload watches besides sourcePath.
+    std::vector<std::string> inlineFiles;
     std::vector<Surface> surfaces;
     std::vector<Decoration> decorations;
 
