@@ -22,6 +22,11 @@ LipModeController::LipModeController(Document* document, ViewportWidget* view, c
     connect(lips, &LipSession::activeChanged, this, &LipModeController::onActiveChanged);
     connect(lips, &LipSession::assignmentChanged, this, &LipModeController::markersChanged);
     connect(lips, &LipSession::selectionChanged, this, &LipModeController::markersChanged);
+    // After a live reload in lip mode, only the new lip region is pickable (LipSession has re-classified it).
+    connect(document, &Document::pointsReset, this, [this] {
+        if (m_document->lips()->isActive())
+            updatePickSubset();
+    });
     connect(view, &ViewportWidget::clicked, this, &LipModeController::onClicked);
     connect(view, &ViewportWidget::selectionDragged, this, &LipModeController::onSelectionDragged);
 

@@ -14,17 +14,6 @@ namespace fdp {
 
 namespace {
 
-// Whether two point sets would write the same points and lip lists (point order aside).
-bool samePoints(const FdpFile& a, const FdpFile& b)
-{
-    if (a.points.size() != b.points.size() || a.upperLip != b.upperLip || a.lowerLip != b.lowerLip)
-        return false;
-    return std::all_of(a.points.begin(), a.points.end(), [&b](const FeaturePoint& p) {
-        const FeaturePoint* q = b.find(p.id());
-        return q && *q == p;
-    });
-}
-
 FeaturePointId firstStandardPoint() { return standardFeaturePoints().front().id; }
 
 }  // namespace
@@ -365,7 +354,7 @@ void Document::resetPoints(FdpFile points, FdpFile saved)
             current = *open;
     }
     m_current = current;
-    m_modified = !samePoints(m_points, m_saved) || m_openDroppedLines;
+    m_modified = !m_points.samePoints(m_saved) || m_openDroppedLines;
     emit pointsReset();
     emit currentPointChanged(m_current);
     emit candidateChanged();
@@ -374,7 +363,7 @@ void Document::resetPoints(FdpFile points, FdpFile saved)
 
 void Document::updateModified()
 {
-    const bool modified = !samePoints(m_points, m_saved) || m_openDroppedLines;
+    const bool modified = !m_points.samePoints(m_saved) || m_openDroppedLines;
     if (modified == m_modified)
         return;
     m_modified = modified;

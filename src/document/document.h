@@ -52,6 +52,17 @@ public:
     // Replaces the model (null: no model) and starts a new, empty point set with no file. Emits sceneReplaced
     // then pointsReset.
     void setModel(std::shared_ptr<const LoadedModel> model);
+    // Live reload: replaces the model by `model`, a new read of the same files, keeping the points file, the
+    // saved state, the current point, and which surfaces are hidden or isolated (matched by name); views keep
+    // their camera (isReloading()). The points and lip lists are
+    // re-matched against the new model (thesis 6.1) in one undo command ("Re-match points to the reloaded
+    // model") whose undo gives back the points as they were; the commands before it are dropped, since their
+    // vertex numbers (and lip mode's region) belong to the model read before. Returns the re-match report, also
+    // kept as lastRematch(). Without a model, does nothing and returns an empty report.
+    RematchReport reloadModel(std::shared_ptr<const LoadedModel> model);
+    // True while reloadModel, or the undo or redo of its re-match, emits its signals: views keep their camera, and
+    // lip mode stays on and classifies the new lips once, at pointsReset, instead of once per point.
+    bool isReloading() const { return m_reloading; }
     const LoadedModel* model() const { return m_model.get(); }
     std::shared_ptr<const LoadedModel> sharedModel() const { return m_model; }
     const vrml::Scene* scene() const { return m_model ? &m_model->scene : nullptr; }
@@ -172,6 +183,11 @@ signals:
 private:
     friend class SetPointCommand;
     friend class LipAssignmentCommand;
+    friend class ReplacePointsCommand;
+    // Replaces the points and lip lists at once without touching the undo stack; emits pointChanged for each point
+    // that differs, lipListsChanged when the lists do, then pointsReset, all while isReloading().
+    void applyPointSet(const FdpFile& points);
+    void keepVisibilityByName(const vrml::Scene& before, const vrml::Scene& after);
     // Replaces the NUL/UL and NLL/LL lists without touching the undo stack. Emits lipListsChanged.
     void applyLipLists(std::vector<LipVertex> upper, std::vector<LipVertex> lower);
     // Applies a point's new value (nullopt: undefined) without touching the undo stack.
@@ -182,6 +198,7 @@ private:
     std::shared_ptr<const LoadedModel> m_model;
     std::vector<bool> m_hidden;
     int m_isolated = -1;
+    bool m_reloading = false;
 
     FdpFile m_points;  // now
     FdpFile m_saved;   // as last saved or opened (before re-matching)

@@ -42,10 +42,19 @@ std::vector<FeaturePointId> requiredIds(const Document& document) { return docum
 
 LipSession::LipSession(Document* document) : QObject(document), m_document(document)
 {
-    connect(document, &Document::pointsReset, this, &LipSession::clear);
-    connect(document, &Document::sceneReplaced, this, &LipSession::clear);
+    // A live reload keeps lip mode on: the new lips are classified once its points are re-matched.
+    connect(document, &Document::pointsReset, this, [this] {
+        if (m_active && m_document->isReloading())
+            reclassify();
+        else
+            clear();
+    });
+    connect(document, &Document::sceneReplaced, this, [this] {
+        if (!(m_active && m_document->isReloading()))
+            clear();
+    });
     connect(document, &Document::pointChanged, this, [this] {
-        if (m_active)
+        if (m_active && !m_document->isReloading())
             reclassify();
     });
 }

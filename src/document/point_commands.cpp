@@ -33,4 +33,12 @@ void SetPointCommand::apply(const std::optional<FeaturePoint>& value)
     m_document->setCurrentPoint(m_id);
 }
 
+ReplacePointsCommand::ReplacePointsCommand(Document* document, FdpFile before, FdpFile after, const QString& text)
+    : QUndoCommand(text), m_document(document), m_before(std::move(before)), m_after(std::move(after))
+{}
+
+void ReplacePointsCommand::undo() { m_document->applyPointSet(m_before); }
+
+void ReplacePointsCommand::redo() { m_document->applyPointSet(m_after); }
+
 }  // namespace fdp

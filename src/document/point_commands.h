@@ -29,4 +29,19 @@ private:
     std::optional<FeaturePoint> m_after;
 };
 
+// Replaces the whole point set, points and lip lists, at once: the re-match after a live reload, so one undo
+// gives back the points as they were before it.
+class ReplacePointsCommand : public QUndoCommand {
+public:
+    ReplacePointsCommand(Document* document, FdpFile before, FdpFile after, const QString& text);
+
+    void undo() override;
+    void redo() override;
+
+private:
+    Document* m_document;
+    FdpFile m_before;
+    FdpFile m_after;
+};
+
 }  // namespace fdp

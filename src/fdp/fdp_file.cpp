@@ -587,6 +587,16 @@ const FeaturePoint* FdpFile::find(FeaturePointId id) const
     return it == points.end() ? nullptr : &*it;
 }
 
+bool FdpFile::samePoints(const FdpFile& other) const
+{
+    if (points.size() != other.points.size() || upperLip != other.upperLip || lowerLip != other.lowerLip)
+        return false;
+    return std::all_of(points.begin(), points.end(), [&other](const FeaturePoint& p) {
+        const FeaturePoint* q = other.find(p.id());
+        return q && *q == p;
+    });
+}
+
 std::string FdpDiagnostic::format() const
 {
     std::string out = file.empty() ? std::string("<input>") : file;

@@ -76,6 +76,8 @@ struct FdpFile {
 
     // nullptr when `id` is not defined.
     const FeaturePoint* find(FeaturePointId id) const;
+    // Whether `other` would write the same points and lip lists (point order, header and comments aside).
+    bool samePoints(const FdpFile& other) const;
 };
 
 struct FdpDiagnostic {

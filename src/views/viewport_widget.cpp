@@ -154,9 +154,16 @@ void ViewportWidget::onSceneReplaced()
     m_subsetActive = false;  // its vertex numbers belonged to the old model
     m_subsetIndices.clear();
     m_subsetPositions.clear();
-    m_settings.isolatedSurface = -1;
-    m_settings.hiddenSurfaces.clear();
-    frameAll();
+    if (m_document->isReloading()) {
+        // The same model read again after an export: the artist's view and hidden surfaces stay.
+        m_settings.isolatedSurface = m_document->isolatedSurface();
+        m_settings.hiddenSurfaces = m_document->hiddenSurfaces();
+        update();
+    } else {
+        m_settings.isolatedSurface = -1;
+        m_settings.hiddenSurfaces.clear();
+        frameAll();
+    }
     emit hoverChanged(m_hover);
 }
 
