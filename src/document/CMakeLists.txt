@@ -3,6 +3,10 @@ find_package(Qt6 REQUIRED COMPONENTS Core Gui)
 add_library(fdp_document STATIC
   autosave.cpp
   document.cpp
+  document_reload.cpp
+  file_stamp.cpp
+  model_reloader.cpp
+  model_watcher.cpp
   point_commands.cpp
   lip_session.cpp
   model_loader.cpp

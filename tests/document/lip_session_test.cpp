@@ -5,6 +5,7 @@
 #include "document/model_loader.h"
 #include "facegen/face_fdp.h"
 
+#include <QFile>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QUndoStack>
@@ -154,6 +155,41 @@ TEST_F(LipSessionTest, SelectionHelpers)
     lips->leave();
     EXPECT_FALSE(lips->isActive());
     EXPECT_TRUE(lips->selection().empty());
+}
+
+TEST_F(LipSessionTest, ALiveReloadKeepsLipModeOnTheNewLipsAndUndoGivesTheOldListsBack)
+{
+    QString message;
+    ASSERT_TRUE(lips->enter(&message)) << message.toStdString();
+    const FdpFile before = document.points();
+    const int upper = lips->count(Lip::Upper);
+    // The re-export puts a new surface in front: every lip vertex is now on the next surface.
+    QFile original(dir->filePath("face.wrl"));
+    ASSERT_TRUE(original.open(QIODevice::ReadOnly));
+    QByteArray text = original.readAll();
+    text.insert(text.indexOf("\n") + 1, "Shape { geometry IndexedFaceSet { coord Coordinate { point [ 0 1 0, 1 1 0, "
+                                        "0 2 0 ] } coordIndex [ 0 1 2 -1 ] } }\n");
+    QTemporaryDir other;
+    QFile reexported(other.filePath("face.wrl"));
+    ASSERT_TRUE(reexported.open(QIODevice::WriteOnly));
+    reexported.write(text);
+    reexported.close();
+    std::shared_ptr<LoadedModel> model = ModelLoader::loadNow(reexported.fileName(), &message);
+    ASSERT_TRUE(model) << message.toStdString();
+
+    QSignalSpy active(lips, &LipSession::activeChanged);
+    document.reloadModel(model);
+    EXPECT_TRUE(lips->isActive()) << "the artist stays in lip mode";
+    EXPECT_EQ(active.count(), 0);
+    ASSERT_NE(lips->classification(), nullptr);
+    EXPECT_EQ(lips->count(Lip::Upper), upper);
+    for (const LipVertexClass& v : lips->classification()->vertices)
+        EXPECT_GE(v.surface, 1) << "the region is classified on the new model";
+    ASSERT_FALSE(document.points().upperLip.empty());
+    EXPECT_EQ(document.points().upperLip.front().surface, before.upperLip.front().surface + 1);
+
+    document.undoStack()->undo();
+    EXPECT_TRUE(document.points().samePoints(before)) << "lists and points as they were";
 }
 
 }  // namespace
