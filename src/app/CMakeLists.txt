@@ -11,6 +11,8 @@ add_library(fdp_app STATIC
   model_export_controller.cpp
   lip_mode_controller.cpp
   suggestion_controller.cpp
+  live_reload_controller.cpp
+  rematch_messages.cpp
   ${FDP_RESOURCES})
 set_target_properties(fdp_app PROPERTIES AUTOMOC ON)
 target_include_directories(fdp_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -2,6 +2,7 @@
 
 #include "editor_actions.h"
 #include "lip_mode_controller.h"
+#include "live_reload_controller.h"
 #include "suggestion_controller.h"
 #include "point_markers.h"
 #include "model_export_controller.h"
@@ -75,6 +76,9 @@ MainWindow::MainWindow(QWidget* parent)
     createMenus();
     createToolBar();
     createStatusBar();
+    m_liveReload = new LiveReloadController(m_document, m_messages, statusBar(), this);
+    connect(m_liveReload, &LiveReloadController::showMessages, this, &MainWindow::showMessages);
+    connect(m_document, &Document::sceneReplaced, this, &MainWindow::updateModelLabel);
     connectActions();
     connectPointActions();
     // The model's first frame before the guide's (GuideView::holdLoading): the guide loads once the main view has
@@ -370,6 +374,7 @@ void MainWindow::applyPreferences()
     m_viewport->setPulseRate(float(m_preferences.pulseRate));
     m_viewport->setNavigationStyle(m_preferences.trackball ? render::NavigationStyle::Trackball
                                                            : render::NavigationStyle::Turntable);
+    m_liveReload->setEnabled(m_preferences.liveReload);
 }
 
 void MainWindow::connectPointActions()
@@ -609,14 +614,6 @@ void MainWindow::onLoaded(std::shared_ptr<LoadedModel> model)
     m_messages->setDiagnostics(model->diagnostics);
     if (!model->diagnostics.empty())
         showMessages();
-    const vrml::Scene& scene = model->scene;
-    m_modelLabel->setText(
-        tr("%1: %2 surfaces, %3 vertices, %4 triangles%5")
-            .arg(QFileInfo(path).fileName())
-            .arg(scene.surfaces.size())
-            .arg(QLocale().toString(qulonglong(scene.vertexCount())))
-            .arg(QLocale().toString(qulonglong(scene.triangleCount())))
-            .arg(model->diagnostics.empty() ? QString() : tr(", %n warning(s)", "", int(model->diagnostics.size()))));
     m_document->setModel(std::move(model));
     addRecentFile(path);
     const QString pending = std::exchange(m_pendingPoints, QString());
@@ -629,6 +626,21 @@ void MainWindow::onLoaded(std::shared_ptr<LoadedModel> model)
     updateTitle();
     updateMarkers();
     emit modelOpened(path);
+}
+
+void MainWindow::updateModelLabel()
+{
+    const LoadedModel* model = m_document->model();
+    if (!model)
+        return;
+    const vrml::Scene& scene = model->scene;
+    m_modelLabel->setText(
+        tr("%1: %2 surfaces, %3 vertices, %4 triangles%5")
+            .arg(QFileInfo(m_document->path()).fileName())
+            .arg(scene.surfaces.size())
+            .arg(QLocale().toString(qulonglong(scene.vertexCount())))
+            .arg(QLocale().toString(qulonglong(scene.triangleCount())))
+            .arg(model->diagnostics.empty() ? QString() : tr(", %n warning(s)", "", int(model->diagnostics.size()))));
 }
 
 void MainWindow::releaseGuide()

@@ -25,6 +25,7 @@ class PointsFileController;
 class ModelExportController;
 class LipModeController;
 class SuggestionController;
+class LiveReloadController;
 class LipPanel;
 class Autosave;
 struct Recovery;
@@ -56,6 +57,7 @@ public:
     ModelExportController* modelExport() const { return m_modelExport; }
     LipModeController* lipMode() const { return m_lipMode; }
     SuggestionController* suggestions() const { return m_suggestions; }
+    LiveReloadController* liveReload() const { return m_liveReload; }
     LipPanel* lipPanel() const { return m_lipPanel; }
     Autosave* autosave() const { return m_autosave; }
     // The guide face used when the preferences name none: guide_faces/standard.wrl.gz.
@@ -81,6 +83,7 @@ private:
     void applyPreferences();
     void onLoaded(std::shared_ptr<LoadedModel> model);
     void onLoadFailed(const QString& message, bool cancelled);
+    void updateModelLabel();
     void releaseGuide();
     void onHover(const HoverInfo& hover);
     void chooseModel();
@@ -113,6 +116,7 @@ private:
     ModelExportController* m_modelExport;
     LipModeController* m_lipMode = nullptr;
     SuggestionController* m_suggestions = nullptr;
+    LiveReloadController* m_liveReload = nullptr;
     LipPanel* m_lipPanel = nullptr;
     QDockWidget* m_guideDock = nullptr;
     QDockWidget* m_lipDock = nullptr;

@@ -1,5 +1,7 @@
 #include "points_file_controller.h"
 
+#include "rematch_messages.h"
+
 #include "document/autosave.h"
 #include "document/document.h"
 #include "views/messages_panel.h"
@@ -45,46 +47,6 @@ QString keepBackup(const QString& path)
     return {};
 }
 
-QString pointName(FeaturePointId id) { return QString::fromStdString(formatFeaturePointId(id)); }
-
-QString where(int surface, int vertex)
-{
-    return vertex < 0 ? QObject::tr("no vertex") : QStringLiteral("%1.%2").arg(surface).arg(vertex);
-}
-
-// One line per re-matched item that is not Kept, for the messages panel.
-QString describe(const PointMatch& m)
-{
-    switch (m.outcome) {
-        case MatchOutcome::Reindexed:
-            return QObject::tr("%1 re-indexed: %2 -> %3 (same position)")
-                .arg(pointName(m.id), where(m.oldSurface, m.oldVertex), where(m.newSurface, m.newVertex));
-        case MatchOutcome::PositionUpdated:
-            return QObject::tr("%1 position updated: vertex %2 has moved")
-                .arg(pointName(m.id), where(m.newSurface, m.newVertex));
-        case MatchOutcome::NeedsRepositioning:
-            return QObject::tr("%1 needs re-positioning: neither %2 nor its position fits the model")
-                .arg(pointName(m.id), where(m.oldSurface, m.oldVertex));
-        case MatchOutcome::Kept: break;
-    }
-    return {};
-}
-
-QString describe(const LipMatch& m)
-{
-    const QString list = m.upper ? QObject::tr("upper lip") : QObject::tr("lower lip");
-    const QString item = QObject::tr("%1 vertex %2").arg(list, where(m.oldSurface, m.oldVertex));
-    switch (m.outcome) {
-        case MatchOutcome::Reindexed:
-            return QObject::tr("%1 re-indexed -> %2").arg(item, where(m.newSurface, m.newVertex));
-        case MatchOutcome::PositionUpdated: return QObject::tr("%1 position updated").arg(item);
-        case MatchOutcome::NeedsRepositioning:
-            return QObject::tr("%1 not found in the model: removed from the list").arg(item);
-        case MatchOutcome::Kept: break;
-    }
-    return {};
-}
-
 }  // namespace
 
 PointsFileController::PointsFileController(Document* document, MessagesPanel* messages, QWidget* window)
@@ -119,16 +81,7 @@ void PointsFileController::report(const QString& path)
         problems = true;
     }
     const RematchReport& rematch = m_document->lastRematch();
-    for (const PointMatch& m : rematch.points)
-        if (m.outcome != MatchOutcome::Kept)
-            m_messages->addMessage(name + ": " + describe(m), m.outcome == MatchOutcome::NeedsRepositioning
-                                                                  ? MessagesPanel::Kind::Error
-                                                                  : MessagesPanel::Kind::Warning);
-    for (const LipMatch& m : rematch.lips)
-        if (m.outcome != MatchOutcome::Kept)
-            m_messages->addMessage(name + ": " + describe(m), m.outcome == MatchOutcome::NeedsRepositioning
-                                                                  ? MessagesPanel::Kind::Error
-                                                                  : MessagesPanel::Kind::Warning);
+    addRematchMessages(*m_messages, name, rematch);
     if (!rematch.anyChanged() && !problems)
         return;
     m_messages->parentWidget()->show();

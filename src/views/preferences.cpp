@@ -37,6 +37,7 @@ Preferences Preferences::load()
     p.profile = s.value("points/profile").toString();
     p.stepOrder = s.value("points/stepOrder").toStringList();
     p.autoAccept = s.value("points/autoAccept", false).toBool();
+    p.liveReload = s.value("files/liveReload", true).toBool();
     return p;
 }
 
@@ -60,6 +61,7 @@ void Preferences::save() const
     s.setValue("points/profile", profile);
     s.setValue("points/stepOrder", stepOrder);
     s.setValue("points/autoAccept", autoAccept);
+    s.setValue("files/liveReload", liveReload);
 }
 
 render::MarkerStyle Preferences::markerStyle() const

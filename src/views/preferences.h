@@ -29,6 +29,7 @@ struct Preferences {
     QString profile;          // a point profile file (docs/point-profiles.md); empty: all 84 points
     QStringList stepOrder;    // the artist's own order of point ids; empty: the standard order
     bool autoAccept = false;  // a click defines the current point at once
+    bool liveReload = true;   // read the model again when an exporter rewrites it, re-matching the points
 
     static Preferences load();
     void save() const;

@@ -1,5 +1,6 @@
 #include "preferences_dialog.h"
 
+#include <QCheckBox>
 #include <QColorDialog>
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -121,6 +122,12 @@ PreferencesDialog::PreferencesDialog(const Preferences& p, QWidget* parent) : QD
                                          tr("VRML97 models with a .fdp beside them (*.wrl *.wrl.gz *.wrz)"), this));
     pf->addRow(tr("Required points"), pathRow(m_profile, tr("All 84 MPEG-4 points"),
                                               tr("Point profiles (*.profile *.txt);;All files (*)"), this));
+    m_liveReload = new QCheckBox(tr("Reload the model when it changes on disk"), this);
+    m_liveReload->setObjectName("liveReload");
+    m_liveReload->setToolTip(tr("When an exporter rewrites the open model, read it again and re-match the points; "
+                                "Undo gives back the points as they were."));
+    m_liveReload->setChecked(p.liveReload);
+    pf->addRow(tr("Live reload"), m_liveReload);
 
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
@@ -150,6 +157,7 @@ Preferences PreferencesDialog::preferences() const
     p.trackball = m_navigation->currentIndex() == 1;
     p.guideFace = m_guideFace->text().trimmed();
     p.profile = m_profile->text().trimmed();
+    p.liveReload = m_liveReload->isChecked();
     return p;
 }
 

@@ -4,6 +4,7 @@
 
 #include <QDialog>
 
+class QCheckBox;
 class QDoubleSpinBox;
 class QComboBox;
 class QLineEdit;
@@ -35,6 +36,7 @@ private:
     QComboBox* m_navigation;
     QLineEdit* m_guideFace;
     QLineEdit* m_profile;
+    QCheckBox* m_liveReload;
     Preferences m_base;  // what the dialog does not edit is passed through
 };
 
