@@ -30,11 +30,23 @@ fdp_install_packages() {
   fi
 }
 
-fdp_build() {
+# Configures build/ the first time (a build type and cmake options may be given then).
+fdp_configure() {
   local type=${1:-RelWithDebInfo}
   shift || true
   if [ ! -f "$FDP_BUILD/CMakeCache.txt" ]; then
     cmake -S "$FDP_ROOT" -B "$FDP_BUILD" -G Ninja -DCMAKE_BUILD_TYPE="$type" "$@"
   fi
+}
+
+# Everything: the programs, every test suite, the benchmarks.
+fdp_build() {
+  fdp_configure "$@"
   cmake --build "$FDP_BUILD" --parallel "$(nproc)"
+}
+
+# Only the editor and fdptool, what scripts/run runs: a first run builds about half of the targets.
+fdp_build_programs() {
+  fdp_configure
+  cmake --build "$FDP_BUILD" --parallel "$(nproc)" --target fdpedit fdptool
 }
