@@ -46,7 +46,10 @@ void LiveReloadController::onReloaded(const QString& path, const RematchReport& 
     const QString undo = report.anyChanged() ? tr(" Undo gives back the points as they were.") : QString();
     m_messages->addMessage(tr("%1 changed on disk and was read again: %2.").arg(name, summary),
                            MessagesPanel::Kind::Note);
+    QListWidgetItem* summaryLine = m_messages->item(m_messages->count() - 1);
     addRematchMessages(*m_messages, name, report);
+    // The summary and the flagged points under it in view, not the last of a hundred re-indexed lines.
+    m_messages->scrollToItem(summaryLine, QAbstractItemView::PositionAtTop);
     m_status->showMessage(tr("Reloaded %1: %2.%3").arg(name, summary, undo), kStatusTime);
     if (report.anyChanged() || (model && !model->diagnostics.empty()))
         emit showMessages();

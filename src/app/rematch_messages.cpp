@@ -55,12 +55,15 @@ void addRematchMessages(MessagesPanel& messages, const QString& source, const Re
     const auto kind = [](MatchOutcome outcome) {
         return outcome == MatchOutcome::NeedsRepositioning ? MessagesPanel::Kind::Error : MessagesPanel::Kind::Warning;
     };
-    for (const PointMatch& m : report.points)
-        if (m.outcome != MatchOutcome::Kept)
-            messages.addMessage(source + ": " + describe(m), kind(m.outcome));
-    for (const LipMatch& m : report.lips)
-        if (m.outcome != MatchOutcome::Kept)
-            messages.addMessage(source + ": " + describe(m), kind(m.outcome));
+    // What needs the artist first: the flagged items, then those that followed their vertex.
+    for (const bool flagged : {true, false}) {
+        for (const PointMatch& m : report.points)
+            if (m.outcome != MatchOutcome::Kept && (m.outcome == MatchOutcome::NeedsRepositioning) == flagged)
+                messages.addMessage(source + ": " + describe(m), kind(m.outcome));
+        for (const LipMatch& m : report.lips)
+            if (m.outcome != MatchOutcome::Kept && (m.outcome == MatchOutcome::NeedsRepositioning) == flagged)
+                messages.addMessage(source + ": " + describe(m), kind(m.outcome));
+    }
 }
 
 }  // namespace fdp

@@ -53,7 +53,8 @@ public:
     // then pointsReset.
     void setModel(std::shared_ptr<const LoadedModel> model);
     // Live reload: replaces the model by `model`, a new read of the same files, keeping the points file, the
-    // saved state, the current point, and which surfaces are hidden or isolated (matched by name); views keep
+    // saved state, the current point (unless a point is flagged: the first flagged one becomes current), and
+    // which surfaces are hidden or isolated (matched by name); views keep
     // their camera (isReloading()). The points and lip lists are
     // re-matched against the new model (thesis 6.1) in one undo command ("Re-match points to the reloaded
     // model") whose undo gives back the points as they were; the commands before it are dropped, since their

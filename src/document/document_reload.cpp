@@ -65,6 +65,12 @@ RematchReport Document::reloadModel(std::shared_ptr<const LoadedModel> model)
     m_undo->clear();
     m_candidate.reset();
     m_rematch = matched.report;
+    // A point flagged now is what the artist must see first, as when a .fdp is opened on a re-modelled face.
+    for (const PointMatch& m : m_rematch.points)
+        if (m.outcome == MatchOutcome::NeedsRepositioning) {
+            m_current = m.id;
+            break;
+        }
     if (!before.samePoints(matched.file))
         m_undo->push(new ReplacePointsCommand(this, before, std::move(matched.file),
                                               tr("Re-match points to the reloaded model")));

@@ -132,6 +132,7 @@ TEST_F(DocumentReload, MovedVertexIsFollowedAndAVanishedOneFlagged)
     EXPECT_EQ(report.count(MatchOutcome::PositionUpdated), 1);
     EXPECT_EQ(report.count(MatchOutcome::NeedsRepositioning), 1);
     EXPECT_EQ(document.pointState(k8_4), PointState::NeedsAttention);
+    EXPECT_EQ(document.currentPoint(), k8_4) << "the flagged point is the one to look at";
     EXPECT_NEAR(document.point(k8_3)->position.x, 1.01f, 1e-5f);
 }
 
