@@ -8,6 +8,7 @@ add_library(fdp_vrml STATIC
   node.cpp
   parser.cpp
   proto_expansion.cpp
+  value_skip.cpp
   flatten.cpp
   surface_builder.cpp
   decoration_builder.cpp

@@ -2,9 +2,11 @@
 
 #include "lexer.h"
 #include "proto_expansion.h"
+#include "value_skip.h"
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -52,14 +54,25 @@ public:
         if (!checkHeader())
             return false;
         Scope scope;
-        if (!parseStatements(scope, out.roots, out.routes, /*insideBraces=*/false, 0))
+        if (!parseStatements(scope, out.roots, out.routes, /*insideBraces=*/false, 0)) {
+            noteMetadataCount();
             return false;
+        }
         for (auto& [name, proto] : scope.protos)
             out.protos.push_back(proto);
+        noteMetadataCount();
         return true;
     }
 
 private:
+    // The one warning about X3D metadata learns at the end how many there were.
+    void noteMetadataCount()
+    {
+        if (m_metadataCount > 1)
+            m_diagnostics[m_metadataWarning].message +=
+                " (" + std::to_string(m_metadataCount) + " in this file, the others not reported one by one)";
+    }
+
     // ---- diagnostics -------------------------------------------------------------------------------------
     bool error(SourcePos pos, std::string message)
     {
@@ -249,7 +262,7 @@ private:
         if (!spec) {
             warning(pos, "unknown node type " + quoted(type) + "; skipped");
             out = nullptr;
-            return skipBalanced('{');
+            return skipped(skipBalanced(m_lex, '{'));
         }
         auto node = std::make_shared<Node>();
         node->type = type;
@@ -283,8 +296,7 @@ private:
             m_lex.readIdentifier(name);
             const FieldSpec* field = spec->find(name);
             if (!field) {
-                warning(fieldPos, quoted(name) + " is not a field of " + type + "; its value is skipped");
-                if (!skipUnknownValue())
+                if (!skipForeignField(scope, name, type, fieldPos))
                     return false;
                 continue;
             }
@@ -310,8 +322,14 @@ private:
             if (!m_lex.readIdentifier(f.isRef))
                 return expected("an interface field name after IS");
             const InterfaceField* iface = scope.proto->find(f.isRef);
-            if (!iface)
-                return error(refPos, "PROTO " + scope.proto->name + " has no interface field " + quoted(f.isRef));
+            if (!iface) {
+                // white_dune's X3D emulation PROTOs do this (`ccw IS ccw` with no ccw declared); Coin reads
+                // them, and leaving the field unset is what such a binding can mean.
+                warning(refPos, quoted(f.name + " IS " + f.isRef) + ": PROTO " + scope.proto->name +
+                                    " declares no field " + quoted(f.isRef) + ", so " + quoted(f.name) + " of " +
+                                    node.type + " keeps its default");
+                return true;
+            }
             if (iface->type != type)
                 return error(refPos, quoted(f.name) + " of " + node.type + " is " + std::string(fieldTypeName(type)) +
                                          " but " + quoted(f.isRef) + " is " + std::string(fieldTypeName(iface->type)));
@@ -446,8 +464,7 @@ private:
                 return expected("a field name or '}' in " + proto.name);
             const InterfaceField* iface = proto.find(name);
             if (!iface) {
-                warning(fieldPos, quoted(name) + " is not a field of PROTO " + proto.name + "; its value is skipped");
-                if (!skipUnknownValue())
+                if (!skipForeignField(scope, name, "PROTO " + proto.name, fieldPos))
                     return false;
                 continue;
             }
@@ -648,74 +665,27 @@ private:
     }
 
     // ---- skipping ------------------------------------------------------------------------------------------
-    // After an opening '{' or '[' has been consumed: skips to its partner, counting nesting without recursion.
-    bool skipBalanced(char open)
+    bool skipped(const std::optional<SkipProblem>& problem)
     {
-        std::vector<char> stack{open == '{' ? '}' : ']'};
-        const SourcePos start = m_lex.pos();
-        while (!stack.empty()) {
-            switch (m_lex.peek()) {
-                case Lexer::Token::End:
-                    return error(m_lex.pos(), std::string("expected '") + stack.back() +
-                                                  "' to close the block opened near line " +
-                                                  std::to_string(start.line) + " but found the end of the file");
-                case Lexer::Token::OpenBrace:
-                    m_lex.accept('{');
-                    stack.push_back('}');
-                    break;
-                case Lexer::Token::OpenBracket:
-                    m_lex.accept('[');
-                    stack.push_back(']');
-                    break;
-                case Lexer::Token::CloseBrace:
-                case Lexer::Token::CloseBracket: {
-                    const char c = m_lex.peek() == Lexer::Token::CloseBrace ? '}' : ']';
-                    if (c != stack.back())
-                        return expected(std::string("'") + stack.back() + "'");
-                    m_lex.accept(c);
-                    stack.pop_back();
-                    break;
-                }
-                case Lexer::Token::String: {
-                    std::string s;
-                    if (!m_lex.readString(s))
-                        return expected("a closing '\"'");
-                    break;
-                }
-                default: m_lex.skipToken(); break;
-            }
-        }
-        return true;
+        if (!problem)
+            return true;
+        return problem->atNextToken ? expected(problem->message) : error(problem->pos, problem->message);
     }
 
-    // The value of a field whose type is unknown: a bracketed list, a node, or a run of plain values.
-    bool skipUnknownValue()
+    // A field that `owner` (a node type, or "PROTO name") does not have. X3D's metadata is common in files
+    // translated from X3D and says nothing about geometry, so it is counted and reported once per file (see
+    // run()); any other name is reported where it stands. The value is skipped either way.
+    bool skipForeignField(const Scope& scope, const std::string& name, const std::string& owner, SourcePos pos)
     {
-        if (m_lex.accept('['))
-            return skipBalanced('[');
-        switch (m_lex.peek()) {
-            case Lexer::Token::String: {
-                std::string s;
-                return m_lex.readString(s) || expected("a closing '\"'");
+        if (name == "metadata") {
+            if (m_metadataCount++ == 0) {
+                m_metadataWarning = m_diagnostics.size();
+                warning(pos, "X3D field 'metadata' of " + owner + " ignored: VRML97 has no metadata");
             }
-            case Lexer::Token::Number:
-                while (m_lex.peek() == Lexer::Token::Number)
-                    m_lex.skipToken();
-                return true;
-            case Lexer::Token::Identifier: {
-                if (m_lex.acceptKeyword("TRUE") || m_lex.acceptKeyword("FALSE") || m_lex.acceptKeyword("NULL"))
-                    return true;
-                std::string word;
-                if (m_lex.acceptKeyword("USE"))
-                    return m_lex.readIdentifier(word) || expected("a name after USE");
-                if (m_lex.acceptKeyword("DEF") && !m_lex.readIdentifier(word))
-                    return expected("a name after DEF");
-                if (!m_lex.readIdentifier(word) || !m_lex.accept('{'))
-                    return expected("a value");
-                return skipBalanced('{');
-            }
-            default: return expected("a value");
+        } else {
+            warning(pos, quoted(name) + " is not a field of " + owner + "; its value is skipped");
         }
+        return skipped(skipFieldValue(m_lex, scope.proto != nullptr));
     }
 
     std::size_t m_bomLength;  // initialised before m_lex, which starts after it
@@ -734,6 +704,8 @@ private:
     std::size_t m_expandedNodes = 0;
     std::size_t m_expandedValues = 0;
     std::unordered_map<const ProtoDecl*, ProtoBodySize> m_bodySizes;
+    std::size_t m_metadataCount = 0;
+    std::size_t m_metadataWarning = 0;  // index in m_diagnostics of the one warning about them
 };
 
 }  // namespace

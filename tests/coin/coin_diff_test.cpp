@@ -45,6 +45,8 @@ namespace fs = std::filesystem;
 const std::map<std::string, std::string> kExcluded = {
     {"exporters/proto_body_extra_nodes.wrl",
      "Coin draws the Shape that follows the first node of a PROTO body; 4.8.3 draws only the first node"},
+    {"x3d_protos/metadata_on_nodes.wrl",
+     "Coin refuses X3D's metadata field outside a PROTO body ('Unknown field'); fdpedit ignores it with a warning"},
 };
 
 using fdp::coin::CoinScene;
@@ -179,8 +181,9 @@ INSTANTIATE_TEST_SUITE_P(TestData, CoinDiff, testing::ValuesIn(dataFiles()),
 TEST(CoinDiffFiles, FindsTheFixturesAndHonoursTheExclusions)
 {
     const std::vector<std::string> files = dataFiles();
-    for (const char* expected : {"exporters/max8_face.wrl", "exporters/max8_face.wrl.gz", "exporters/part.wrl",
-                                 "exporters/inline_face.wrl", "exporters/grouping_face.wrl"})
+    for (const char* expected :
+         {"exporters/max8_face.wrl", "exporters/max8_face.wrl.gz", "exporters/part.wrl", "exporters/inline_face.wrl",
+          "exporters/grouping_face.wrl", "x3d_protos/undeclared_is.wrl", "x3d_protos/metadata_in_protos.wrl"})
         EXPECT_NE(std::find(files.begin(), files.end(), expected), files.end()) << expected;
     for (const std::string& f : files) {
         EXPECT_EQ(kExcluded.count(f), 0u) << f;
@@ -197,6 +200,23 @@ TEST(CoinDiffFiles, CoinDrawsEveryNodeOfAProtoBody)
     const CoinScene coin = readWithCoin(path);
     ASSERT_TRUE(coin.ok) << coin.messages;
     EXPECT_EQ(coin.faceSets.size(), 4u);
+    const fdp::vrml::LoadResult mine = fdp::vrml::loadFile(path);
+    ASSERT_TRUE(mine.ok()) << mine.errorMessage();
+    EXPECT_EQ(mine.scene->surfaces.size(), 2u);
+}
+
+// The excluded metadata file really is a disagreement: Coin knows no `metadata` on a VRML97 node, even NULL, but
+// ignores `metadata IS metadata` inside a PROTO body (metadata_in_protos.wrl, compared above).
+TEST(CoinDiffFiles, CoinRefusesMetadataOnPlainNodes)
+{
+    const std::string path = std::string(FDP_TEST_DATA_DIR) + "/x3d_protos/metadata_on_nodes.wrl";
+    EXPECT_FALSE(readWithCoin(path).ok);
+    const CoinScene plain = readTextWithCoin(R"(#VRML V2.0 utf8
+Shape { metadata NULL geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0, 1 0 0, 0 1 0 ] } coordIndex [ 0 1 2 -1 ] } }
+)",
+                                             true);
+    EXPECT_FALSE(plain.ok);
+    EXPECT_NE(plain.messages.find("metadata"), std::string::npos) << plain.messages;
     const fdp::vrml::LoadResult mine = fdp::vrml::loadFile(path);
     ASSERT_TRUE(mine.ok()) << mine.errorMessage();
     EXPECT_EQ(mine.scene->surfaces.size(), 2u);
