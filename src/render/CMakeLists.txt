@@ -30,6 +30,7 @@ add_library(fdp_render STATIC
   gpu_mesh.cpp
   mesh_lod.cpp
   marker_pass.cpp
+  marker_depth.cpp
   label_font.cpp
 )
 target_include_directories(fdp_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -2,6 +2,7 @@
 
 #include "camera.h"
 #include "label_font.h"
+#include "marker_depth.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -18,12 +19,14 @@ struct MarkerInstance {
     float center[3];
     float color[4];
     float kind;
+    float look[3];  // scale of the size, halo (0 or 1), dim (0..1): MarkerLook
 };
 
 struct GlyphInstance {
     float anchor[3];
     float offset[2];
     float glyph;
+    float look[2];  // its marker's radius (device pixels), for the same visibility test; its marker's dim
 };
 
 glm::vec4 colorOf(const MarkerStyle& style, MarkerKind kind)
@@ -44,6 +47,9 @@ glm::vec4 colorOf(const MarkerStyle& style, MarkerKind kind)
 }
 
 // Drawn after the others so that they sit on top where markers overlap.
+// The light ring outside the front marker's outline, device-independent pixels.
+constexpr float kHaloWidth = 1.75f;
+
 int layer(MarkerKind kind)
 {
     switch (kind) {
@@ -59,24 +65,6 @@ int layer(MarkerKind kind)
         case MarkerKind::Hover: return 5;
     }
     return 1;
-}
-
-// How far right of its centre a marker's shape reaches, outline included, in device pixels: where its label
-// starts. Mirrors the shapes of the marker fragment shader.
-float reach(MarkerKind kind, float radius, float dpr)
-{
-    const float outline = 1.25f * dpr;
-    switch (kind) {
-        case MarkerKind::Current: return radius * 1.25f * 1.12f + 3.5f * dpr + 1.0f * dpr + outline;
-        case MarkerKind::Candidate: return radius * 1.25f + 1.1f * dpr + outline;
-        case MarkerKind::Attention: return radius * 1.4f * 0.866f + outline;
-        case MarkerKind::Hover: return radius * 1.5f + 0.75f * dpr + outline;
-        case MarkerKind::LipUpper:
-        case MarkerKind::LipLower: return radius * 0.55f + outline;
-        case MarkerKind::LipDoubtful: return radius * 0.8f + outline;
-        case MarkerKind::Selected: return radius * 1.0f + 1.0f * dpr + outline;
-        default: return radius + outline;
-    }
 }
 
 }  // namespace
@@ -100,6 +88,7 @@ bool MarkerPass::create(const GladGLContext& gl, std::string* error)
     instanced(0, 3, sizeof(MarkerInstance), offsetof(MarkerInstance, center));
     instanced(1, 4, sizeof(MarkerInstance), offsetof(MarkerInstance, color));
     instanced(2, 1, sizeof(MarkerInstance), offsetof(MarkerInstance, kind));
+    instanced(3, 3, sizeof(MarkerInstance), offsetof(MarkerInstance, look));
 
     gl.GenVertexArrays(1, &m_labelVao);
     gl.GenBuffers(1, &m_labelVbo);
@@ -108,6 +97,7 @@ bool MarkerPass::create(const GladGLContext& gl, std::string* error)
     instanced(0, 3, sizeof(GlyphInstance), offsetof(GlyphInstance, anchor));
     instanced(1, 2, sizeof(GlyphInstance), offsetof(GlyphInstance, offset));
     instanced(2, 1, sizeof(GlyphInstance), offsetof(GlyphInstance, glyph));
+    instanced(3, 2, sizeof(GlyphInstance), offsetof(GlyphInstance, look));
     gl.BindVertexArray(0);
 
     const font::Atlas atlas = font::buildAtlas();
@@ -143,7 +133,14 @@ void MarkerPass::draw(const GladGLContext& gl, const Frame& frame, std::span<con
     const float dpr = std::max(viewport.devicePixelRatio, 0.25f);
     const float radius = 0.5f * std::max(settings.markers.size, 1.0f) * dpr;
 
-    // Back to front by layer, then by depth, so that overlapping markers blend in order.
+    const std::vector<MarkerLook> looks =
+        markerLooks(markers, MarkerView{frame.view, frame.projection, frame.targetDepth}, viewport, settings.markers);
+
+    // Back to front by layer, then by depth, so that overlapping markers blend in order. The front marker of the
+    // hover cluster goes over the other point markers whatever their kind, under the candidate and the ring.
+    const auto layerOf = [&](std::size_t i) {
+        return looks[i].front ? 2 * layer(MarkerKind::Attention) + 1 : 2 * layer(markers[i].kind);
+    };
     std::vector<std::size_t> order(markers.size());
     std::vector<float> depth(markers.size());
     for (std::size_t i = 0; i < markers.size(); ++i) {
@@ -151,7 +148,7 @@ void MarkerPass::draw(const GladGLContext& gl, const Frame& frame, std::span<con
         depth[i] = (frame.view * glm::vec4(markers[i].position, 1.0f)).z;
     }
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        const int la = layer(markers[a].kind), lb = layer(markers[b].kind);
+        const int la = layerOf(a), lb = layerOf(b);
         return la != lb ? la < lb : depth[a] < depth[b];
     });
 
@@ -160,7 +157,11 @@ void MarkerPass::draw(const GladGLContext& gl, const Frame& frame, std::span<con
     for (std::size_t i : order) {
         const Marker& m = markers[i];
         const glm::vec4 c = colorOf(settings.markers, m.kind);
-        instances.push_back({{m.position.x, m.position.y, m.position.z}, {c.r, c.g, c.b, c.a}, float(m.kind)});
+        const MarkerLook& l = looks[i];
+        instances.push_back({{m.position.x, m.position.y, m.position.z},
+                             {c.r, c.g, c.b, c.a},
+                             float(m.kind),
+                             {l.scale, l.halo ? 1.0f : 0.0f, l.dim}});
     }
 
     // Labels right of the marker, centred on it vertically; integer scaling keeps the pixel font crisp.
@@ -171,12 +172,15 @@ void MarkerPass::draw(const GladGLContext& gl, const Frame& frame, std::span<con
             const Marker& m = markers[i];
             if (m.label.empty() || m.kind == MarkerKind::Hover)
                 continue;
-            float x = std::round(reach(m.kind, radius, dpr) + 2.0f * dpr);
+            const float r = radius * looks[i].scale;
+            const float halo = looks[i].halo ? kHaloWidth * dpr : 0.0f;
+            float x = std::round(markerReach(m.kind, r, dpr) + halo + 2.0f * dpr);
             const float y = std::round(-0.5f * font::kCellHeight * scale);
             for (char ch : m.label) {
                 const int g = font::glyphIndex(ch);
                 if (g >= 0 && ch != ' ')
-                    glyphs.push_back({{m.position.x, m.position.y, m.position.z}, {x - scale, y}, float(g)});
+                    glyphs.push_back(
+                        {{m.position.x, m.position.y, m.position.z}, {x - scale, y}, float(g), {r, looks[i].dim}});
                 x += font::kAdvance * scale;
             }
         }
@@ -208,6 +212,7 @@ void MarkerPass::draw(const GladGLContext& gl, const Frame& frame, std::span<con
     gl.Uniform1f(m_markerProgram.location(gl, "uRadius"), radius);
     gl.Uniform1f(m_markerProgram.location(gl, "uDpr"), dpr);
     gl.Uniform1f(m_markerProgram.location(gl, "uPulse"), settings.pulsePhase - std::floor(settings.pulsePhase));
+    gl.Uniform1f(m_markerProgram.location(gl, "uHaloWidth"), kHaloWidth);
     gl.BindVertexArray(m_markerVao);
     gl.BindBuffer(GL_ARRAY_BUFFER, m_markerVbo);
     gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(instances.size() * sizeof(MarkerInstance)), instances.data(),
@@ -219,7 +224,6 @@ void MarkerPass::draw(const GladGLContext& gl, const Frame& frame, std::span<con
         setVisibility(m_labelProgram);
         gl.Uniform2f(m_labelProgram.location(gl, "uCell"), float(font::kCellWidth), float(font::kCellHeight));
         gl.Uniform1f(m_labelProgram.location(gl, "uScale"), scale);
-        gl.Uniform1f(m_labelProgram.location(gl, "uRadius"), radius);
         gl.Uniform1f(m_labelProgram.location(gl, "uDpr"), dpr);
         gl.Uniform3f(m_labelProgram.location(gl, "uTextColor"), 0.96f, 0.96f, 0.94f);
         gl.Uniform1i(m_labelProgram.location(gl, "uAtlas"), 0);

@@ -13,8 +13,9 @@ namespace fdp::render {
 
 struct Viewport;
 
-// Feature point markers and their labels: screen-aligned, a constant size in device-independent pixels, one
-// instanced draw for the markers and one for the glyphs.
+// Feature point markers and their labels: screen-aligned, sized in device-independent pixels and scaled by depth
+// with the depth cue around the hover ring (marker_depth.h), one instanced draw for the markers and one for the
+// glyphs.
 class MarkerPass {
 public:
     bool create(const GladGLContext& gl, std::string* error);
@@ -26,6 +27,7 @@ public:
         const Viewport* viewport = nullptr;
         const RenderSettings* settings = nullptr;
         GLuint sceneDepth = 0;  // depth texture of the frame so far (not attached to the bound framebuffer)
+        float targetDepth = 1.0f;  // the eye's distance to the camera's target (MarkerView)
     };
     // Draws into the bound framebuffer. A marker is hidden, with its label, when the mesh at its centre pixel is
     // nearer than it (by more than a few pixels' worth of distance); it is never cut in part by the surface

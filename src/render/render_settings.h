@@ -51,7 +51,12 @@ struct MarkerStyle {
     glm::vec4 lipLower{1.00f, 0.45f, 0.20f, 1.0f};
     glm::vec4 lipDoubtful{1.00f, 0.15f, 0.75f, 1.0f};
     glm::vec4 selected{1.00f, 1.00f, 1.00f, 1.0f};
-    float size = 9.0f;  // diameter in device-independent pixels
+    float size = 9.0f;  // diameter in device-independent pixels, at the depth of the markers the view centres on
+    // Perspective: markers nearer than those in the middle of the view are drawn larger, farther ones smaller,
+    // as the mesh around them, within these fractions of `size` (marker_depth.h). Orthographic: always `size`.
+    bool depthScaling = true;
+    float nearestScale = 1.5f;
+    float farthestScale = 0.5f;
     bool labels = false;
 };
 

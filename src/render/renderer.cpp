@@ -750,13 +750,7 @@ void Renderer::render(const Camera& camera, const Viewport& viewport, const Rend
     if (!depthResolved)
         resolve(GL_DEPTH_BUFFER_BIT);
     d.previewDepthResolved = showsPreview;
-    MarkerPass::Frame mf;
-    mf.view = f.view;
-    mf.projection = f.projection;
-    mf.viewport = &viewport;
-    mf.settings = &settings;
-    mf.sceneDepth = d.resolveDepth;
-    d.markers.draw(gl, mf, markers);
+    d.markers.draw(gl, {f.view, f.projection, &viewport, &settings, d.resolveDepth, camera.distance()}, markers);
     resolve(GL_COLOR_BUFFER_BIT);
 
     gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);

@@ -321,30 +321,40 @@ const std::string kMarkerVertexSource = "#version 330 core\n" + kAnchorGlsl + R"
 layout(location = 0) in vec3 aCenter;
 layout(location = 1) in vec4 aColor;
 layout(location = 2) in float aKind;
-uniform float uRadius;  // device pixels: half the marker size
+layout(location = 3) in vec3 aLook;  // scale of the size, halo, dim: the depth cues (marker_depth.h)
+uniform float uRadius;  // device pixels: half the marker size before its scale
 uniform float uDpr;
 uniform float uPulse;   // 0..1
+uniform float uHaloWidth;  // device-independent pixels
 flat out int vKind;
 flat out vec4 vColor;
 flat out float vRadius;
 flat out float vOpacity;
+flat out float vHalo;  // device pixels of light ring outside the outline; 0: none
+flat out float vDim;
 out vec2 vLocal;  // device pixels from the centre, y up
 void main()
 {
     vKind = int(aKind + 0.5);
     vColor = aColor;
-    vRadius = uRadius;
-    // How far each shape reaches beyond uRadius, including its outline and a pixel for antialiasing.
-    float reach = uRadius + 2.5 * uDpr + 1.0;
+    float r = uRadius * aLook.x;
+    vRadius = r;
+    vHalo = aLook.y > 0.5 ? uHaloWidth * uDpr : 0.0;
+    vDim = aLook.z;
+    // How far each shape reaches beyond its radius, including its outline and a pixel for antialiasing.
+    float reach = r + 2.5 * uDpr + 1.0;
     if (vKind == 1)
-        reach = uRadius * 1.25 * 1.12 + 6.0 * uDpr + 1.0;
+        reach = r * 1.25 * 1.12 + 6.0 * uDpr + 1.0;
     else if (vKind == 2 || vKind == 3)
-        reach = uRadius * 1.4 + 2.5 * uDpr + 1.0;
+        reach = r * 1.4 + 2.5 * uDpr + 1.0;
     else if (vKind == 4)
-        reach = uRadius * 1.55 + 2.5 * uDpr + 1.0;
+        reach = r * 1.55 + 2.5 * uDpr + 1.0;
     else if (vKind == 9)
-        reach = uRadius * 1.1 + 3.5 * uDpr + 1.0;
-    vec4 anchor = screenAnchor(aCenter, markerPull(uRadius, uDpr));
+        reach = r * 1.1 + 3.5 * uDpr + 1.0;
+    reach += vHalo;
+    // The pull of the depth test grows with the marker, so a large near marker is not hidden by the slope of the
+    // surface around its own vertex.
+    vec4 anchor = screenAnchor(aCenter, markerPull(r, uDpr));
     vOpacity = visibility(anchor);
     vec2 corner = vec2((gl_VertexID & 1) == 0 ? -1.0 : 1.0, (gl_VertexID & 2) == 0 ? -1.0 : 1.0);
     vLocal = corner * reach;
@@ -360,6 +370,8 @@ flat in int vKind;
 flat in vec4 vColor;
 flat in float vRadius;
 flat in float vOpacity;
+flat in float vHalo;
+flat in float vDim;
 in vec2 vLocal;
 uniform float uDpr;
 uniform float uPulse;
@@ -420,10 +432,19 @@ void main()
         if (vKind == 5)
             dark.a = 0.45;
     }
+    // Behind the front marker of the hover cluster: greyer, darker and fainter, so the front one reads as nearer.
+    float grey = dot(fill.rgb, vec3(0.299, 0.587, 0.114));
+    fill.rgb = mix(fill.rgb, vec3(grey), 0.75 * vDim) * (1.0 - 0.35 * vDim);
     float coverage = clamp(0.5 - (d - outline), 0.0, 1.0);
     float inside = clamp(0.5 - d, 0.0, 1.0);
     vec4 c = mix(dark, fill, inside);
-    c.a *= coverage * vOpacity;
+    c.a *= coverage;
+    if (vHalo > 0.0) {  // the front marker: a light ring outside its dark outline
+        float halo = clamp(0.5 - (d - outline - vHalo), 0.0, 1.0);
+        vec4 light = vec4(0.97, 0.97, 0.92, 0.95 * halo);
+        c = vec4(mix(light.rgb, c.rgb, c.a), c.a + light.a * (1.0 - c.a));
+    }
+    c.a *= vOpacity * (1.0 - 0.45 * vDim);
     if (c.a <= 0.0)
         discard;
     fragColor = c;
@@ -434,9 +455,9 @@ const std::string kLabelVertexSource = "#version 330 core\n" + kAnchorGlsl + R"(
 layout(location = 0) in vec3 aAnchor;
 layout(location = 1) in vec2 aOffset;  // device pixels from the marker's centre to the cell's top-left, y down
 layout(location = 2) in float aGlyph;
+layout(location = 3) in vec2 aLook;  // its marker's radius (device pixels, scaled) and dim
 uniform vec2 uCell;     // cell size in texels
 uniform float uScale;   // device pixels per font pixel
-uniform float uRadius;  // the markers' radius, device pixels
 uniform float uDpr;
 flat out int vGlyph;
 flat out float vOpacity;
@@ -446,8 +467,8 @@ void main()
     vGlyph = int(aGlyph + 0.5);
     vec2 corner = vec2(gl_VertexID & 1, (gl_VertexID >> 1) & 1);
     vTexel = corner * uCell;
-    vec4 anchor = screenAnchor(aAnchor, markerPull(uRadius, uDpr));
-    vOpacity = visibility(anchor);
+    vec4 anchor = screenAnchor(aAnchor, markerPull(aLook.x, uDpr));
+    vOpacity = visibility(anchor) * (1.0 - 0.45 * aLook.y);
     vec2 pixel = aOffset + vTexel * uScale;
     gl_Position = vOpacity <= 0.0 ? vec4(2.0, 2.0, 2.0, 1.0)
                                   : vec4(anchor.xy + vec2(pixel.x, -pixel.y) * 2.0 / uViewport, 0.0, 1.0);
