@@ -1,6 +1,7 @@
 // Image tests of the renderer on an off-screen OSMesa context: each render mode, transparency, surface
 // visibility, markers and labels, compared with the baselines in tests/render/baselines/ with a tolerance.
 // FDP_UPDATE_BASELINES=1 writes the baselines instead; look at every one before committing it.
+#include "image_compare.h"
 #include "render/osmesa_context.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
@@ -20,10 +21,10 @@
 namespace fdp::render {
 namespace {
 
+using namespace fdp::render::test;
+
 constexpr int kWidth = 320;
 constexpr int kHeight = 240;
-const std::string kBaselineDir = FDP_TEST_DATA_DIR "/../render/baselines";
-const std::string kOutputDir = FDP_BINARY_DIR "/render_test_output";
 
 // ---- Scenes, written as VRML text ----
 
@@ -122,83 +123,6 @@ std::string threeSpheres()
 }
 
 std::string headScene() { return "#VRML V2.0 utf8\n" + sphere("head", {0.0f, 0.0f, 0.0f}, 1.0f, kSkin, 24, 36); }
-
-// ---- Comparison ----
-
-struct Image {
-    int width = 0;
-    int height = 0;
-    std::vector<std::uint8_t> rgba;
-    glm::ivec4 at(int x, int y) const
-    {
-        const std::uint8_t* p = rgba.data() + (std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4;
-        return {p[0], p[1], p[2], p[3]};
-    }
-};
-
-bool differs(const std::uint8_t* a, const std::uint8_t* b)
-{
-    for (int c = 0; c < 4; ++c)
-        if (std::abs(int(a[c]) - int(b[c])) > 16)
-            return true;
-    return false;
-}
-
-void writeImage(const std::string& path, const Image& image)
-{
-    TextureImage t{image.width, image.height, image.rgba};
-    std::string error;
-    EXPECT_TRUE(writePngFile(path, t, &error)) << error;
-}
-
-// Fails when more than 0.5 % of the pixels differ by more than 16 in a channel, or when the baseline is missing;
-// then writes <name>.actual.png and <name>.diff.png (differences in red over a faded baseline) to the build tree.
-void expectMatchesBaseline(const std::string& name, const Image& actual)
-{
-    const std::string baselinePath = kBaselineDir + "/" + name + ".png";
-    const char* update = std::getenv("FDP_UPDATE_BASELINES");
-    if (update && std::string(update) == "1") {
-        std::filesystem::create_directories(kBaselineDir);
-        writeImage(baselinePath, actual);
-        std::cout << "[ baseline ] wrote " << baselinePath << '\n';
-        return;
-    }
-    std::filesystem::create_directories(kOutputDir);
-    const std::string actualPath = kOutputDir + "/" + name + ".actual.png";
-    const std::string diffPath = kOutputDir + "/" + name + ".diff.png";
-    TextureImage baseline;
-    std::string error;
-    if (!readPngFile(baselinePath, baseline, &error)) {
-        writeImage(actualPath, actual);
-        ADD_FAILURE() << "no baseline " << baselinePath << " (" << error << "); the image is in " << actualPath
-                      << "; run with FDP_UPDATE_BASELINES=1 to accept it after looking at it";
-        return;
-    }
-    if (baseline.width != actual.width || baseline.height != actual.height) {
-        writeImage(actualPath, actual);
-        ADD_FAILURE() << name << ": baseline is " << baseline.width << "x" << baseline.height << ", the image "
-                      << actual.width << "x" << actual.height << "; actual: " << actualPath;
-        return;
-    }
-    Image diff{actual.width, actual.height, std::vector<std::uint8_t>(actual.rgba.size())};
-    std::size_t different = 0;
-    for (std::size_t i = 0; i < actual.rgba.size(); i += 4) {
-        const bool d = differs(actual.rgba.data() + i, baseline.rgba.data() + i);
-        different += d;
-        const std::uint8_t grey = std::uint8_t((baseline.rgba[i] + baseline.rgba[i + 1] + baseline.rgba[i + 2]) / 9);
-        diff.rgba[i] = d ? 255 : grey;
-        diff.rgba[i + 1] = d ? 0 : grey;
-        diff.rgba[i + 2] = d ? 0 : grey;
-        diff.rgba[i + 3] = 255;
-    }
-    const std::size_t total = std::size_t(actual.width) * std::size_t(actual.height);
-    if (double(different) > 0.005 * double(total)) {
-        writeImage(actualPath, actual);
-        writeImage(diffPath, diff);
-        ADD_FAILURE() << name << ": " << different << " of " << total << " pixels differ from " << baselinePath
-                      << "\n  actual: " << actualPath << "\n  diff:   " << diffPath;
-    }
-}
 
 // ---- Fixture ----
 
@@ -433,20 +357,6 @@ TEST_F(RendererImageTest, MarkerBehindSurfaceShowsOnlyInXray)
     EXPECT_NE(xray.at(centre.x, centre.y), plain.at(centre.x, centre.y)) << "x-ray does not show the marker";
     const glm::ivec2 front = project(behind[1].position);
     EXPECT_NE(hidden.at(front.x, front.y), plain.at(front.x, front.y)) << "a marker on the front is hidden";
-}
-
-// Width in pixels of what differs from `plain` along row y.
-int changedRun(const Image& a, const Image& plain, int y)
-{
-    int first = -1, last = -1;
-    for (int x = 0; x < a.width; ++x)
-        if (differs(a.rgba.data() + (std::size_t(y) * std::size_t(a.width) + std::size_t(x)) * 4,
-                    plain.rgba.data() + (std::size_t(y) * std::size_t(a.width) + std::size_t(x)) * 4)) {
-            if (first < 0)
-                first = x;
-            last = x;
-        }
-    return first < 0 ? 0 : last - first + 1;
 }
 
 TEST_F(RendererImageTest, DevicePixelRatioScalesMarkers)
