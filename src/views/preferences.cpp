@@ -28,6 +28,11 @@ Preferences Preferences::load()
     p.lipLowerColor = readColor(s, "markers/lipLower", p.lipLowerColor);
     p.lipDoubtfulColor = readColor(s, "markers/lipDoubtful", p.lipDoubtfulColor);
     p.markerSize = std::clamp(s.value("markers/size", p.markerSize).toDouble(), 3.0, 40.0);
+    p.markerDepthScaling = s.value("markers/depthScaling", p.markerDepthScaling).toBool();
+    p.markerNearestPercent =
+        std::clamp(s.value("markers/nearestPercent", p.markerNearestPercent).toDouble(), 100.0, 300.0);
+    p.markerFarthestPercent =
+        std::clamp(s.value("markers/farthestPercent", p.markerFarthestPercent).toDouble(), 20.0, 100.0);
     p.pulseRate = std::clamp(s.value("markers/pulseRate", p.pulseRate).toDouble(), 0.0, 5.0);
     p.pickRadius = std::clamp(s.value("view/pickRadius", p.pickRadius).toDouble(), 2.0, 50.0);
     p.backgroundTop = readColor(s, "view/backgroundTop", p.backgroundTop);
@@ -51,6 +56,9 @@ void Preferences::save() const
     s.setValue("markers/lipLower", lipLowerColor.name());
     s.setValue("markers/lipDoubtful", lipDoubtfulColor.name());
     s.setValue("markers/size", markerSize);
+    s.setValue("markers/depthScaling", markerDepthScaling);
+    s.setValue("markers/nearestPercent", markerNearestPercent);
+    s.setValue("markers/farthestPercent", markerFarthestPercent);
     s.setValue("markers/pulseRate", pulseRate);
     s.setValue("view/pickRadius", pickRadius);
     s.setValue("view/backgroundTop", backgroundTop.name());
@@ -73,6 +81,9 @@ render::MarkerStyle Preferences::markerStyle() const
     style.lipLower = toVec4(lipLowerColor);
     style.lipDoubtful = toVec4(lipDoubtfulColor);
     style.size = float(markerSize);
+    style.depthScaling = markerDepthScaling;
+    style.nearestScale = float(markerNearestPercent / 100.0);
+    style.farthestScale = float(markerFarthestPercent / 100.0);
     return style;
 }
 

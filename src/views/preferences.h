@@ -18,6 +18,11 @@ struct Preferences {
     QColor lipLowerColor{255, 115, 51};
     QColor lipDoubtfulColor{255, 38, 191};
     double markerSize = 9.0;   // device-independent pixels
+    // Markers nearer or farther than those in the middle of the view are drawn larger or smaller, down to and up to
+    // these percentages of markerSize (render::MarkerStyle::depthScaling).
+    bool markerDepthScaling = true;
+    double markerNearestPercent = 150.0;
+    double markerFarthestPercent = 50.0;
     double pulseRate = 1.2;    // pulses per second of the current point
     double pickRadius = 10.0;  // device-independent pixels
     QColor backgroundTop{59, 61, 66};

@@ -1,5 +1,6 @@
 #include "preferences_dialog.h"
 
+#include <QCheckBox>
 #include <QColorDialog>
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -85,6 +86,26 @@ PreferencesDialog::PreferencesDialog(const Preferences& p, QWidget* parent) : QD
     m_lipLower = new ColorButton(p.lipLowerColor, this);
     m_lipDoubtful = new ColorButton(p.lipDoubtfulColor, this);
     m_markerSize = spin(p.markerSize, 3, 40, 1, tr(" px"));
+    m_markerSize->setToolTip(tr("The diameter of the markers in the middle of the view"));
+    m_depthScaling = new QCheckBox(tr("Nearer markers larger, farther ones smaller"), this);
+    m_depthScaling->setObjectName("markerDepthScaling");
+    m_depthScaling->setChecked(p.markerDepthScaling);
+    m_depthScaling->setToolTip(
+        tr("In perspective, markers take the size of the mesh around them, within the limits "
+           "below; in orthographic they all keep their size"));
+    m_nearest = spin(p.markerNearestPercent, 100, 300, 10, tr(" %"));
+    m_nearest->setObjectName("markerNearest");
+    m_nearest->setPrefix(tr("up to "));
+    m_nearest->setDecimals(0);
+    m_farthest = spin(p.markerFarthestPercent, 20, 100, 10, tr(" %"));
+    m_farthest->setObjectName("markerFarthest");
+    m_farthest->setPrefix(tr("down to "));
+    m_farthest->setDecimals(0);
+    for (QDoubleSpinBox* limit : {m_nearest, m_farthest}) {
+        limit->setToolTip(tr("Of the size, for the nearest and the farthest markers"));
+        limit->setEnabled(p.markerDepthScaling);
+        connect(m_depthScaling, &QCheckBox::toggled, limit, &QWidget::setEnabled);
+    }
     m_pulseRate = spin(p.pulseRate, 0, 5, 0.1, tr(" /s"));
     m_backgroundTop = new ColorButton(p.backgroundTop, this);
     m_backgroundBottom = new ColorButton(p.backgroundBottom, this);
@@ -103,6 +124,9 @@ PreferencesDialog::PreferencesDialog(const Preferences& p, QWidget* parent) : QD
     mf->addRow(tr("Lower lip"), m_lipLower);
     mf->addRow(tr("Doubtful lip vertex"), m_lipDoubtful);
     mf->addRow(tr("Size"), m_markerSize);
+    mf->addRow(tr("Depth"), m_depthScaling);
+    mf->addRow(tr("Nearest"), m_nearest);
+    mf->addRow(tr("Farthest"), m_farthest);
     mf->addRow(tr("Pulse rate"), m_pulseRate);
     auto* view = new QGroupBox(tr("View"), this);
     auto* vf = new QFormLayout(view);
@@ -143,6 +167,9 @@ Preferences PreferencesDialog::preferences() const
     p.lipLowerColor = m_lipLower->color();
     p.lipDoubtfulColor = m_lipDoubtful->color();
     p.markerSize = m_markerSize->value();
+    p.markerDepthScaling = m_depthScaling->isChecked();
+    p.markerNearestPercent = m_nearest->value();
+    p.markerFarthestPercent = m_farthest->value();
     p.pulseRate = m_pulseRate->value();
     p.backgroundTop = m_backgroundTop->color();
     p.backgroundBottom = m_backgroundBottom->color();

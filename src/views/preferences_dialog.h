@@ -4,6 +4,7 @@
 
 #include <QDialog>
 
+class QCheckBox;
 class QDoubleSpinBox;
 class QComboBox;
 class QLineEdit;
@@ -30,6 +31,9 @@ private:
     ColorButton* m_backgroundTop;
     ColorButton* m_backgroundBottom;
     QDoubleSpinBox* m_markerSize;
+    QCheckBox* m_depthScaling;
+    QDoubleSpinBox* m_nearest;
+    QDoubleSpinBox* m_farthest;
     QDoubleSpinBox* m_pulseRate;
     QDoubleSpinBox* m_pickRadius;
     QComboBox* m_navigation;
