@@ -131,9 +131,13 @@ TEST_F(ProgressiveFrameTest, WhileItIsBuiltFramesShowTheLastMovingFrameWithTheMa
     EXPECT_TRUE(frame(*r, false) == movedCamera) << "and in the frames after";
     // A whole frame of another view in between (a screenshot, say) leaves its depth in the resolve target; back at
     // this view, a marker on the far side of the sphere is hidden behind the preview's depth again.
+    // One size for every marker here: with depth scaling a new marker moves the reference depth and resizes the
+    // others (marker_depth.h), which is not what this compares.
+    settings.markers.depthScaling = false;
+    const std::vector<std::uint8_t> fixedSize = frame(*r, true);
     markers.push_back({glm::vec3(0.0f, 0.0f, -1.0f), MarkerKind::Defined, {}});
     const std::vector<std::uint8_t> withHidden = frame(*r, true);
-    ASSERT_TRUE(withHidden == movedCamera) << "the far marker is hidden";
+    ASSERT_TRUE(withHidden == fixedSize) << "the far marker is hidden";
     const Camera here = camera;
     camera.pan(glm::vec2(80.0f, 80.0f), glm::vec2(20.0f, 130.0f), viewport);  // the sphere moves off the markers
     frame(*r, false, false);

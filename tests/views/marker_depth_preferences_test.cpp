@@ -6,17 +6,36 @@
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QSettings>
+#include <QVariantMap>
 
 #include <gtest/gtest.h>
 
 namespace fdp {
 namespace {
 
-// The tests' QSettings (QStandardPaths test mode), emptied before and after.
+// The tests' QSettings (QStandardPaths test mode, shared by the suite's processes): the marker keys start empty,
+// and every key is put back as it was afterwards.
 class MarkerDepthPreferencesTest : public ::testing::Test {
 protected:
-    void SetUp() override { QSettings().clear(); }
-    void TearDown() override { QSettings().clear(); }
+    void SetUp() override
+    {
+        QSettings s;
+        for (const QString& key : s.allKeys())
+            m_saved.insert(key, s.value(key));
+        s.remove("markers");
+    }
+    void TearDown() override
+    {
+        QSettings s;
+        for (const QString& key : s.allKeys())
+            if (!m_saved.contains(key))
+                s.remove(key);
+        for (auto it = m_saved.cbegin(); it != m_saved.cend(); ++it)
+            s.setValue(it.key(), it.value());
+    }
+
+private:
+    QVariantMap m_saved;
 };
 
 TEST_F(MarkerDepthPreferencesTest, DefaultsShrinkFarMarkersToHalfAndGrowNearOnesByHalf)
