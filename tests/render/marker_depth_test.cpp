@@ -1,6 +1,7 @@
 // Markers with depth (marker_depth.h): the sizes and the hover cluster's order as pure functions, then on OSMesa,
 // measured in the images (near and far, the limits, orthographic, the cluster) and one baseline for the look.
 #include "image_compare.h"
+#include "osmesa_fixture.h"
 #include "render/marker_depth.h"
 #include "render/osmesa_context.h"
 #include "render/renderer.h"
@@ -162,27 +163,13 @@ TEST(MarkerDepth, TheNearestMarkerUnderTheHoverRingIsInFrontAndTheOthersDimmed)
 
 // ---- On OSMesa ----
 
-class MarkerDepthImageTest : public ::testing::Test {
+class MarkerDepthImageTest : public OsMesaRendererTest<kWidth, kHeight> {
 protected:
-    static void SetUpTestSuite()
-    {
-        std::string error;
-        s_context = OsMesaContext::create(kWidth, kHeight, &error).release();
-        if (!s_context)
-            s_error = error;
-    }
-    static void TearDownTestSuite()
-    {
-        delete s_context;
-        s_context = nullptr;
-    }
     void SetUp() override
     {
-        ASSERT_NE(s_context, nullptr) << s_error;
-        ASSERT_TRUE(s_context->makeCurrent());
-        std::string error;
-        m_renderer = Renderer::create(OsMesaContext::procAddress(), &error);
-        ASSERT_NE(m_renderer, nullptr) << error;
+        OsMesaRendererTest::SetUp();
+        if (HasFatalFailure())
+            return;
         m_renderer->setScene(nullptr);
         m_camera = framedCamera();
         m_settings.mode = RenderMode::Solid;
@@ -220,15 +207,10 @@ protected:
         return {runThrough(image, plain, a.x, a.y), runThrough(image, plain, b.x, b.y)};
     }
 
-    static OsMesaContext* s_context;
-    static std::string s_error;
-    std::unique_ptr<Renderer> m_renderer;
     Camera m_camera;
     RenderSettings m_settings;
 };
 
-OsMesaContext* MarkerDepthImageTest::s_context = nullptr;
-std::string MarkerDepthImageTest::s_error;
 
 TEST_F(MarkerDepthImageTest, NearAndFarMarkersOfOneStyleAreDrawnAtDifferentSizes)
 {

@@ -2,6 +2,7 @@
 // visibility, markers and labels, compared with the baselines in tests/render/baselines/ with a tolerance.
 // FDP_UPDATE_BASELINES=1 writes the baselines instead; look at every one before committing it.
 #include "image_compare.h"
+#include "osmesa_fixture.h"
 #include "render/osmesa_context.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
@@ -126,30 +127,8 @@ std::string headScene() { return "#VRML V2.0 utf8\n" + sphere("head", {0.0f, 0.0
 
 // ---- Fixture ----
 
-class RendererImageTest : public ::testing::Test {
+class RendererImageTest : public OsMesaRendererTest<kWidth, kHeight> {
 protected:
-    static void SetUpTestSuite()
-    {
-        std::string error;
-        s_context = OsMesaContext::create(kWidth, kHeight, &error).release();
-        if (!s_context)
-            s_error = error;
-    }
-    static void TearDownTestSuite()
-    {
-        delete s_context;
-        s_context = nullptr;
-    }
-
-    void SetUp() override
-    {
-        ASSERT_NE(s_context, nullptr) << s_error;
-        ASSERT_TRUE(s_context->makeCurrent());
-        std::string error;
-        m_renderer = Renderer::create(OsMesaContext::procAddress(), &error);
-        ASSERT_NE(m_renderer, nullptr) << error;
-    }
-
     void load(const std::string& text, std::vector<TextureImage> textures = {})
     {
         vrml::LoadResult result = vrml::loadText(text, "test.wrl");
@@ -176,16 +155,11 @@ protected:
         return {int(std::floor(s.x)), int(std::floor(s.y))};
     }
 
-    static OsMesaContext* s_context;
-    static std::string s_error;
-    std::unique_ptr<Renderer> m_renderer;
     vrml::Scene m_scene;
     std::vector<TextureImage> m_textures;
     Camera m_camera;
 };
 
-OsMesaContext* RendererImageTest::s_context = nullptr;
-std::string RendererImageTest::s_error;
 
 RenderSettings withMode(RenderMode mode)
 {
