@@ -1,6 +1,7 @@
 // Live reload in the real window under Xvfb: the model is rewritten under a running editor, as an exporter does
 // it (in place, by writing another file and renaming it over, and half-written then complete), and the points,
 // the undo, the camera and what the artist is told are checked.
+#include "app/editor_actions.h"
 #include "app/live_reload_controller.h"
 #include "app/main_window.h"
 #include "document/document.h"
@@ -8,15 +9,21 @@
 #include "document/model_watcher.h"
 #include "facegen/face_generator.h"
 #include "views/messages_panel.h"
+#include "views/preferences_dialog.h"
 #include "views/viewport_widget.h"
 
+#include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QFile>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
+
+#include "when_shown.h"
 
 #include <gtest/gtest.h>
 
@@ -59,6 +66,12 @@ protected:
         path = dir->filePath("face.wrl");
         write(path, *original());
         QFile::remove(dir->filePath("face.fdp"));
+        openWindow();
+    }
+
+    void openWindow()
+    {
+        window.reset();
         window = std::make_unique<MainWindow>();
         window->resize(1100, 750);
         window->show();
@@ -75,7 +88,11 @@ protected:
         ASSERT_TRUE(document->savePoints(dir->filePath("face.fdp"), &error)) << error.toStdString();
     }
 
-    void TearDown() override { window.reset(); }  // no close(): it would ask about the unsaved re-match
+    void TearDown() override
+    {
+        window.reset();  // no close(): it would ask about the unsaved re-match
+        QSettings().remove("files/liveReload");
+    }
 
     static void write(const QString& file, const QByteArray& bytes)
     {
@@ -171,15 +188,26 @@ TEST_F(LiveReload, HalfWrittenKeepsTheOldModelThenTheWholeFileIsRead)
     EXPECT_EQ(document->point(k8_3)->surface, 1);
 }
 
-TEST_F(LiveReload, OffInPreferencesMeansOff)
+TEST_F(LiveReload, OffInPreferencesMeansOffAndTheDialogTurnsItOnAgain)
 {
+    QSettings().setValue("files/liveReload", false);
+    openWindow();
     QSignalSpy reloaded(window->liveReload(), &LiveReloadController::modelReloaded);
-    window->liveReload()->setEnabled(false);
     write(path, withHat());
     EXPECT_FALSE(reloaded.wait(1500));
     EXPECT_EQ(document->surfaceCount(), 7);
-    window->liveReload()->setEnabled(true);
+
+    whenShown<PreferencesDialog>([](PreferencesDialog* dialog) {
+        auto* box = dialog->findChild<QCheckBox*>("liveReload");
+        ASSERT_NE(box, nullptr);
+        EXPECT_FALSE(box->isChecked());
+        box->setChecked(true);
+        dialog->accept();
+    });
+    window->actions().preferences->trigger();
+    EXPECT_TRUE(QSettings().value("files/liveReload").toBool());
     EXPECT_TRUE(reloaded.wait(10000)) << "on again, the change made meanwhile is read";
+    EXPECT_EQ(document->surfaceCount(), 8);
 }
 
 }  // namespace
