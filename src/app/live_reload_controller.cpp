@@ -25,6 +25,15 @@ LiveReloadController::LiveReloadController(Document* document, MessagesPanel* me
     connect(m_reloader, &ModelReloader::reloadStarted, this, [this](const QString& path) {
         m_status->showMessage(tr("%1 changed on disk: reading it again...").arg(QFileInfo(path).fileName()));
     });
+    connect(m_reloader, &ModelReloader::modelMissing, this, [this](const QString& path) {
+        const QString name = QFileInfo(path).fileName();
+        m_messages->addMessage(tr("%1 is no longer on disk (deleted or renamed). The model read before stays on "
+                                  "screen; it is read again if the file comes back.")
+                                   .arg(name),
+                               MessagesPanel::Kind::Warning);
+        m_status->showMessage(tr("%1 is no longer on disk; the model read before stays.").arg(name), kStatusTime);
+        emit showMessages();
+    });
     connect(m_reloader, &ModelReloader::reloaded, this, &LiveReloadController::onReloaded);
     connect(m_reloader, &ModelReloader::reloadFailed, this, &LiveReloadController::onFailed);
 }

@@ -11,6 +11,10 @@ ModelReloader::ModelReloader(Document* document, QObject* parent)
 {
     connect(document, &Document::sceneReplaced, this, &ModelReloader::onSceneReplaced);
     connect(m_watcher, &ModelWatcher::changed, this, &ModelReloader::onChanged);
+    connect(m_watcher, &ModelWatcher::missing, this, [this] {
+        if (m_document->model())
+            emit modelMissing(m_document->path());
+    });
     connect(m_loader, &ModelLoader::loaded, this, &ModelReloader::onLoaded);
     connect(m_loader, &ModelLoader::failed, this, &ModelReloader::onFailed);
     onSceneReplaced();

@@ -39,6 +39,9 @@ signals:
     void reloaded(const QString& modelPath, const fdp::RematchReport& report);
     // The changed files could not be read; the model read before stays. `message` is the reader's first error.
     void reloadFailed(const QString& modelPath, const QString& message);
+    // The model file is gone (deleted or renamed away); the model on screen stays, and is read again if it
+    // comes back.
+    void modelMissing(const QString& modelPath);
 
 private:
     void onSceneReplaced();

@@ -8,9 +8,8 @@ namespace fdp {
 
 namespace {
 
-constexpr int kPollInterval = 100;     // ms between stamps while waiting for the files to settle
-constexpr int kHeartbeat = 2000;       // ms between stamps when no notice comes
-constexpr int kGiveUpMissing = 10000;  // ms a missing model file is waited for before polling stops
+constexpr int kPollInterval = 100;  // ms between stamps while waiting for the files to settle
+constexpr int kHeartbeat = 2000;    // ms between stamps when no notice comes
 
 }  // namespace
 
@@ -35,6 +34,7 @@ void ModelWatcher::watch(std::vector<FileStamp> baseline)
         stamp.path = QFileInfo(QString::fromStdString(stamp.path)).absoluteFilePath().toStdString();
     m_baseline = std::move(baseline);
     m_lastSeen.clear();
+    m_reportedMissing = false;
     m_settleTimer.stop();
     if (!m_system->files().isEmpty())
         m_system->removePaths(m_system->files());
@@ -118,11 +118,18 @@ void ModelWatcher::poll()
         return;
     }
     if (!now.front().exists) {
-        // Deleted before the new file is renamed in: wait for it, but not for ever (the folder's notice wakes us).
-        if (m_unchangedFor.elapsed() > kGiveUpMissing)
+        // Deleted before the new file is renamed in: wait for it, but not for ever (the folder's notice, or the
+        // slow poll, wakes us when it is back).
+        if (m_reportedMissing) {
             m_settleTimer.stop();
+        } else if (m_unchangedFor.elapsed() > m_missingAfter) {
+            m_settleTimer.stop();
+            m_reportedMissing = true;
+            emit missing(QString::fromStdString(now.front().path));
+        }
         return;
     }
+    m_reportedMissing = false;
     if (m_unchangedFor.elapsed() < m_settle)
         return;
     m_settleTimer.stop();

@@ -37,11 +37,16 @@ public:
     // How long the files must stay the same before changed() (400 ms by default: long enough for an exporter's
     // burst of writes, short enough to feel immediate).
     void setSettleTime(int milliseconds) { m_settle = milliseconds; }
+    // How long the model file may be gone (deleted before the new one is renamed in) before missing() (3 s).
+    void setMissingTime(int milliseconds) { m_missingAfter = milliseconds; }
 
 signals:
     // The watched files differ from the baseline and have not changed for the settle time; `files` are those
     // that differ. The model file exists then (a rename in progress is waited for).
     void changed(const QStringList& files);
+    // The model file has been gone for the missing time (deleted, or renamed away). Once per disappearance;
+    // changed() follows when it comes back.
+    void missing(const QString& modelFile);
 
 private:
     void onNotice();
@@ -55,7 +60,9 @@ private:
     std::vector<FileStamp> m_lastSeen;
     QElapsedTimer m_unchangedFor;
     int m_settle = 400;
+    int m_missingAfter = 3000;
     bool m_enabled = true;
+    bool m_reportedMissing = false;  // missing() said for this disappearance
 };
 
 }  // namespace fdp

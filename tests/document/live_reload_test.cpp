@@ -219,6 +219,20 @@ TEST_F(Watcher, OtherFilesInTheFolderAndDisabledWatchStartNothing)
     EXPECT_TRUE(changed.wait(3000)) << "turning it on again sees what changed meanwhile";
 }
 
+TEST_F(Watcher, ADeletedModelIsSaidOnceAndItsReturnSeen)
+{
+    watcher.setMissingTime(300);
+    QSignalSpy missing(&watcher, &ModelWatcher::missing);
+    ASSERT_TRUE(QFile::remove(path));
+    ASSERT_TRUE(missing.wait(3000));
+    EXPECT_EQ(missing.front().at(0).toString(), QFileInfo(path).absoluteFilePath());
+    QTest::qWait(2600);  // past the slow poll
+    EXPECT_EQ(missing.count(), 1) << "said once, not at every poll";
+    EXPECT_EQ(changed.count(), 0);
+    writeFile(path, "back again");
+    EXPECT_TRUE(changed.wait(4000));
+}
+
 // --- the reloader, on real files -------------------------------------------------------------------------
 
 struct Reloader : DocumentReload {
