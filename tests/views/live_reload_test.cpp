@@ -15,9 +15,11 @@
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
+#include <QDir>
 #include <QFile>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
@@ -88,11 +90,7 @@ protected:
         ASSERT_TRUE(document->savePoints(dir->filePath("face.fdp"), &error)) << error.toStdString();
     }
 
-    void TearDown() override
-    {
-        window.reset();  // no close(): it would ask about the unsaved re-match
-        QSettings().remove("files/liveReload");
-    }
+    void TearDown() override { window.reset(); }  // no close(): it would ask about the unsaved re-match
 
     static void write(const QString& file, const QByteArray& bytes)
     {
@@ -188,8 +186,26 @@ TEST_F(LiveReload, HalfWrittenKeepsTheOldModelThenTheWholeFileIsRead)
     EXPECT_EQ(document->point(k8_3)->surface, 1);
 }
 
+// Settings of this process alone while it lives: the test suites' processes share the tests' QSettings, and any
+// of them saving its preferences would write live reload back on under this test.
+struct PrivateSettings {
+    PrivateSettings()
+    {
+        QCoreApplication::setApplicationName(
+            QStringLiteral("%1-%2").arg(shared).arg(QCoreApplication::applicationPid()));
+    }
+    ~PrivateSettings()
+    {
+        QFile::remove(QSettings().fileName());
+        QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).removeRecursively();
+        QCoreApplication::setApplicationName(shared);
+    }
+    const QString shared = QCoreApplication::applicationName();
+};
+
 TEST_F(LiveReload, OffInPreferencesMeansOffAndTheDialogTurnsItOnAgain)
 {
+    const PrivateSettings privateSettings;
     QSettings().setValue("files/liveReload", false);
     openWindow();
     QSignalSpy reloaded(window->liveReload(), &LiveReloadController::modelReloaded);
@@ -208,6 +224,7 @@ TEST_F(LiveReload, OffInPreferencesMeansOffAndTheDialogTurnsItOnAgain)
     EXPECT_TRUE(QSettings().value("files/liveReload").toBool());
     EXPECT_TRUE(reloaded.wait(10000)) << "on again, the change made meanwhile is read";
     EXPECT_EQ(document->surfaceCount(), 8);
+    window.reset();  // before its settings go
 }
 
 }  // namespace
