@@ -178,8 +178,9 @@ TEST_F(Watcher, InPlaceRewriteIsSeenOnce)
     writeFile(path, "two, longer");
     ASSERT_TRUE(changed.wait(3000));
     EXPECT_EQ(changed.front().at(0).toStringList(), QStringList{QFileInfo(path).absoluteFilePath()});
-    QTest::qWait(500);
-    EXPECT_EQ(changed.count(), 1) << "no second notice until the baseline moves on";
+    watcher.setBaseline({stampFile(path.toStdString())});  // taken as read, as the reloader does
+    QTest::qWait(2500);                                    // past the slow poll
+    EXPECT_EQ(changed.count(), 1) << "one notice for one change";
 }
 
 TEST_F(Watcher, RenameOverIsSeen)
@@ -196,16 +197,18 @@ TEST_F(Watcher, RenameOverIsSeen)
 
 TEST_F(Watcher, ABurstOfWritesIsSeenAfterTheLast)
 {
+    watcher.setSettleTime(400);  // well above the gaps, even on a loaded machine
     QElapsedTimer clock;
     clock.start();
+    qint64 lastWrite = 0;
     for (int i = 0; i < 6; ++i) {
         writeFile(path, std::string(std::size_t(100 * (i + 1)), 'x'));
+        lastWrite = clock.elapsed();
         QTest::qWait(60);  // shorter than the settle time
     }
-    const qint64 lastWrite = clock.elapsed();
     ASSERT_TRUE(changed.wait(3000));
     EXPECT_EQ(changed.count(), 1);
-    EXPECT_GE(clock.elapsed() - lastWrite, 140) << "it waited for the file to stop changing";
+    EXPECT_GE(clock.elapsed() - lastWrite, 390) << "it waited for the file to stop changing";
 }
 
 TEST_F(Watcher, OtherFilesInTheFolderAndDisabledWatchStartNothing)
