@@ -4,6 +4,7 @@
 // The expected positions were worked out from the numbers as printed in each file, in double precision, outside
 // the code under test; the comments show the working for the ones that are easy to follow by hand.
 
+#include "diagnostics_text.h"
 #include "vrml/loader.h"
 #include "vrml/scene.h"
 
@@ -25,14 +26,6 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string exporterFile(const std::string& name) { return std::string(FDP_TEST_DATA_DIR) + "/exporters/" + name; }
-
-std::string describe(const Diagnostics& diagnostics)
-{
-    std::string out;
-    for (const Diagnostic& d : diagnostics)
-        out += d.format() + "\n";
-    return out;
-}
 
 bool sameFile(const std::string& a, const std::string& b)
 {

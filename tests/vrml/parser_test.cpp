@@ -1,3 +1,4 @@
+#include "diagnostics_text.h"
 #include "vrml/input.h"
 #include "vrml/parser.h"
 
@@ -25,14 +26,6 @@ Parsed parse(const std::string& body)
     return p;
 }
 
-std::string allMessages(const Diagnostics& d)
-{
-    std::string s;
-    for (const Diagnostic& x : d)
-        s += x.format() + "\n";
-    return s;
-}
-
 // One row per field type: a node, the field, and what its value must hold.
 struct FieldCase {
     const char* name;
@@ -53,7 +46,7 @@ TEST_P(FieldValueTest, ParsesIntoTheTypedValue)
 {
     const FieldCase& c = GetParam();
     const Parsed p = parse(c.text);
-    ASSERT_TRUE(p.ok) << allMessages(p.diagnostics);
+    ASSERT_TRUE(p.ok) << describe(p.diagnostics);
     ASSERT_EQ(p.file.roots.size(), 1u);
     const Field* f = p.file.roots[0]->find(c.field);
     ASSERT_NE(f, nullptr) << c.field;
@@ -68,7 +61,7 @@ TEST_P(FieldValueTest, ParsesIntoTheTypedValue)
     if (c.type == FieldType::SFBool) {
         EXPECT_EQ(f->value.boolean, c.boolean);
     }
-    EXPECT_TRUE(p.diagnostics.empty()) << allMessages(p.diagnostics);
+    EXPECT_TRUE(p.diagnostics.empty()) << describe(p.diagnostics);
 }
 
 const FieldCase kFieldCases[] = {
@@ -191,7 +184,7 @@ INSTANTIATE_TEST_SUITE_P(Parser, ParseErrorTest, ::testing::ValuesIn(kErrorCases
 TEST(Parser, UseSharesTheDefinedNode)
 {
     const Parsed p = parse("DEF Eye Shape { geometry Sphere { } }\nTransform { children USE Eye }");
-    ASSERT_TRUE(p.ok) << allMessages(p.diagnostics);
+    ASSERT_TRUE(p.ok) << describe(p.diagnostics);
     ASSERT_EQ(p.file.roots.size(), 2u);
     EXPECT_EQ(p.file.roots[0]->defName, "Eye");
     EXPECT_EQ(p.file.roots[1]->getNodes("children").at(0).get(), p.file.roots[0].get());
@@ -211,7 +204,7 @@ TEST(Parser, ProtoInstancesExpandWithGivenAndDefaultValues)
         "}\n"
         "DEF Left Eye { r 0.25 }\n"
         "Eye { at -1 0 0 }\n");
-    ASSERT_TRUE(p.ok) << allMessages(p.diagnostics);
+    ASSERT_TRUE(p.ok) << describe(p.diagnostics);
     ASSERT_EQ(p.file.roots.size(), 2u);
     const Node& left = *p.file.roots[0];
     EXPECT_EQ(left.type, "Transform");
@@ -231,7 +224,7 @@ TEST(Parser, ExternProtoInstancesAreSkippedWithOneWarning)
     const Parsed p = parse(
         "EXTERNPROTO Head [ field SFFloat size ] [ \"lib.wrl#Head\" ]\n"
         "Head { size 2 } Head { } Group { }");
-    ASSERT_TRUE(p.ok) << allMessages(p.diagnostics);
+    ASSERT_TRUE(p.ok) << describe(p.diagnostics);
     EXPECT_EQ(p.file.roots.size(), 1u);
     ASSERT_EQ(p.diagnostics.size(), 1u);
     EXPECT_EQ(p.diagnostics[0].severity, Severity::Warning);
@@ -245,11 +238,11 @@ TEST(Parser, UnknownNodesAndFieldsAreSkippedWithoutLosingSync)
         "  HAnimHumanoid { name \"x\" joints [ Joint { c [ 1 2 { } ] } ] skin USE Nothing }\n"
         "  Transform { bogus [ 1 2 3 ] other Box { } more 1 2 3 translation 0 1 0 }\n"
         "] }\n");
-    ASSERT_TRUE(p.ok) << allMessages(p.diagnostics);
+    ASSERT_TRUE(p.ok) << describe(p.diagnostics);
     const auto& children = p.file.roots.at(0)->getNodes("children");
     ASSERT_EQ(children.size(), 1u);
     EXPECT_EQ(*children[0]->getFloats("translation"), (std::vector<float>{0, 1, 0}));
-    ASSERT_EQ(p.diagnostics.size(), 4u) << allMessages(p.diagnostics);
+    ASSERT_EQ(p.diagnostics.size(), 4u) << describe(p.diagnostics);
     EXPECT_EQ(p.diagnostics[0].message, "unknown node type 'HAnimHumanoid'; skipped");
     EXPECT_EQ(p.diagnostics[0].pos.line, 3);
     EXPECT_EQ(p.diagnostics[1].message, "'bogus' is not a field of Transform; its value is skipped");
@@ -266,12 +259,12 @@ TEST(Parser, RoutesScriptsAndSensorsAreKept)
         "Viewpoint { position 0 0 10 description \"front\" } NavigationInfo { type [ \"EXAMINE\" ] }\n"
         "Background { skyColor [ 0 0 0.2 ] } DirectionalLight { direction 0 0 -1 }\n"
         "WorldInfo { info [ \"a\" ] } Sound { source AudioClip { url \"x.wav\" } }\n");
-    ASSERT_TRUE(p.ok) << allMessages(p.diagnostics);
+    ASSERT_TRUE(p.ok) << describe(p.diagnostics);
     EXPECT_EQ(p.file.roots.size(), 9u);
     ASSERT_EQ(p.file.routes.size(), 1u);
     EXPECT_EQ(p.file.routes[0].fromNode, "Clock");
     EXPECT_EQ(p.file.routes[0].toField, "set_fraction");
-    EXPECT_TRUE(p.diagnostics.empty()) << allMessages(p.diagnostics);
+    EXPECT_TRUE(p.diagnostics.empty()) << describe(p.diagnostics);
 }
 
 TEST(Parser, LastValueOfARepeatedFieldWins)
@@ -284,7 +277,7 @@ TEST(Parser, LastValueOfARepeatedFieldWins)
 TEST(Parser, ExposedFieldEventNamesResolve)
 {
     const Parsed p = parse("PROTO P [ eventIn SFVec3f move ] { Transform { set_translation IS move } } P { }");
-    ASSERT_TRUE(p.ok) << allMessages(p.diagnostics);
+    ASSERT_TRUE(p.ok) << describe(p.diagnostics);
 }
 
 TEST(Parser, HeaderChecks)
@@ -309,7 +302,7 @@ TEST(Parser, HeaderChecks)
     auto input = Input::fromText(bom);
     ParsedFile file;
     Diagnostics d;
-    EXPECT_TRUE(parseVrml(*input, "x.wrl", ParseOptions{}, file, d)) << allMessages(d);
+    EXPECT_TRUE(parseVrml(*input, "x.wrl", ParseOptions{}, file, d)) << describe(d);
     EXPECT_EQ(file.roots.size(), 1u);
 }
 

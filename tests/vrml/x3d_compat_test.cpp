@@ -3,6 +3,7 @@
 // fields VRML97 nodes lack (`attrib IS attrib`), and X3D's `metadata` field. Coin3D reads such files; fdpedit
 // must read them too, with each surface and its counts as the file describes, and warnings at the exact place.
 
+#include "diagnostics_text.h"
 #include "vrml/loader.h"
 #include "vrml/scene.h"
 
@@ -17,14 +18,6 @@
 
 namespace fdp::vrml {
 namespace {
-
-std::string describe(const Diagnostics& diagnostics)
-{
-    std::string out;
-    for (const Diagnostic& d : diagnostics)
-        out += d.format() + "\n";
-    return out;
-}
 
 struct SurfaceRow {
     const char* name;
