@@ -52,3 +52,12 @@ endif()
 # Export VRML97 against the face generator's writer; numbering a corner-split mesh against copying it.
 add_executable(model_export_bench model_export_bench.cpp)
 target_link_libraries(model_export_bench PRIVATE fdp_import fdp_vrml fdp_facegen benchmark::benchmark)
+
+# Automatic detection: accuracy table (--accuracy) and time against the model's load.
+if(TARGET fdp_detect)
+  add_executable(detect_bench detect_bench.cpp)
+  target_link_libraries(detect_bench PRIVATE fdp_detect fdp_import fdp_facegen benchmark::benchmark)
+  target_compile_definitions(detect_bench PRIVATE FDP_GUIDE_FACES="${PROJECT_SOURCE_DIR}/guide_faces"
+                             FDP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             FDP_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+endif()

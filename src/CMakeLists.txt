@@ -1,4 +1,4 @@
-# Dependencies point one way: app -> views -> document -> render -> {fdp, vrml}.
+# Dependencies point one way: app -> views -> document -> render -> {fdp, vrml}; detect -> {assist, render}.
 add_subdirectory(sys)
 add_subdirectory(vrml)
 add_subdirectory(import)
@@ -6,6 +6,7 @@ add_subdirectory(fdp)
 add_subdirectory(facegen)
 add_subdirectory(assist)
 add_subdirectory(render)
+add_subdirectory(detect)
 add_subdirectory(cli)
 add_subdirectory(document)
 add_subdirectory(views)

@@ -10,12 +10,13 @@ add_executable(fdptool
   validate_command.cpp
   lips_command.cpp
   suggest_command.cpp
+  detect_command.cpp
   export_command.cpp
   import_command.cpp
   convert_command.cpp
   json_writer.cpp
 )
-target_link_libraries(fdptool PRIVATE fdp_vrml fdp_fdp fdp_facegen fdp_render_headless fdp_sys fdp_assist fdp_import)
+target_link_libraries(fdptool PRIVATE fdp_vrml fdp_fdp fdp_facegen fdp_render_headless fdp_sys fdp_assist fdp_import fdp_detect)
 # fdptool suggest's default guide face when no installed copy sits beside the executable.
 target_compile_definitions(fdptool PRIVATE FDP_SOURCE_GUIDE_FACES="${PROJECT_SOURCE_DIR}/guide_faces")
 

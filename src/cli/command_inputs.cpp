@@ -1,6 +1,10 @@
 #include "command_inputs.h"
 
 #include "import/model_import.h"
+#include "render/png_io.h"
+#include "render/sgi_image.h"
+
+#include <filesystem>
 
 namespace fdp::cli {
 
@@ -27,5 +31,83 @@ std::optional<FdpFile> readPoints(const std::string& path, std::string_view comm
     }
     return std::move(read.file);
 }
+
+namespace {
+
+// "JPEG" or "BMP" when `bytes` start like one of the formats the editor decodes through Qt, else null.
+const char* imageFormatDecodedByTheEditor(const std::vector<std::uint8_t>& bytes)
+{
+    if (bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF)
+        return "JPEG";
+    if (bytes.size() >= 14 && bytes[0] == 'B' && bytes[1] == 'M')
+        return "BMP";
+    return nullptr;
+}
+
+}  // namespace
+
+// As the editor finds it: installed beside the executable's share folder, else in the source tree it was built from.
+std::string standardGuideFace()
+{
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        const std::filesystem::path installed =
+            exe.parent_path() / ".." / "share" / "fdpedit" / "guide_faces" / "standard.wrl.gz";
+        if (std::filesystem::exists(installed, ec))
+            return std::filesystem::weakly_canonical(installed, ec).string();
+    }
+    return FDP_SOURCE_GUIDE_FACES "/standard.wrl.gz";
+}
+
+// NAME.fdp beside NAME.wrl or NAME.wrl.gz.
+std::string fdpBeside(const std::string& model)
+{
+    std::filesystem::path p(model);
+    if (p.extension() == ".gz")
+        p.replace_extension();
+    p.replace_extension(".fdp");
+    return p.string();
+}
+
+// The texture of each surface the CLI can decode without Qt; the others are left empty, with a warning.
+std::vector<render::TextureImage> loadTextures(const vrml::Scene& scene, std::string_view command, std::ostream& err)
+{
+    std::vector<render::TextureImage> textures(scene.surfaces.size());
+    for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
+        const vrml::Surface& s = scene.surfaces[i];
+        if (!s.hasTexture || s.texture.isPixelTexture())
+            continue;
+        if (s.texture.path.empty()) {
+            err << "fdptool " << command << ": warning: surface " << i << ": texture "
+                << (s.texture.urls.empty() ? std::string("(no url)") : s.texture.urls.front())
+                << " not found; drawn without it\n";
+            continue;
+        }
+        std::vector<std::uint8_t> bytes;
+        std::string error;
+        bool ok = render::readBinaryFile(s.texture.path, bytes, &error);
+        if (ok && render::looksLikeSgi(bytes))
+            ok = render::decodeSgi(bytes, textures[i], &error);
+        else if (ok && render::looksLikePng(bytes))
+            ok = render::decodePng(bytes, textures[i], &error);
+        else if (ok) {
+            const char* format = imageFormatDecodedByTheEditor(bytes);
+            err << "fdptool " << command << ": warning: surface " << i << ": " << s.texture.path
+                << (format ? std::string(": a ") + format +
+                                 " image; fdptool decodes SGI and PNG textures only (the editor reads JPEG and BMP too)"
+                           : std::string(" is not a valid image (not PNG, JPEG, BMP or SGI data)"))
+                << "; drawn without it\n";
+            continue;
+        }
+        if (!ok) {
+            textures[i] = {};
+            err << "fdptool " << command << ": warning: surface " << i << ": " << s.texture.path << ": " << error
+                << "; drawn without it\n";
+        }
+    }
+    return textures;
+}
+
 
 }  // namespace fdp::cli

@@ -4,12 +4,14 @@
 // error stream in the file:line:column form. The exit code for a failure is the caller's (see commands.h).
 
 #include "fdp/fdp_file.h"
+#include "render/renderer.h"
 #include "vrml/loader.h"
 
 #include <optional>
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace fdp::cli {
 
@@ -21,5 +23,15 @@ std::optional<vrml::Scene> loadModel(const std::string& path, std::ostream& err)
 // file that silently lost lines): prints the diagnostics and "fdptool COMMAND: PATH has errors; CONSEQUENCE".
 std::optional<FdpFile> readPoints(const std::string& path, std::string_view command, std::string_view consequence,
                                   std::ostream& err);
+
+// The standard guide face: installed beside the executable's share folder, else in the source tree it was built
+// from (as the editor finds it).
+std::string standardGuideFace();
+// NAME.fdp beside NAME.wrl or NAME.wrl.gz.
+std::string fdpBeside(const std::string& model);
+
+// The texture of each surface that fdptool decodes without Qt (SGI, PNG); the others are left empty, with a
+// warning "fdptool COMMAND: warning: ..." each.
+std::vector<render::TextureImage> loadTextures(const vrml::Scene& scene, std::string_view command, std::ostream& err);
 
 }  // namespace fdp::cli

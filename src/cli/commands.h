@@ -18,6 +18,9 @@ int runValidate(std::span<const std::string_view> args, std::ostream& out, std::
 int runLips(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 // suggest: 1 when nothing could be suggested, 2 for wrong arguments and unreadable inputs.
 int runSuggest(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+// detect: 1 when no face was found or the model is empty (nothing written), 2 for wrong arguments and
+// unreadable inputs.
+int runDetect(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 // export, import: the points in other tools' formats (docs/point-formats.md).
 int runExport(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 int runImport(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);

@@ -23,6 +23,8 @@ commands:
   lips MODEL FDP [-o OUT.fdp]        upper and lower lip vertices: counts, the doubtful ones, the NUL/NLL lists
   suggest MODEL [--guide GUIDE.wrl] [--fdp PARTIAL.fdp] -o OUT.fdp
                                      suggest every point not yet placed, from a guide face
+  detect MODEL [--guide GUIDE.wrl] [--fdp PARTIAL.fdp] -o OUT.fdp [--image DEBUG.png]
+                                     find every point with no clicks: landmarks on renders, guide registered
   export MODEL FDP --format json|csv|pp|ljson|xface -o OUT
                                      the points in a format other tools read (docs/point-formats.md)
   import MODEL IN --format json|csv|pp -o OUT.fdp
@@ -74,6 +76,8 @@ int main(int argc, char** argv)
         return fdp::cli::runLips(rest, std::cout, std::cerr);
     if (command == "suggest")
         return fdp::cli::runSuggest(rest, std::cout, std::cerr);
+    if (command == "detect")
+        return fdp::cli::runDetect(rest, std::cout, std::cerr);
     if (command == "export")
         return fdp::cli::runExport(rest, std::cout, std::cerr);
     if (command == "import")

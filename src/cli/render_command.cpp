@@ -1,6 +1,7 @@
 #include "commands.h"
 
 #include "arguments.h"
+#include "command_inputs.h"
 
 #include "fdp/fdp_file.h"
 #include "fdp/feature_points.h"
@@ -8,7 +9,6 @@
 #include "render/osmesa_context.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
-#include "render/sgi_image.h"
 #include "import/model_import.h"
 #include "vrml/loader.h"
 
@@ -114,55 +114,6 @@ bool parseView(std::string_view text, render::ViewPreset& view)
     return false;
 }
 
-// "JPEG" or "BMP" when `bytes` start like one of the formats the editor decodes through Qt, else null.
-const char* imageFormatDecodedByTheEditor(const std::vector<std::uint8_t>& bytes)
-{
-    if (bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF)
-        return "JPEG";
-    if (bytes.size() >= 14 && bytes[0] == 'B' && bytes[1] == 'M')
-        return "BMP";
-    return nullptr;
-}
-
-// The texture of each surface the CLI can decode without Qt; the others are left empty, with a warning.
-std::vector<render::TextureImage> loadTextures(const vrml::Scene& scene, std::ostream& err)
-{
-    std::vector<render::TextureImage> textures(scene.surfaces.size());
-    for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
-        const vrml::Surface& s = scene.surfaces[i];
-        if (!s.hasTexture || s.texture.isPixelTexture())
-            continue;
-        if (s.texture.path.empty()) {
-            err << "fdptool render: warning: surface " << i << ": texture "
-                << (s.texture.urls.empty() ? std::string("(no url)") : s.texture.urls.front())
-                << " not found; drawn without it\n";
-            continue;
-        }
-        std::vector<std::uint8_t> bytes;
-        std::string error;
-        bool ok = render::readBinaryFile(s.texture.path, bytes, &error);
-        if (ok && render::looksLikeSgi(bytes))
-            ok = render::decodeSgi(bytes, textures[i], &error);
-        else if (ok && render::looksLikePng(bytes))
-            ok = render::decodePng(bytes, textures[i], &error);
-        else if (ok) {
-            const char* format = imageFormatDecodedByTheEditor(bytes);
-            err << "fdptool render: warning: surface " << i << ": " << s.texture.path
-                << (format ? std::string(": a ") + format +
-                                 " image; fdptool decodes SGI and PNG textures only (the editor reads JPEG and BMP too)"
-                           : std::string(" is not a valid image (not PNG, JPEG, BMP or SGI data)"))
-                << "; drawn without it\n";
-            continue;
-        }
-        if (!ok) {
-            textures[i] = {};
-            err << "fdptool render: warning: surface " << i << ": " << s.texture.path << ": " << error
-                << "; drawn without it\n";
-        }
-    }
-    return textures;
-}
-
 }  // namespace
 
 int runRender(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
@@ -221,7 +172,7 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
             << surface << "\n";
         return 2;
     }
-    const std::vector<render::TextureImage> textures = loadTextures(scene, err);
+    const std::vector<render::TextureImage> textures = loadTextures(scene, "render", err);
     std::vector<render::Marker> markers;
     if (!fdpPath.empty()) {
         if (!readMarkers(fdpPath, scene, markers, err))

@@ -32,30 +32,6 @@ Exit status: 0 written, 1 nothing could be suggested, 2 wrong arguments or an in
 messages name file, line and column).
 )";
 
-// As the editor finds it: installed beside the executable's share folder, else in the source tree it was built from.
-std::string standardGuideFace()
-{
-    std::error_code ec;
-    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (!ec) {
-        const std::filesystem::path installed =
-            exe.parent_path() / ".." / "share" / "fdpedit" / "guide_faces" / "standard.wrl.gz";
-        if (std::filesystem::exists(installed, ec))
-            return std::filesystem::weakly_canonical(installed, ec).string();
-    }
-    return FDP_SOURCE_GUIDE_FACES "/standard.wrl.gz";
-}
-
-// NAME.fdp beside NAME.wrl or NAME.wrl.gz.
-std::string fdpBeside(const std::string& model)
-{
-    std::filesystem::path p(model);
-    if (p.extension() == ".gz")
-        p.replace_extension();
-    p.replace_extension(".fdp");
-    return p.string();
-}
-
 std::string percent(float fraction)
 {
     char buf[32];

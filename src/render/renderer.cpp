@@ -834,6 +834,23 @@ std::vector<std::uint8_t> Renderer::readPixels(const Viewport& viewport, unsigne
     return pixels;
 }
 
+std::vector<float> Renderer::readDepthImage(const Viewport& viewport)
+{
+    Impl& d = *m_impl;
+    const int w = viewport.width, h = viewport.height;
+    if (d.released || !d.hasFrame || w != d.targetWidth || h != d.targetHeight)
+        return {};
+    std::vector<float> depth(std::size_t(w) * std::size_t(h));
+    d.gl.BindFramebuffer(GL_READ_FRAMEBUFFER, d.resolveFbo);
+    d.gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    d.gl.ReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+    d.gl.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    for (int y = 0; y < h / 2; ++y)
+        std::swap_ranges(depth.begin() + std::ptrdiff_t(w) * y, depth.begin() + std::ptrdiff_t(w) * (y + 1),
+                         depth.begin() + std::ptrdiff_t(w) * (h - 1 - y));
+    return depth;
+}
+
 void Renderer::releaseGL()
 {
     Impl& d = *m_impl;

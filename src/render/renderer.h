@@ -84,6 +84,9 @@ public:
     // The colour buffer of the last frame as RGBA8, rows from the top; empty when `viewport` is not the size of
     // the last frame or there is none. Also read from the renderer's own copy.
     std::vector<std::uint8_t> readPixels(const Viewport& viewport, unsigned framebuffer = 0);
+    // The depth buffer of the last frame (window depth, 1 where nothing was drawn), rows from the top; empty as
+    // readPixels. One read for many look-ups (automatic detection takes dozens of landmarks back to the mesh).
+    std::vector<float> readDepthImage(const Viewport& viewport);
 
     // Frees every GL object; call before the context goes away (QOpenGLContext::aboutToBeDestroyed). Afterwards
     // every method is a no-op and the destructor makes no GL call. Without it, the destructor frees the objects

@@ -1,0 +1,171 @@
+#include "placement.h"
+
+#include "assist/similarity.h"
+#include "assist/surface_matching.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <unordered_set>
+
+namespace fdp::detect {
+
+namespace {
+
+std::int64_t key(const assist::VertexRef& v) { return (std::int64_t(v.surface) << 32) | std::uint32_t(v.vertex); }
+
+// How sure the detector was of the face: about 0.5 at its threshold, near 1 for a clear face.
+float scoreFactor(double score) { return float(std::clamp(0.55 + 0.35 * score, 0.3, 1.0)); }
+
+// The eyeball vertex the ray through the eye's centre meets first: the pupil, behind the lids that the depth
+// buffer saw.
+assist::VertexRef pupilVertex(const assist::MeshIndex& target, int surface, const render::Ray& ray)
+{
+    const ModelGeometry& model = target.model();
+    if (surface < 0 || std::size_t(surface) >= model.size())
+        return {};
+    const auto positions = model[std::size_t(surface)].positions;
+    const float reach = 1.5f * std::max(target.spacing(surface), 1e-6f);
+    assist::VertexRef best{-1, -1}, closest{-1, -1};
+    float bestT = INFINITY, closestD = INFINITY;
+    for (std::size_t v = 0; v < positions.size(); ++v) {
+        const glm::vec3 d = positions[v] - ray.origin;
+        const float t = glm::dot(d, ray.direction);
+        const float off = glm::length(d - t * ray.direction);
+        if (off < closestD) {
+            closestD = off;
+            closest = {surface, int(v)};
+        }
+        if (off <= reach && t < bestT) {
+            bestT = t;
+            best = {surface, int(v)};
+        }
+    }
+    return best.surface >= 0 ? best : closest;
+}
+
+struct Anchor {
+    const LandmarkHit* hit;
+    int guideSurface = -1;
+    glm::dvec3 guidePosition{0.0};
+};
+
+}  // namespace
+
+FdpFile Placement::toFdpFile() const
+{
+    FdpFile file;
+    for (const PlacedPoint& p : points)
+        file.points.push_back(p.point);
+    return file;
+}
+
+const PlacedPoint* Placement::find(FeaturePointId id) const
+{
+    const auto it = std::find_if(points.begin(), points.end(), [&](const PlacedPoint& p) { return p.point.id() == id; });
+    return it == points.end() ? nullptr : &*it;
+}
+
+Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& search, const FdpFile& given,
+                      const PlacementOptions& options)
+{
+    Placement out;
+    const assist::MeshIndex& target = engine.target();
+    const assist::MeshIndex& guide = engine.guide();
+    const FdpFile& guidePoints = engine.guideFace().points;
+    std::unordered_set<std::int64_t> used;
+    for (const FeaturePoint& p : given.points)
+        if (target.contains({p.surface, p.vertex}))
+            used.insert(key({p.surface, p.vertex}));
+
+    // The landmarks that anchor, with their guide counterparts; a similarity through them decides which target
+    // surface each guide surface is.
+    std::vector<Anchor> anchors;
+    std::vector<glm::dvec3> from, to;
+    for (const LandmarkHit& hit : search.hits) {
+        if (given.find(hit.id) || tagWeight(hit.tag) < options.anchorWeight)
+            continue;
+        const FeaturePoint* g = guidePoints.find(hit.id);
+        if (!g)
+            continue;
+        Anchor a{&hit, g->surface, {g->position.x, g->position.y, g->position.z}};
+        if (guide.contains({g->surface, g->vertex}))
+            a.guidePosition = glm::dvec3(guide.position({g->surface, g->vertex}));
+        else
+            a.guideSurface = -1;
+        anchors.push_back(a);
+        from.push_back(a.guidePosition);
+        to.push_back(glm::dvec3(hit.position));
+    }
+    std::vector<int> wanted;
+    for (const Anchor& a : anchors)
+        if (a.guideSurface >= 0 && std::find(wanted.begin(), wanted.end(), a.guideSurface) == wanted.end())
+            wanted.push_back(a.guideSurface);
+    std::vector<assist::SurfaceMatch> surfaces;
+    if (const std::optional<assist::Similarity> s = assist::fitSimilarity(from, to))
+        surfaces = assist::matchSurfaces(guide, target, [&](const glm::dvec3& p) { return s->apply(p); }, wanted);
+
+    // The anchors on the mesh, the given points with them.
+    FdpFile accepted = given;
+    std::vector<PlacedPoint> landmarkPoints;
+    for (const Anchor& a : anchors) {
+        const int surface = a.guideSurface >= 0 && std::size_t(a.guideSurface) < surfaces.size()
+                                ? surfaces[std::size_t(a.guideSurface)].target
+                                : -1;
+        assist::VertexRef v;
+        if (a.hit->pupil && surface >= 0)
+            v = pupilVertex(target, surface, a.hit->ray);
+        if (v.surface < 0) {
+            const auto free = [&](int vertex) { return !used.contains(key({surface, vertex})); };
+            v = surface >= 0 ? target.nearestOn(surface, a.hit->position, free) : target.nearest(a.hit->position);
+        }
+        if (v.surface < 0)
+            continue;
+        used.insert(key(v));
+        const glm::vec3 at = target.position(v);
+        PlacedPoint p;
+        p.point = {a.hit->id.group, a.hit->id.index, {at.x, at.y, at.z}, v.surface, v.vertex};
+        p.source = PointSource::Landmark;
+        p.confidence = tagWeight(a.hit->tag) * scoreFactor(search.face.score) * (a.hit->offSilhouette ? 0.7f : 1.0f);
+        p.reason = std::string(tagText(a.hit->tag));
+        if (a.hit->offSilhouette)
+            p.reason += ", just off the outline";
+        if (search.face.score < 0.0)
+            p.reason += ", face found with doubt";
+        p.lowConfidence = p.confidence < options.lowConfidenceBelow;
+        accepted.points.push_back(p.point);
+        landmarkPoints.push_back(p);
+    }
+
+    assist::SuggestOptions suggestOptions;
+    if (const char* e = std::getenv("FDP_DETECT_SMOOTH"))
+        suggestOptions.warp.smoothing = std::atof(e);
+    if (const char* e = std::getenv("FDP_DETECT_AFFINE"))
+        suggestOptions.warp.affine = std::atoi(e) != 0;
+    out.suggestions = engine.suggest(accepted, suggestOptions);
+    for (const FeaturePoint& p : given.points)
+        out.points.push_back({p, PointSource::Given, 1.0f, false, "given"});
+    out.points.insert(out.points.end(), landmarkPoints.begin(), landmarkPoints.end());
+    for (const assist::Suggestion& s : out.suggestions.points) {
+        PlacedPoint p;
+        p.point = s.toFeaturePoint();
+        p.source = PointSource::Guide;
+        p.confidence = s.confidence;
+        p.lowConfidence = s.confidence < options.lowConfidenceBelow;
+        p.reason = "from the guide face";
+        if (s.vertexShared)
+            p.reason += ", vertex shared with another point";
+        else if (s.warpShift > 0.08f)
+            p.reason += ", far from the landmarks";
+        else if (s.snapDistance > 0.03f)
+            p.reason += ", surface mismatch";
+        out.points.push_back(p);
+    }
+    std::sort(out.points.begin(), out.points.end(),
+              [](const PlacedPoint& a, const PlacedPoint& b) { return a.point.id() < b.point.id(); });
+    return out;
+}
+
+}  // namespace fdp::detect

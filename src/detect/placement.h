@@ -1,0 +1,56 @@
+#pragma once
+
+// Every feature point of a face from a detection (face_search.h) and the guide face: the landmark points are
+// snapped to the target surface their guide surface matches (pupils onto the eyeball behind the lids), then they
+// anchor the guide's registration to the face (assist::SuggestionEngine), which places the points no detector
+// sees (ears, skull, tongue, teeth, cheeks). Points the artist gave are kept as they are and anchor too. No Qt.
+
+#include "assist/suggest.h"
+#include "detect/face_search.h"
+#include "fdp/fdp_file.h"
+
+#include <string>
+#include <vector>
+
+namespace fdp::detect {
+
+enum class PointSource {
+    Given,     // the artist's (--fdp, or accepted in the editor)
+    Landmark,  // a detected landmark
+    Guide,     // the registered guide face
+};
+
+struct PlacedPoint {
+    FeaturePoint point;
+    PointSource source = PointSource::Guide;
+    float confidence = 0.0f;  // 0..1
+    bool lowConfidence = true;
+    std::string reason;       // why the confidence is what it is, for the artist ("landmark on the silhouette")
+};
+
+struct AbsentPoint {
+    FeaturePointId id;
+    std::string reason;
+};
+
+struct Placement {
+    std::vector<PlacedPoint> points;  // catalogue order, the given ones included
+    std::vector<AbsentPoint> absent;  // points whose place the model does not have
+    assist::Suggestions suggestions;  // what the guide said, for the caller's details
+
+    // The placed points (all sources) as a .fdp body.
+    FdpFile toFdpFile() const;
+    const PlacedPoint* find(FeaturePointId id) const;
+};
+
+struct PlacementOptions {
+    float lowConfidenceBelow = 0.5f;
+    // Landmarks are anchors of the guide's warp from this weight (ibug_points.h tagWeight) up; weaker ones (the
+    // jaw line but the chin) are placed by the guide, which the registration fits to the head's own shape.
+    float anchorWeight = 0.5f;
+};
+
+Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& search, const FdpFile& given,
+                      const PlacementOptions& options = {});
+
+}  // namespace fdp::detect
