@@ -71,7 +71,8 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # The toolbar icons are SVG, drawn by the SVG plugins of libqt6svg6, which no binary links directly; the GL
-# views need a Mesa driver when the machine has no other.
+# views need a Mesa driver when the machine has no other. Detect points reads dlib's landmark predictor, which
+# libdlib-data ships (fdptool detect and the editor say so when it is missing).
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libqt6svg6")
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1-mesa-dri, shared-mime-info, desktop-file-utils")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1-mesa-dri, shared-mime-info, desktop-file-utils, libdlib-data")
 include(CPack)
