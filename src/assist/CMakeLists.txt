@@ -9,6 +9,7 @@ add_library(fdp_assist STATIC
   similarity.cpp
   suggest.cpp
   surface_matching.cpp
+  surface_registration.cpp
   warp.cpp
 )
 target_include_directories(fdp_assist PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

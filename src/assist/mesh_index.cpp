@@ -125,19 +125,47 @@ MeshIndex::MeshIndex(const ModelGeometry& model) : m_model(model)
 
 float MeshIndex::surfaceDistance(int surface, int near, const glm::vec3& p) const
 {
+    return glm::length(closestPoint(surface, near, p) - p);
+}
+
+glm::vec3 MeshIndex::closestPoint(int surface, int near, const glm::vec3& p) const
+{
     const SurfaceGeometry& g = m_model[std::size_t(surface)];
-    float best = glm::length(g.positions[std::size_t(near)] - p);
+    glm::vec3 best = g.positions[std::size_t(near)];
+    float bestDistance = glm::length(best - p);
     const std::vector<std::uint32_t>& first = m_firstTriangle[std::size_t(surface)];
     if (first.empty())
         return best;
     const std::vector<std::uint32_t>& triangles = m_triangles[std::size_t(surface)];
     for (std::uint32_t i = first[std::size_t(near)]; i < first[std::size_t(near) + 1]; ++i) {
         const auto t = g.triangles[triangles[i]];
-        if (t[0] < g.positions.size() && t[1] < g.positions.size() && t[2] < g.positions.size())
-            best = std::min(
-                best, glm::length(closestOnTriangle(p, g.positions[t[0]], g.positions[t[1]], g.positions[t[2]]) - p));
+        if (t[0] >= g.positions.size() || t[1] >= g.positions.size() || t[2] >= g.positions.size())
+            continue;
+        const glm::vec3 q = closestOnTriangle(p, g.positions[t[0]], g.positions[t[1]], g.positions[t[2]]);
+        const float d = glm::length(q - p);
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = q;
+        }
     }
     return best;
+}
+
+glm::vec3 MeshIndex::normal(const VertexRef& v) const
+{
+    const SurfaceGeometry& g = m_model[std::size_t(v.surface)];
+    const std::vector<std::uint32_t>& first = m_firstTriangle[std::size_t(v.surface)];
+    if (first.empty())
+        return glm::vec3(0.0f);
+    const std::vector<std::uint32_t>& triangles = m_triangles[std::size_t(v.surface)];
+    glm::vec3 sum(0.0f);
+    for (std::uint32_t i = first[std::size_t(v.vertex)]; i < first[std::size_t(v.vertex) + 1]; ++i) {
+        const auto t = g.triangles[triangles[i]];
+        if (t[0] < g.positions.size() && t[1] < g.positions.size() && t[2] < g.positions.size())
+            sum += glm::cross(g.positions[t[1]] - g.positions[t[0]], g.positions[t[2]] - g.positions[t[0]]);
+    }
+    const float length = glm::length(sum);
+    return length > 0.0f && std::isfinite(length) ? sum / length : glm::vec3(0.0f);
 }
 
 std::vector<int> MeshIndex::surfacesWithin(const glm::vec3& p, float radius) const

@@ -45,6 +45,10 @@ public:
     // The distance from `p` to `surface` near its vertex `near` (nearest to p): to the closest of the triangles
     // around `near` when the surface has triangles, else to `near` itself.
     float surfaceDistance(int surface, int near, const glm::vec3& p) const;
+    // The point of those triangles (or `near` itself) closest to `p`.
+    glm::vec3 closestPoint(int surface, int near, const glm::vec3& p) const;
+    // The unit normal at a vertex (area-weighted over its triangles, as wound); 0 without triangles.
+    glm::vec3 normal(const VertexRef& v) const;
     // The typical distance between neighbouring vertices of `surface` (the median over a sample of the distance
     // to the nearest other vertex); 0 for a surface with fewer than 2 vertices.
     float spacing(int surface) const { return m_spacing[std::size_t(surface)]; }

@@ -15,6 +15,12 @@ namespace {
 constexpr float kHalfSnap = 0.02f;
 constexpr float kHalfWarp = 0.08f;
 constexpr float kHalfShapeResidual = 0.03f;
+// The registration's local residual (within kResidualRadius of the point) and the distance to the nearest
+// anchor beyond kNearAnchor.
+constexpr float kHalfResidual = 0.03f;
+constexpr float kResidualRadius = 0.15f;
+constexpr float kNearAnchor = 0.5f;
+constexpr float kHalfAnchor = 1.0f;
 // A surface whose votes are at least this share is matched beyond doubt.
 constexpr float kSureSurfaceShare = 0.6f;
 
@@ -126,103 +132,180 @@ const ShapeAlignment& SuggestionEngine::shapeAlignment() const
 
 Suggestions SuggestionEngine::suggest(const FdpFile& accepted, const SuggestOptions& options) const
 {
-    const State& s = *m_state;
-    Suggestions result;
-    if (s.targetIndex.vertexCount() == 0 || s.guidePoints.empty())
-        return result;
+    return suggest(accepted, {}, options);
+}
 
-    // The accepted pairs (guide position, target position) and the vertices they hold.
-    std::vector<glm::dvec3> from, to;
-    std::unordered_set<std::int64_t> used;
+namespace {
+
+// The anchor pairs of a suggestion (accepted points at weight 1, weighted anchors), and what they hold.
+struct AnchorSet {
+    std::vector<WeightedPair> pairs;
     std::vector<FeaturePointId> acceptedIds;
-    for (const FeaturePoint& p : accepted.points) {
-        acceptedIds.push_back(p.id());
-        if (s.targetIndex.contains({p.surface, p.vertex}))
-            used.insert(key({p.surface, p.vertex}));
-        const auto g = std::find_if(s.guidePoints.begin(), s.guidePoints.end(),
-                                    [&](const GuidePoint& gp) { return gp.id == p.id(); });
-        const glm::dvec3 target = positionOn(s.targetIndex, p);
-        if (g == s.guidePoints.end() || !finite(target))
-            continue;
-        from.push_back(g->position);
-        to.push_back(target);
-    }
+    std::unordered_set<std::int64_t> used;  // target vertices held by accepted points
+};
 
-    double shapeResidual = 0.0;
-    if (std::optional<Similarity> fitted = fitSimilarity(from, to)) {
+const GuidePoint* findGuide(const std::vector<GuidePoint>& points, FeaturePointId id)
+{
+    const auto g = std::lower_bound(points.begin(), points.end(), id,
+                                    [](const GuidePoint& p, FeaturePointId i) { return p.id < i; });
+    return g != points.end() && g->id == id ? &*g : nullptr;
+}
+
+AnchorSet anchorsOf(const MeshIndex& target, const std::vector<GuidePoint>& guide, const FdpFile& accepted,
+                    std::span<const WeightedAnchor> weighted)
+{
+    AnchorSet a;
+    for (const FeaturePoint& p : accepted.points) {
+        a.acceptedIds.push_back(p.id());
+        if (target.contains({p.surface, p.vertex}))
+            a.used.insert(key({p.surface, p.vertex}));
+        const GuidePoint* g = findGuide(guide, p.id());
+        const glm::dvec3 to = positionOn(target, p);
+        if (g && finite(to))
+            a.pairs.push_back({g->position, to, 1.0});
+    }
+    for (const WeightedAnchor& w : weighted) {
+        const GuidePoint* g = findGuide(guide, w.id);
+        const glm::dvec3 to(w.position);
+        if (!g || !finite(to) || !(w.weight > 0.0) ||
+            std::find(a.acceptedIds.begin(), a.acceptedIds.end(), w.id) != a.acceptedIds.end())
+            continue;
+        a.pairs.push_back({g->position, to, std::min(1.0, w.weight)});
+    }
+    return a;
+}
+
+// The similarity from the anchors (3 or more, weighted) refined by ICP, else from the shapes alone. False
+// when neither can be had.
+bool align(const SuggestionEngine& engine, const std::vector<glm::vec3>& guideSamples,
+           const std::vector<glm::vec3>& targetSamples, const std::vector<WeightedPair>& pairs,
+           const SuggestOptions& options, Suggestions& result, double& shapeResidual)
+{
+    std::vector<glm::dvec3> from, to;
+    std::vector<double> weights;
+    double weightSum = 0.0;
+    for (const WeightedPair& p : pairs) {
+        from.push_back(p.from);
+        to.push_back(p.to);
+        weights.push_back(p.weight);
+        weightSum += p.weight;
+    }
+    if (std::optional<Similarity> fitted = fitSimilarity(from, to, weights)) {
         result.alignment = *fitted;
         result.alignedFrom = AlignmentSource::AcceptedPoints;
         if (options.refineIterations > 0) {
             // The accepted points say little about the parts far from them (ears, skull): the shapes do.
-            const ShapeAlignment refined =
-                refineAlignment(s.guideIndex, s.targetIndex, s.guideSamples, s.targetSamples, *fitted,
-                                options.refineIterations, {from, to, options.acceptedShare});
+            const double share = options.acceptedShare * weightSum / double(pairs.size());
+            const ShapeAlignment refined = refineAlignment(engine.guide(), engine.target(), guideSamples,
+                                                           targetSamples, *fitted, options.refineIterations,
+                                                           {from, to, share});
             if (refined.ok)
                 result.alignment = refined.transform;
         }
+        return true;
+    }
+    const ShapeAlignment& shape = engine.shapeAlignment();
+    if (!shape.ok)
+        return false;
+    result.alignment = shape.transform;
+    result.alignedFrom = AlignmentSource::Shapes;
+    shapeResidual = shape.residual;
+    return true;
+}
+
+struct Pending {
+    const GuidePoint* guide;
+    glm::dvec3 aligned, predicted;
+    int surface;          // on the target; -1: any
+    float match;
+    float firstDistance;  // to the nearest vertex not held by an accepted point
+    float anchorDistance, residual;  // Suggestion's, in face sizes
+};
+
+// True (and the point listed in result.absent) when no target surface lies near the registered point.
+bool isAbsent(const Pending& p, const MeshIndex& target, const SuggestOptions& options, Suggestions& result)
+{
+    const glm::vec3 q(p.predicted);
+    const VertexRef v = target.nearest(q);
+    if (v.surface < 0)
+        return false;
+    float distance = target.surfaceDistance(v.surface, v.vertex, q);
+    // The nearest vertex's surface need not be the nearest surface (a hair cap over the skin).
+    for (int t : target.surfacesWithin(q, distance))
+        if (t != v.surface)
+            if (const VertexRef w = target.nearestOn(t, q); w.surface >= 0)
+                distance = std::min(distance, target.surfaceDistance(t, w.vertex, q));
+    const float size = result.faceSize > 0.0f ? result.faceSize : 1.0f;
+    if (distance / size <= options.absentBeyond)
+        return false;
+    result.absent.push_back({p.guide->id, q, distance / size, "no target surface near its place"});
+    return true;
+}
+
+// The point's target surface, its first snap distance, and what the registration says about it.
+void prepare(Pending& p, const MeshIndex& target, const AnchorSet& anchors, const Suggestions& result,
+             const SurfaceRegistration& registration)
+{
+    const GuidePoint* g = p.guide;
+    if (g->surface >= 0 && result.surfaces[std::size_t(g->surface)].target >= 0) {
+        p.surface = result.surfaces[std::size_t(g->surface)].target;
+        p.match = result.surfaces[std::size_t(g->surface)].score;
     } else {
-        const ShapeAlignment& shape = shapeAlignment();
-        if (!shape.ok)
-            return result;
-        result.alignment = shape.transform;
-        result.alignedFrom = AlignmentSource::Shapes;
-        shapeResidual = shape.residual;
+        p.match = 0.5f;  // a point only at a position: its surface is whatever lies nearest
     }
-    result.faceSize = float(s.faceSize * result.alignment.scale);
-    std::vector<glm::dvec3> alignedFrom(from.size());
-    for (std::size_t i = 0; i < from.size(); ++i)
-        alignedFrom[i] = result.alignment.apply(from[i]);
-    const Warp warp(alignedFrom, to, options.warp);
-    result.warpPairs = int(from.size());
-    const auto map = [&](const glm::dvec3& p) { return warp.apply(result.alignment.apply(p)); };
-
-    // The guide points to suggest, and the guide surfaces they lie on.
-    std::vector<const GuidePoint*> wanted;
-    std::vector<int> guideSurfaces;
-    for (const GuidePoint& g : s.guidePoints) {
-        if (std::find(acceptedIds.begin(), acceptedIds.end(), g.id) != acceptedIds.end())
-            continue;
-        if (!options.only.empty() && std::find(options.only.begin(), options.only.end(), g.id) == options.only.end())
-            continue;
-        wanted.push_back(&g);
+    const auto& used = anchors.used;
+    if (p.surface >= 0)
+        target.nearestOn(
+            p.surface, glm::vec3(p.predicted), [&used, &p](int v) { return !used.contains(key({p.surface, v})); },
+            &p.firstDistance);
+    else
+        target.nearest(glm::vec3(p.predicted), &p.firstDistance);
+    const float size = result.faceSize > 0.0f ? result.faceSize : 1.0f;
+    for (const WeightedPair& a : anchors.pairs) {
+        const float d = float(glm::length(a.to - p.predicted)) / size;
+        if (p.anchorDistance < 0.0f || d < p.anchorDistance)
+            p.anchorDistance = d;
     }
-    // Every surface that holds guide points takes part, so one whose points are all accepted still claims its
-    // target surface.
-    for (const GuidePoint& g : s.guidePoints)
-        if (g.surface >= 0 && std::find(guideSurfaces.begin(), guideSurfaces.end(), g.surface) == guideSurfaces.end())
-            guideSurfaces.push_back(g.surface);
-    result.surfaces = matchSurfaces(s.guideIndex, s.targetIndex, map, guideSurfaces);
+    if (result.registered) {
+        const double r = registration.residualNear(p.predicted, kResidualRadius * size);
+        p.residual = r < 0.0 ? -1.0f : float(r) / size;
+    }
+}
 
-    struct Pending {
-        const GuidePoint* guide;
-        glm::dvec3 aligned, predicted;
-        int surface;  // on the target; -1: any
-        float match;
-        float firstDistance;  // to the nearest vertex not held by an accepted point
+// The confidence of a snapped suggestion, and the factor that lowered it most.
+void rate(Suggestion& out, const Pending& p, float excessSnap, float alignFactor, const SuggestOptions& options)
+{
+    const std::pair<float, Doubt> factors[] = {
+        {std::min(1.0f, p.match / kSureSurfaceShare), Doubt::SurfaceMatch},
+        {falloff(excessSnap, kHalfSnap), Doubt::Snap},
+        {falloff(out.warpShift, kHalfWarp), Doubt::WarpShift},
+        {alignFactor, Doubt::ShapeResidual},
+        {p.anchorDistance < 0.0f ? 1.0f : falloff(std::max(0.0f, p.anchorDistance - kNearAnchor), kHalfAnchor),
+         Doubt::FarFromAnchors},
+        {p.residual < 0.0f ? 1.0f : falloff(p.residual, kHalfResidual), Doubt::SurfaceMismatch},
+        {out.vertexShared ? 0.5f : 1.0f, Doubt::VertexShared},
     };
-    std::vector<Pending> pending;
-    for (const GuidePoint* g : wanted) {
-        Pending p{g, result.alignment.apply(g->position), {}, -1, 0.0f, 0.0f};
-        p.predicted = warp.apply(p.aligned);
-        if (g->surface >= 0 && result.surfaces[std::size_t(g->surface)].target >= 0) {
-            p.surface = result.surfaces[std::size_t(g->surface)].target;
-            p.match = result.surfaces[std::size_t(g->surface)].score;
-        } else {
-            p.match = 0.5f;  // a point only at a position: its surface is whatever lies nearest
+    out.confidence = 1.0f;
+    float lowest = 2.0f;
+    for (const auto& [value, doubt] : factors) {
+        out.confidence *= value;
+        if (value < lowest) {
+            lowest = value;
+            out.doubt = doubt;
         }
-        const auto free = [&](int surface) {
-            return [&used, surface](int v) { return !used.contains(key({surface, v})); };
-        };
-        if (p.surface >= 0)
-            s.targetIndex.nearestOn(p.surface, glm::vec3(p.predicted), free(p.surface), &p.firstDistance);
-        else
-            s.targetIndex.nearest(glm::vec3(p.predicted), &p.firstDistance);
-        pending.push_back(p);
     }
+    out.lowConfidence = out.confidence < options.lowConfidenceBelow;
+    if (!out.lowConfidence)
+        out.doubt = Doubt::None;
+}
+
+// Snaps each point to the nearest free vertex of its surface, the surest first, and rates it.
+void snap(std::vector<Pending>& pending, const MeshIndex& target, std::unordered_set<std::int64_t>& used,
+          const SuggestOptions& options, double shapeResidual, Suggestions& result)
+{
     // The surest snaps choose first, so two points that want one vertex leave it to the closer one.
     std::sort(pending.begin(), pending.end(),
               [](const Pending& a, const Pending& b) { return a.firstDistance < b.firstDistance; });
-
     const float size = result.faceSize > 0.0f ? result.faceSize : 1.0f;
     const float alignFactor =
         result.alignedFrom == AlignmentSource::Shapes ? falloff(float(shapeResidual) / size, kHalfShapeResidual) : 1.0f;
@@ -234,37 +317,92 @@ Suggestions SuggestionEngine::suggest(const FdpFile& accepted, const SuggestOpti
         float distance = 0.0f;
         VertexRef v;
         if (p.surface >= 0) {
-            v = s.targetIndex.nearestOn(
-                p.surface, q,
-                [&](int vertex) {
-                    return !used.contains(key({p.surface, vertex}));
-                },
-                &distance);
+            v = target.nearestOn(
+                p.surface, q, [&](int vertex) { return !used.contains(key({p.surface, vertex})); }, &distance);
             if (v.surface < 0) {
-                v = s.targetIndex.nearestOn(p.surface, q, {}, &distance);
+                v = target.nearestOn(p.surface, q, {}, &distance);
                 out.vertexShared = true;
             }
         } else {
-            v = s.targetIndex.nearest(q, &distance);
+            v = target.nearest(q, &distance);
             out.vertexShared = used.contains(key(v));
         }
         if (v.surface < 0)
             continue;
         used.insert(key(v));
         out.vertex = v;
-        out.position = s.targetIndex.position(v);
+        out.position = target.position(v);
         out.warpShift = float(glm::length(p.predicted - p.aligned)) / size;
         out.snapDistance = distance / size;
-        // Up to one vertex spacing is what any snap costs on that mesh; only the rest speaks against the point.
-        const float excessSnap = std::max(0.0f, distance - s.targetIndex.spacing(v.surface)) / size;
         out.surfaceMatch = p.match;
-        out.confidence = std::min(1.0f, p.match / kSureSurfaceShare) * falloff(excessSnap, kHalfSnap) *
-                         falloff(out.warpShift, kHalfWarp) * alignFactor * (out.vertexShared ? 0.5f : 1.0f);
-        out.lowConfidence = out.confidence < options.lowConfidenceBelow;
+        out.anchorDistance = p.anchorDistance;
+        out.surfaceResidual = p.residual;
+        // Up to one vertex spacing is what any snap costs on that mesh; only the rest speaks against the point.
+        const float excessSnap = std::max(0.0f, distance - target.spacing(v.surface)) / size;
+        rate(out, p, excessSnap, alignFactor, options);
         result.points.push_back(out);
     }
     std::sort(result.points.begin(), result.points.end(),
               [](const Suggestion& a, const Suggestion& b) { return a.id < b.id; });
+}
+
+}  // namespace
+
+Suggestions SuggestionEngine::suggest(const FdpFile& accepted, std::span<const WeightedAnchor> weighted,
+                                      const SuggestOptions& options) const
+{
+    const State& s = *m_state;
+    Suggestions result;
+    if (s.targetIndex.vertexCount() == 0 || s.guidePoints.empty())
+        return result;
+    AnchorSet anchors = anchorsOf(s.targetIndex, s.guidePoints, accepted, weighted);
+    double shapeResidual = 0.0;
+    if (!align(*this, s.guideSamples, s.targetSamples, anchors.pairs, options, result, shapeResidual))
+        return result;
+    result.faceSize = float(s.faceSize * result.alignment.scale);
+
+    // Every surface that holds guide points takes part, so one whose points are all accepted still claims its
+    // target surface.
+    std::vector<int> guideSurfaces;
+    for (const GuidePoint& g : s.guidePoints)
+        if (g.surface >= 0 && std::find(guideSurfaces.begin(), guideSurfaces.end(), g.surface) == guideSurfaces.end())
+            guideSurfaces.push_back(g.surface);
+    SurfaceRegistration registration;
+    if (options.registerSurfaces) {
+        RegistrationOptions ro = options.registration;
+        ro.guideSurfaces = guideSurfaces;
+        registration = registerSurfaces(s.guideIndex, s.targetIndex, result.alignment, result.faceSize,
+                                        anchors.pairs, ro);
+        result.registered = registration.ok();
+    }
+    const auto aligned = [&](const glm::dvec3& p) {
+        return result.registered ? registration.apply(p) : result.alignment.apply(p);
+    };
+    std::vector<glm::dvec3> alignedFrom, to;
+    for (const WeightedPair& p : anchors.pairs)
+        if (p.weight >= 1.0) {
+            alignedFrom.push_back(aligned(p.from));
+            to.push_back(p.to);
+        }
+    const Warp warp(alignedFrom, to, options.warp);
+    result.warpPairs = int(alignedFrom.size());
+    const auto map = [&](const glm::dvec3& p) { return warp.apply(aligned(p)); };
+    result.surfaces = matchSurfaces(s.guideIndex, s.targetIndex, map, guideSurfaces);
+
+    std::vector<Pending> pending;
+    for (const GuidePoint& g : s.guidePoints) {
+        if (std::find(anchors.acceptedIds.begin(), anchors.acceptedIds.end(), g.id) != anchors.acceptedIds.end())
+            continue;
+        if (!options.only.empty() && std::find(options.only.begin(), options.only.end(), g.id) == options.only.end())
+            continue;
+        Pending p{&g, aligned(g.position), {}, -1, 0.0f, 0.0f, -1.0f, -1.0f};
+        p.predicted = warp.apply(p.aligned);
+        if (result.registered && isAbsent(p, s.targetIndex, options, result))
+            continue;
+        prepare(p, s.targetIndex, anchors, result, registration);
+        pending.push_back(p);
+    }
+    snap(pending, s.targetIndex, anchors.used, options, shapeResidual, result);
     return result;
 }
 

@@ -11,6 +11,7 @@
 #include "assist/shape_alignment.h"
 #include "assist/similarity.h"
 #include "assist/surface_matching.h"
+#include "assist/surface_registration.h"
 #include "assist/warp.h"
 #include "fdp/fdp_file.h"
 #include "fdp/model_geometry.h"
@@ -19,6 +20,7 @@
 
 #include <memory>
 #include <mutex>
+#include <span>
 #include <vector>
 
 namespace fdp::assist {
@@ -41,6 +43,36 @@ struct SuggestOptions {
     // Empty: every standard point the guide defines and `accepted` does not. Otherwise only these (still
     // skipping accepted ones).
     std::vector<FeaturePointId> only;
+    // Registers the guide's surfaces to the target's after the similarity (surface_registration.h: an affine
+    // then a non-rigid fit), so heads of other proportions are fitted away from the anchors too. The warp then
+    // passes through the anchors of weight 1 from where the registration put them.
+    bool registerSurfaces = true;
+    RegistrationOptions registration;  // its guideSurfaces are set to the surfaces that hold points
+    // With the registration, a point whose registered place lies farther than this (in face sizes) from every
+    // target surface does not exist on the target (ears on a face mask): it goes to Suggestions::absent.
+    float absentBeyond = 0.08f;
+};
+
+// A point known on the target with some certainty, e.g. from a landmark detector: it steers the alignment and
+// the registration with `weight` (0..1) but is still suggested like any point not accepted. Weight 1 holds the
+// registration exactly at it, as an accepted point does; below 1 it pulls in proportion and may be overruled by
+// the surfaces. A position off the target's vertices is fine.
+struct WeightedAnchor {
+    FeaturePointId id;
+    glm::vec3 position{0.0f};  // on the target
+    double weight = 1.0;
+};
+
+// The factor that lowered a suggestion's confidence most (Suggestion::doubt).
+enum class Doubt {
+    None,             // confidence is not low
+    SurfaceMatch,     // the point's guide surface matched its target surface by few votes
+    Snap,             // no target vertex near the predicted place
+    WarpShift,        // the anchors bent the guide far from where the surfaces put it (a misplaced anchor?)
+    ShapeResidual,    // aligned from shapes alone, and they fit badly
+    FarFromAnchors,   // no anchor near the point
+    SurfaceMismatch,  // the registered guide does not lie on the target near the point
+    VertexShared,     // no free vertex left on the surface
 };
 
 struct Suggestion {
@@ -56,6 +88,12 @@ struct Suggestion {
     float snapDistance = 0.0f;  // from `predicted` to `position`
     float surfaceMatch = 0.0f;  // SurfaceMatch::score of the point's guide surface, 0..1
     bool vertexShared = false;  // no free vertex was left on the surface: `vertex` is used by another point
+    // From `predicted` to the nearest anchor (accepted or weighted); -1 with none.
+    float anchorDistance = -1.0f;
+    // Root mean square distance between the registered guide and the target around the point (within 0.15
+    // face sizes); -1 without the registration or with no pair there.
+    float surfaceResidual = -1.0f;
+    Doubt doubt = Doubt::None;  // when lowConfidence: the factor that lowered it most
 
     // As a .fdp point at `position` on `vertex`.
     FeaturePoint toFeaturePoint() const;
@@ -67,11 +105,21 @@ enum class AlignmentSource {
     Failed,          // nothing to align (empty model); Suggestions::points is empty
 };
 
+// A point whose place does not exist on the target; it has no Suggestion.
+struct AbsentPoint {
+    FeaturePointId id;
+    glm::vec3 predicted{0.0f};  // where the registered guide point landed
+    float surfaceDistance = 0.0f;  // from there to the nearest target surface, in face sizes
+    const char* reason = "";       // for the UI: "no target surface near its place"
+};
+
 struct Suggestions {
     std::vector<Suggestion> points;  // catalogue order
+    std::vector<AbsentPoint> absent;  // catalogue order; never in `points`
     AlignmentSource alignedFrom = AlignmentSource::Failed;
     Similarity alignment;                // guide -> target, before the warp
-    int warpPairs = 0;                   // accepted pairs the warp passes through
+    int warpPairs = 0;                   // anchor pairs of weight 1 the warp passes through
+    bool registered = false;             // the guide was registered to the target (SuggestOptions::registerSurfaces)
     float faceSize = 0.0f;               // |3.5 - 2.1| of the guide carried to the target: the unit above
     std::vector<SurfaceMatch> surfaces;  // per guide surface, its target surface (only those points use)
 
@@ -94,6 +142,10 @@ public:
     // Never throws on bad input: accepted points on vertices the target lacks are used at their stored
     // position; ids the guide lacks are ignored. alignedFrom is Failed only when a model has no vertices.
     Suggestions suggest(const FdpFile& accepted, const SuggestOptions& options = {}) const;
+    // The same, steered also by weighted anchors (a landmark detector's points; see WeightedAnchor). Anchors of
+    // accepted ids, of ids the guide lacks, of weight <= 0 or non-finite positions are ignored.
+    Suggestions suggest(const FdpFile& accepted, std::span<const WeightedAnchor> anchors,
+                        const SuggestOptions& options = {}) const;
 
     const MeshIndex& target() const;
     const MeshIndex& guide() const;

@@ -8,9 +8,12 @@
 #include "fdp/fdp_file.h"
 #include "fdp/model_geometry.h"
 
+#include <glm/mat3x3.hpp>
+#include <glm/trigonometric.hpp>
 #include <glm/vec3.hpp>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -19,8 +22,11 @@ namespace fdp::assist::testing {
 
 // A generated model with its geometry view (with triangles, as a VRML scene has them) and its answer.
 struct GeneratedFace {
-    explicit GeneratedFace(const facegen::FaceOptions& options)
-        : model(facegen::generateFace(options)), geometry(geometryOf(model)), truth(facegen::toFdpFile(model, "face"))
+    // `linear`, when given, is applied to every position and landmark after generation (a non-uniform scale and
+    // a turn, which FaceOptions cannot express): the truth moves with the model.
+    explicit GeneratedFace(const facegen::FaceOptions& options, const glm::mat3& linear = glm::mat3(1.0f))
+        : model(transformed(facegen::generateFace(options), linear)), geometry(geometryOf(model)),
+          truth(facegen::toFdpFile(model, "face"))
     {
         triangles.resize(model.surfaces.size());
         for (std::size_t s = 0; s < model.surfaces.size(); ++s) {
@@ -31,6 +37,20 @@ struct GeneratedFace {
         }
     }
     GeneratedFace(const GeneratedFace&) = delete;
+
+    static facegen::FaceModel transformed(facegen::FaceModel model, const glm::mat3& linear)
+    {
+        if (linear == glm::mat3(1.0f))
+            return model;
+        for (facegen::FaceSurface& surface : model.surfaces) {
+            for (glm::vec3& p : surface.positions)
+                p = linear * p;
+            surface.normals.clear();
+        }
+        for (facegen::Landmark& l : model.landmarks)
+            l.position = linear * l.position;
+        return model;
+    }
 
     facegen::FaceModel model;
     std::vector<std::vector<std::array<std::uint32_t, 3>>> triangles;
@@ -63,6 +83,23 @@ inline facegen::FaceOptions faceOptions(int variant, std::size_t vertices, float
     o.normals = false;
     o.texCoords = false;
     return o;
+}
+
+// A non-uniform scale (x, y, z in the head's own frame), then a turn by `degrees` about x, then y, then z.
+inline glm::mat3 stretchThenTurn(glm::vec3 scale, glm::vec3 degrees)
+{
+    const auto about = [](int axis, float deg) {
+        const float c = std::cos(glm::radians(deg)), s = std::sin(glm::radians(deg));
+        glm::mat3 r(1.0f);
+        const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+        r[a][a] = c;
+        r[a][b] = s;
+        r[b][a] = -s;
+        r[b][b] = c;
+        return r;
+    };
+    const glm::mat3 stretch(glm::vec3(scale.x, 0, 0), glm::vec3(0, scale.y, 0), glm::vec3(0, 0, scale.z));
+    return about(2, degrees.z) * about(1, degrees.y) * about(0, degrees.x) * stretch;
 }
 
 // The standard guide face's options (scripts/make-guide-face).

@@ -77,7 +77,10 @@ protected:
         for (const Case& c : kCases) {
             const GeneratedFace target(faceOptions(c.variant, c.vertices, c.scale, c.rotation));
             const double unit = glm::length(target.truePosition({3, 5}) - target.truePosition({2, 1}));
-            const Suggestions s = suggest(*guideFace, target.geometry, target.only(accepted));
+            // FDP_ASSIST_NO_REGISTER=1 measures the engine without the registration (the "before" figures).
+            SuggestOptions options;
+            options.registerSurfaces = !std::getenv("FDP_ASSIST_NO_REGISTER");
+            const Suggestions s = suggest(*guideFace, target.geometry, target.only(accepted), options);
             std::vector<double> face;
             std::string worst;
             double worstError = -1.0;
@@ -86,9 +89,11 @@ protected:
                 face.push_back(e);
                 // FDP_ASSIST_DEBUG=1 lists the points off by more than 3%.
                 if (std::getenv("FDP_ASSIST_DEBUG") && e > 3.0)
-                    std::printf("  %s %.1f%% conf %.2f warp %.3f snap %.3f surf %d/%.2f\n",
+                    std::printf("  %s %.1f%% conf %.2f warp %.3f snap %.3f surf %d/%.2f anchor %.2f residual %.3f "
+                                "doubt %d\n",
                                 formatFeaturePointId(p.id).c_str(), e, p.confidence, p.warpShift, p.snapDistance,
-                                p.vertex.surface, p.surfaceMatch);
+                                p.vertex.surface, p.surfaceMatch, p.anchorDistance, p.surfaceResidual,
+                                int(p.doubt));
                 if (e > worstError) {
                     worstError = e;
                     worst = formatFeaturePointId(p.id);
