@@ -1,9 +1,11 @@
 #include "suggest.h"
 
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <unordered_set>
 
@@ -21,6 +23,11 @@ constexpr float kHalfResidual = 0.03f;
 constexpr float kResidualRadius = 0.15f;
 constexpr float kNearAnchor = 0.5f;
 constexpr float kHalfAnchor = 1.0f;
+// A guide vertex has a counterpart on the target within this distance (face sizes), normals within 60 degrees;
+// a point whose connected part of the guide has fewer than kAbsentCoverage of its vertices so is absent.
+constexpr float kCoveredWithin = 0.025f;
+constexpr double kCoveredCosine = 0.5;
+constexpr float kAbsentCoverage = 0.5f;
 // A surface whose votes are at least this share is matched beyond doubt.
 constexpr float kSureSurfaceShare = 0.6f;
 
@@ -37,6 +44,7 @@ struct GuidePoint {
     FeaturePointId id;
     glm::dvec3 position{0.0};
     int surface = -1;
+    int vertex = -1;
 };
 
 // Where a point of a file lies on `model`: at its vertex when the model has it, else at the stored position.
@@ -60,6 +68,34 @@ float guideFaceSize(const std::vector<GuidePoint>& points, const MeshIndex& guid
             return float(d);
     }
     return 0.5f * guide.diagonal();  // a head's eye-to-chin distance is about half its bounding diagonal
+}
+
+// Per surface, per vertex, the connected part (by shared triangle corners) it belongs to; one part per surface
+// without triangles.
+std::vector<std::vector<int>> connectedParts(const ModelGeometry& model)
+{
+    std::vector<std::vector<int>> parts(model.size());
+    for (std::size_t s = 0; s < model.size(); ++s) {
+        const std::size_t n = model[s].positions.size();
+        std::vector<int> parent(n);
+        std::iota(parent.begin(), parent.end(), 0);
+        const auto root = [&](int v) {
+            while (parent[std::size_t(v)] != v)
+                v = parent[std::size_t(v)] = parent[std::size_t(parent[std::size_t(v)])];
+            return v;
+        };
+        for (std::size_t t = 0; t < model[s].triangles.size(); ++t) {
+            const auto tri = model[s].triangles[t];
+            if (tri[0] < n && tri[1] < n && tri[2] < n) {
+                parent[std::size_t(root(int(tri[1])))] = root(int(tri[0]));
+                parent[std::size_t(root(int(tri[2])))] = root(int(tri[0]));
+            }
+        }
+        parts[s].resize(n);
+        for (std::size_t v = 0; v < n; ++v)
+            parts[s][v] = model[s].triangles.empty() ? 0 : root(int(v));
+    }
+    return parts;
 }
 
 }  // namespace
@@ -91,11 +127,12 @@ struct SuggestionEngine::State {
             if (!info || !info->standard || !finite(position))
                 continue;
             const bool onModel = guideIndex.contains({p.surface, p.vertex});
-            guidePoints.push_back({p.id(), position, onModel ? p.surface : -1});
+            guidePoints.push_back({p.id(), position, onModel ? p.surface : -1, onModel ? p.vertex : -1});
         }
         std::sort(guidePoints.begin(), guidePoints.end(),
                   [](const GuidePoint& a, const GuidePoint& b) { return a.id < b.id; });
         faceSize = guideFaceSize(guidePoints, guideIndex);
+        components = connectedParts(guide.geometry);
         guideSamples = guideIndex.sample(kRefineSamples);
         targetSamples = targetIndex.sample(kRefineSamples);
     }
@@ -111,6 +148,8 @@ struct SuggestionEngine::State {
     std::vector<glm::vec3> guideSamples, targetSamples;  // for refining an alignment from accepted points
     std::once_flag shapeOnce;
     ShapeAlignment shape;
+    // Per guide surface, per vertex, its connected part (an ear is a part of the skin of its own).
+    std::vector<std::vector<int>> components;
 };
 
 SuggestionEngine::SuggestionEngine(const GuideFace& guide, const ModelGeometry& target)
@@ -222,9 +261,45 @@ struct Pending {
     float anchorDistance, residual;  // Suggestion's, in face sizes
 };
 
-// True (and the point listed in result.absent) when no target surface lies near the registered point.
-bool isAbsent(const Pending& p, const MeshIndex& target, const SuggestOptions& options, Suggestions& result)
+// The share of a connected part of a guide surface (about 64 of its vertices) that the registration laid onto
+// the target: within kCoveredWithin face sizes of a target surface, normals agreeing. An ear of the guide over
+// a target without ears lies partly near the side of the head, but facing the wrong way or too far off.
+float coverage(const MeshIndex& guide, const std::vector<int>& parts, int surface, int part, const MeshIndex& target,
+               const SurfaceRegistration& registration, const std::function<glm::dvec3(const glm::dvec3&)>& map,
+               float size)
 {
+    std::vector<int> vertices;
+    for (std::size_t v = 0; v < parts.size(); ++v)
+        if (parts[v] == part && guide.contains({surface, int(v)}))
+            vertices.push_back(int(v));
+    if (vertices.empty())
+        return 1.0f;
+    const glm::dmat3 normalMap = glm::transpose(glm::inverse(registration.affineLinear()));
+    const std::size_t step = std::max<std::size_t>(1, vertices.size() / 64);
+    int covered = 0, count = 0;
+    for (std::size_t i = step / 2; i < vertices.size(); i += step, ++count) {
+        const VertexRef g{surface, vertices[i]};
+        const glm::vec3 q(map(glm::dvec3(guide.position(g))));
+        const VertexRef t = target.nearest(q);
+        if (t.surface < 0 || target.surfaceDistance(t.surface, t.vertex, q) > kCoveredWithin * size)
+            continue;
+        const glm::dvec3 n = normalMap * glm::dvec3(guide.normal(g)), m(target.normal(t));
+        const double lengths = glm::length(n) * glm::length(m);
+        if (lengths == 0.0 || registration.orientation() * glm::dot(n, m) >= kCoveredCosine * lengths)
+            ++covered;
+    }
+    return count > 0 ? float(covered) / float(count) : 1.0f;
+}
+
+// True (and the point listed in result.absent) when no target surface lies near the registered point, or the
+// part of the guide it lies on found no counterpart (`covered` below kAbsentCoverage).
+bool isAbsent(const Pending& p, const MeshIndex& target, const SuggestOptions& options, float covered,
+              Suggestions& result)
+{
+    if (covered < kAbsentCoverage) {
+        result.absent.push_back({p.guide->id, glm::vec3(p.predicted), -1.0f, "its part of the guide has no counterpart"});
+        return true;
+    }
     const glm::vec3 q(p.predicted);
     const VertexRef v = target.nearest(q);
     if (v.surface < 0)
@@ -390,6 +465,7 @@ Suggestions SuggestionEngine::suggest(const FdpFile& accepted, std::span<const W
     result.surfaces = matchSurfaces(s.guideIndex, s.targetIndex, map, guideSurfaces);
 
     std::vector<Pending> pending;
+    std::map<std::pair<int, int>, float> coverages;  // per (guide surface, connected part)
     for (const GuidePoint& g : s.guidePoints) {
         if (std::find(anchors.acceptedIds.begin(), anchors.acceptedIds.end(), g.id) != anchors.acceptedIds.end())
             continue;
@@ -397,8 +473,20 @@ Suggestions SuggestionEngine::suggest(const FdpFile& accepted, std::span<const W
             continue;
         Pending p{&g, aligned(g.position), {}, -1, 0.0f, 0.0f, -1.0f, -1.0f};
         p.predicted = warp.apply(p.aligned);
-        if (result.registered && isAbsent(p, s.targetIndex, options, result))
-            continue;
+        if (result.registered) {
+            float covered = 1.0f;
+            if (g.surface >= 0) {
+                const std::pair<int, int> part{g.surface, s.components[std::size_t(g.surface)][std::size_t(g.vertex)]};
+                auto it = coverages.find(part);
+                if (it == coverages.end())
+                    it = coverages.emplace(part, coverage(s.guideIndex, s.components[std::size_t(part.first)],
+                                                          part.first, part.second, s.targetIndex, registration, map,
+                                                          result.faceSize)).first;
+                covered = it->second;
+            }
+            if (isAbsent(p, s.targetIndex, options, covered, result))
+                continue;
+        }
         prepare(p, s.targetIndex, anchors, result, registration);
         pending.push_back(p);
     }

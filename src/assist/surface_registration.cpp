@@ -318,13 +318,13 @@ struct LevelData {
 
 // The rows of one round's pairs (kept by distance) and anchors, accumulated into the normal equations.
 double accumulate(const LevelData& d, const std::vector<Pair>& pairs, const std::vector<SparseRow>& rows,
-                  const std::vector<SparseRow>& anchorRows, const RegistrationOptions& options, std::size_t m,
-                  std::vector<double>& h, std::vector<glm::dvec3>& rhs)
+                  const std::vector<SparseRow>& anchorRows, const RegistrationOptions& options, double rejectFar,
+                  std::size_t m, std::vector<double>& h, std::vector<glm::dvec3>& rhs)
 {
     std::vector<double> distances;
     for (const Pair& p : pairs)
         distances.push_back(p.distance);
-    const double limit = std::max(options.rejectFar * d.faceSize, options.rejectMedian * median(distances));
+    const double limit = std::max(rejectFar * d.faceSize, options.rejectMedian * median(distances));
     const auto add = [&](const SparseRow& row, const glm::dvec3& r, double w) {
         for (const auto& [j, vj] : row.entries) {
             rhs[std::size_t(j)] += w * vj * r;
@@ -342,8 +342,8 @@ double accumulate(const LevelData& d, const std::vector<Pair>& pairs, const std:
     if (!d.anchors.empty() && share > 0.0 && share < 1.0) {
         const double each = total * share / (1.0 - share) / double(d.anchors.size());
         for (std::size_t a = 0; a < d.anchors.size(); ++a)
-            if (d.anchors[a].weight < 1.0)
-                add(anchorRows[a], d.anchors[a].to - d.anchorBase[a], each * d.anchors[a].weight);
+            add(anchorRows[a], d.anchors[a].to - d.anchorBase[a],
+                each * (d.anchors[a].weight < 1.0 ? d.anchors[a].weight : options.heldAnchorFactor));
     }
     return total;
 }
@@ -375,7 +375,7 @@ Field fitLevel(const LevelData& d, const RegistrationOptions::Level& level, cons
             pairUp(d.target, d.guide, current, d.targetSamples, &d.matched, d.orientation, options.normalCosine);
         std::vector<double> h(m * m, 0.0);
         std::vector<glm::dvec3> rhs(m, glm::dvec3(0.0));
-        const double total = accumulate(d, pairs, rows, anchorRows, options, m, h, rhs);
+        const double total = accumulate(d, pairs, rows, anchorRows, options, level.rejectFar, m, h, rhs);
         if (total < double(m) * 0.1)
             break;
         const double lambda = stiffness * total / double(m);
@@ -449,6 +449,7 @@ SurfaceRegistration registerSurfaces(const MeshIndex& guide, const MeshIndex& ta
     const Affine affine = affineStage(target, guideSamples, targetSamples, start, held, options, orientation);
     r.m_linear = affine.linear;
     r.m_translation = affine.translation;
+    r.m_orientation = orientation;
     const std::vector<SurfaceMatch> matches = matchSurfaces(
         guide, target, [&](const glm::dvec3& p) { return affine.apply(p); }, options.guideSurfaces);
     for (const SurfaceMatch& m : matches)

@@ -40,24 +40,27 @@ struct RegistrationOptions {
     int affineIterations = 12;
     // Pull of the affine stage toward the similarity, relative to the data (the samples' spread).
     double affineStiffness = 0.02;
-    // The anchors' share of the total weight in the affine and in the non-rigid stage (at weight 1 each). Only
-    // anchors of weight below 1 take part in the second: one of weight 1 is met exactly by the warp that
-    // SuggestionEngine lays over the registration, and a misplaced one must show there as a warp shift rather
+    // The anchors' share of the total weight in the affine and in the non-rigid stage (at weight 1 each). In the
+    // second, anchors of weight 1 count only heldAnchorFactor (0: not at all; 0.1 measured no better): one is
+    // met exactly by the warp that SuggestionEngine lays over the registration, and a misplaced one must show there as a warp shift rather
     // than bend the registered surfaces onto itself.
     double anchorShare = 0.5;
     double nonRigidAnchorShare = 0.2;
-    // Coarse-to-fine levels: nodes and kernel width (in units of the face size |3.5 - 2.1|) per level.
+    double heldAnchorFactor = 0.0;  // what an anchor of weight 1 counts in the non-rigid stage (see above)
+    // Coarse-to-fine levels: nodes, kernel width and the distance beyond which a pair is dropped (both in units
+    // of the face size |3.5 - 2.1|) per level. The coarse levels reach farther, so a part the similarity left
+    // far off (an ear of a wider head) is still pulled in; the fine ones drop what the target lacks.
     struct Level {
         int nodes;
         double width;
+        double rejectFar;
     };
-    std::vector<Level> levels = {{40, 0.6}, {120, 0.3}, {300, 0.15}};
+    std::vector<Level> levels = {{40, 0.6, 0.15}, {120, 0.3, 0.1}, {300, 0.12, 0.06}};
     int iterationsPerLevel = 4;
     // Stiffness of a level's first and last iteration (annealed geometrically between them).
     double stiffStart = 1.0, stiffEnd = 0.05;
-    // A pair farther apart than this many face sizes, or than `rejectMedian` times the round's median distance
+    // A pair farther apart than its level's rejectFar, or than `rejectMedian` times the round's median distance
     // (whichever is larger), is dropped; so is one whose normals are more than about 60 degrees apart.
-    double rejectFar = 0.06;
     double rejectMedian = 3.0;
     double normalCosine = 0.5;
 };
@@ -69,6 +72,7 @@ public:
 
     // Where a guide position lands on the target.
     glm::dvec3 apply(const glm::dvec3& guidePoint) const;
+    const glm::dmat3& affineLinear() const { return m_linear; }
     // The affine stage alone.
     glm::dvec3 applyAffine(const glm::dvec3& guidePoint) const { return m_linear * guidePoint + m_translation; }
     // The root mean square distance between the registered guide and the target over the last round's kept
@@ -78,6 +82,8 @@ public:
     double residualNear(const glm::dvec3& registered, double radius) const;
     // The guide surfaces' target surfaces found after the affine stage (-1: none), per guide surface.
     const std::vector<int>& matchedSurfaces() const { return m_matched; }
+    // +1 when the two models' triangles are wound alike, -1 when one is wound the other way round.
+    double orientation() const { return m_orientation; }
     // False when the registration could not run (too few samples): apply() is then the starting similarity.
     bool ok() const { return m_ok; }
 
@@ -99,6 +105,7 @@ private:
     std::vector<float> m_residualOf;      // ... and their distances to the target
     std::vector<int> m_matched;
     double m_residual = 0.0;
+    double m_orientation = 1.0;
     bool m_ok = false;
 };
 
