@@ -300,7 +300,8 @@ bool isAbsent(const Pending& p, const MeshIndex& target, const SuggestOptions& o
         result.absent.push_back({p.guide->id, glm::vec3(p.predicted), -1.0f, "its part of the guide has no counterpart"});
         return true;
     }
-    const glm::vec3 q(p.predicted);
+    // Where the registration put it, before the warp: a misplaced anchor bends the warp, not the target.
+    const glm::vec3 q(p.aligned);
     const VertexRef v = target.nearest(q);
     if (v.surface < 0)
         return false;
@@ -480,7 +481,7 @@ Suggestions SuggestionEngine::suggest(const FdpFile& accepted, std::span<const W
                 auto it = coverages.find(part);
                 if (it == coverages.end())
                     it = coverages.emplace(part, coverage(s.guideIndex, s.components[std::size_t(part.first)],
-                                                          part.first, part.second, s.targetIndex, registration, map,
+                                                          part.first, part.second, s.targetIndex, registration, aligned,
                                                           result.faceSize)).first;
                 covered = it->second;
             }
