@@ -145,6 +145,44 @@ void BM_SuggestAfterAccept(benchmark::State& state)
 }
 BENCHMARK(BM_SuggestAfterAccept)->Apply(sizes);
 
+// The same update without the surface registration (SuggestOptions::registerSurfaces off): the engine before
+// issue 17.
+void BM_SuggestAfterAcceptNoRegistration(benchmark::State& state)
+{
+    std::vector<FeaturePointId> ids = kSix;
+    ids.push_back({10, 1});
+    const assist::SuggestionEngine& e = engine();
+    const FdpFile accepted = target().only(ids);
+    assist::SuggestOptions options;
+    options.registerSurfaces = false;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(e.suggest(accepted, options).points.data());
+}
+BENCHMARK(BM_SuggestAfterAcceptNoRegistration)->Unit(benchmark::kMillisecond);
+
+// The registration alone (issue 17), at 100k target vertices, from the similarity fitted to the 6 points.
+void BM_Registration(benchmark::State& state)
+{
+    const assist::SuggestionEngine& e = engine();
+    const Face& face = target();
+    std::vector<assist::WeightedPair> pairs;
+    for (const FeaturePointId& id : kSix) {
+        const FeaturePoint* g = guide().truth.find(id);
+        const FeaturePoint* t = face.truth.find(id);
+        pairs.push_back({{g->position.x, g->position.y, g->position.z}, {t->position.x, t->position.y, t->position.z}});
+    }
+    std::vector<glm::dvec3> from, to;
+    for (const assist::WeightedPair& p : pairs) {
+        from.push_back(p.from);
+        to.push_back(p.to);
+    }
+    const assist::Similarity start = *assist::fitSimilarity(from, to);
+    const double faceSize = glm::length(to[0] - to[5]);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(assist::registerSurfaces(e.guide(), e.target(), start, faceSize, pairs).residual());
+}
+BENCHMARK(BM_Registration)->Unit(benchmark::kMillisecond);
+
 // With no accepted point, once the shape alignment is kept: the same path, aligned from shapes.
 void BM_SuggestFromShapesKept(benchmark::State& state)
 {

@@ -130,7 +130,8 @@ struct Suggestions {
 
 // Holds what does not depend on the accepted points: nearest-vertex trees of both models and, computed on first
 // need and kept, the shape alignment. Construct it once per (guide, target) pair, then call suggest() after
-// every accepted point: that costs well under 100 ms at 100k target vertices (bench/suggest_bench.cpp), while
+// every accepted point: that costs about 180 ms at 100k target vertices with the surface registration, 30 ms
+// without it (bench/suggest_bench.cpp), while
 // the first call without 3 accepted points adds the shape alignment (about 1 s at 100k). suggest() is const
 // and safe to call from several threads. The engine keeps its own copies of `guide` and `target` (views), so
 // they may be temporaries; the scenes they view must outlive the engine.
