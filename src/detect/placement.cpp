@@ -7,14 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <unordered_set>
 
 namespace fdp::detect {
 
 namespace {
-
-std::int64_t key(const assist::VertexRef& v) { return (std::int64_t(v.surface) << 32) | std::uint32_t(v.vertex); }
 
 // How sure the detector was of the face: about 0.5 at its threshold, near 1 for a clear face.
 float scoreFactor(double score) { return float(std::clamp(0.55 + 0.35 * score, 0.3, 1.0)); }
@@ -75,10 +71,6 @@ Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& 
     const assist::MeshIndex& target = engine.target();
     const assist::MeshIndex& guide = engine.guide();
     const FdpFile& guidePoints = engine.guideFace().points;
-    std::unordered_set<std::int64_t> used;
-    for (const FeaturePoint& p : given.points)
-        if (target.contains({p.surface, p.vertex}))
-            used.insert(key({p.surface, p.vertex}));
 
     // The landmarks that anchor, with their guide counterparts; a similarity through them decides which target
     // surface each guide surface is.
@@ -107,62 +99,61 @@ Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& 
     if (const std::optional<assist::Similarity> s = assist::fitSimilarity(from, to))
         surfaces = assist::matchSurfaces(guide, target, [&](const glm::dvec3& p) { return s->apply(p); }, wanted);
 
-    // The anchors on the mesh, the given points with them.
-    FdpFile accepted = given;
-    std::vector<PlacedPoint> landmarkPoints;
+    // The landmarks on the mesh: pupils onto the eyeballs, the rest onto their matched surfaces.
+    std::vector<assist::WeightedAnchor> weighted;
     for (const Anchor& a : anchors) {
         const int surface = a.guideSurface >= 0 && std::size_t(a.guideSurface) < surfaces.size()
                                 ? surfaces[std::size_t(a.guideSurface)].target
                                 : -1;
-        assist::VertexRef v;
+        glm::vec3 at = a.hit->position;
         if (a.hit->pupil && surface >= 0)
-            v = pupilVertex(target, surface, a.hit->ray);
-        if (v.surface < 0) {
-            const auto free = [&](int vertex) { return !used.contains(key({surface, vertex})); };
-            v = surface >= 0 ? target.nearestOn(surface, a.hit->position, free) : target.nearest(a.hit->position);
-        }
-        if (v.surface < 0)
-            continue;
-        used.insert(key(v));
-        const glm::vec3 at = target.position(v);
-        PlacedPoint p;
-        p.point = {a.hit->id.group, a.hit->id.index, {at.x, at.y, at.z}, v.surface, v.vertex};
-        p.source = PointSource::Landmark;
-        p.confidence = tagWeight(a.hit->tag) * scoreFactor(search.face.score) * (a.hit->offSilhouette ? 0.7f : 1.0f);
-        p.reason = std::string(tagText(a.hit->tag));
-        if (a.hit->offSilhouette)
-            p.reason += ", just off the outline";
-        if (search.face.score < 0.0)
-            p.reason += ", face found with doubt";
-        p.lowConfidence = p.confidence < options.lowConfidenceBelow;
-        accepted.points.push_back(p.point);
-        landmarkPoints.push_back(p);
+            if (const assist::VertexRef v = pupilVertex(target, surface, a.hit->ray); v.surface >= 0)
+                at = target.position(v);
+        if (surface >= 0 && !a.hit->pupil)
+            if (const assist::VertexRef v = target.nearestOn(surface, at); v.surface >= 0)
+                at = target.position(v);
+        const double weight = options.landmarkWeight * tagWeight(a.hit->tag) * scoreFactor(search.face.score) *
+                              (a.hit->offSilhouette ? 0.7 : 1.0);
+        weighted.push_back({a.hit->id, at, weight});
     }
 
-    assist::SuggestOptions suggestOptions;
-    if (const char* e = std::getenv("FDP_DETECT_SMOOTH"))
-        suggestOptions.warp.smoothing = std::atof(e);
-    if (const char* e = std::getenv("FDP_DETECT_AFFINE"))
-        suggestOptions.warp.affine = std::atoi(e) != 0;
-    out.suggestions = engine.suggest(accepted, suggestOptions);
+    // The landmarks steer the guide's registration, held by the surfaces: dlib's landmarks are a few percent
+    // off on faces unlike its training photographs, while the registered guide follows the face's own shape
+    // (docs/automatic-detection.md has the measurements of both).
+    out.suggestions = engine.suggest(given, weighted, {});
     for (const FeaturePoint& p : given.points)
         out.points.push_back({p, PointSource::Given, 1.0f, false, "given"});
-    out.points.insert(out.points.end(), landmarkPoints.begin(), landmarkPoints.end());
     for (const assist::Suggestion& s : out.suggestions.points) {
         PlacedPoint p;
         p.point = s.toFeaturePoint();
-        p.source = PointSource::Guide;
+        const auto hit = std::find_if(search.hits.begin(), search.hits.end(),
+                                      [&](const LandmarkHit& h) { return h.id == s.id; });
+        const bool steered = hit != search.hits.end() && tagWeight(hit->tag) >= options.anchorWeight;
+        p.source = steered ? PointSource::Landmark : PointSource::Guide;
         p.confidence = s.confidence;
-        p.lowConfidence = s.confidence < options.lowConfidenceBelow;
-        p.reason = "from the guide face";
-        if (s.vertexShared)
-            p.reason += ", vertex shared with another point";
-        else if (s.warpShift > 0.08f)
-            p.reason += ", far from the landmarks";
-        else if (s.snapDistance > 0.03f)
-            p.reason += ", surface mismatch";
+        if (steered) {
+            // A landmark that agrees with the registered guide raises the confidence; its tag says how much.
+            const float agreement = 1.0f / (1.0f + std::pow(glm::length(s.position - hit->position) /
+                                                                (0.05f * std::max(out.suggestions.faceSize, 1e-6f)),
+                                                            2.0f));
+            p.confidence = std::min(1.0f, s.confidence * (0.6f + 0.4f * agreement * tagWeight(hit->tag)) +
+                                              0.3f * agreement * tagWeight(hit->tag));
+            p.reason = std::string(tagText(hit->tag)) + (agreement < 0.5f ? ", the guide disagrees" : "") +
+                       (search.face.score < 0.0 ? ", face found with doubt" : "");
+        } else {
+            p.reason = "from the guide face";
+            if (s.vertexShared)
+                p.reason += ", vertex shared with another point";
+            else if (s.warpShift > 0.08f)
+                p.reason += ", far from the landmarks";
+            else if (s.snapDistance > 0.03f)
+                p.reason += ", surface mismatch";
+        }
+        p.lowConfidence = p.confidence < options.lowConfidenceBelow;
         out.points.push_back(p);
     }
+    for (const assist::AbsentPoint& a : out.suggestions.absent)
+        out.absent.push_back({a.id, a.reason});
     std::sort(out.points.begin(), out.points.end(),
               [](const PlacedPoint& a, const PlacedPoint& b) { return a.point.id() < b.point.id(); });
     return out;

@@ -2,8 +2,9 @@
 
 // Every feature point of a face from a detection (face_search.h) and the guide face: the landmark points are
 // snapped to the target surface their guide surface matches (pupils onto the eyeball behind the lids), then they
-// anchor the guide's registration to the face (assist::SuggestionEngine), which places the points no detector
-// sees (ears, skull, tongue, teeth, cheeks). Points the artist gave are kept as they are and anchor too. No Qt.
+// steer, as weighted anchors, the guide's registration to the face (assist::SuggestionEngine), which places every
+// point, those no detector sees too (ears, skull, tongue, teeth, cheeks). Points the artist gave are kept as
+// they are and anchor exactly. No Qt.
 
 #include "assist/suggest.h"
 #include "detect/face_search.h"
@@ -48,6 +49,10 @@ struct PlacementOptions {
     // Landmarks are anchors of the guide's warp from this weight (ibug_points.h tagWeight) up; weaker ones (the
     // jaw line but the chin) are placed by the guide, which the registration fits to the head's own shape.
     float anchorWeight = 0.5f;
+    // A landmark's pull on the registration (times its tag's weight and the detector's clarity); 1 would hold
+    // the registration at it. Measured on the generated faces: 0.1 median 2.4% / p90 7.4%, 0.5 3.6% / 11%,
+    // 1 5.6% / 21% (landmarks held exactly: 5.0% / 18%).
+    double landmarkWeight = 0.1;
 };
 
 Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& search, const FdpFile& given,
