@@ -351,13 +351,17 @@ void prepare(Pending& p, const MeshIndex& target, const AnchorSet& anchors, cons
 // The confidence of a snapped suggestion, and the factor that lowered it most.
 void rate(Suggestion& out, const Pending& p, float excessSnap, float alignFactor, const SuggestOptions& options)
 {
+    // Far from every anchor is a doubt only as far as the surfaces there do not confirm the fit: where the
+    // registered guide lies on the target (residual under a third of its half), it counts at most 0.3 against.
+    float far = p.anchorDistance < 0.0f ? 1.0f : falloff(std::max(0.0f, p.anchorDistance - kNearAnchor), kHalfAnchor);
+    if (p.residual >= 0.0f && p.residual < kHalfResidual / 3.0f)
+        far = std::max(far, 0.7f);
     const std::pair<float, Doubt> factors[] = {
         {std::min(1.0f, p.match / kSureSurfaceShare), Doubt::SurfaceMatch},
         {falloff(excessSnap, kHalfSnap), Doubt::Snap},
         {falloff(out.warpShift, kHalfWarp), Doubt::WarpShift},
         {alignFactor, Doubt::ShapeResidual},
-        {p.anchorDistance < 0.0f ? 1.0f : falloff(std::max(0.0f, p.anchorDistance - kNearAnchor), kHalfAnchor),
-         Doubt::FarFromAnchors},
+        {far, Doubt::FarFromAnchors},
         {p.residual < 0.0f ? 1.0f : falloff(p.residual, kHalfResidual), Doubt::SurfaceMismatch},
         {out.vertexShared ? 0.5f : 1.0f, Doubt::VertexShared},
     };
