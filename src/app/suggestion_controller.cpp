@@ -115,11 +115,15 @@ void SuggestionController::startWorker()
     if (engine && !engine->fits(guideModel.get(), targetModel.get(), guidePoints))
         engine.reset();
     FdpFile accepted = acceptedPoints(*m_document);
+    if (m_sourceTarget != targetModel) {
+        m_source = {};
+        m_sourceTarget.reset();
+    }
     m_worker = std::thread([this, engine, guideModel, targetModel, guidePoints = std::move(guidePoints),
-                            accepted = std::move(accepted), generation]() mutable {
+                            accepted = std::move(accepted), source = m_source, generation]() mutable {
         if (!engine)
             engine = makeEngine(guideModel, std::move(guidePoints), targetModel);
-        assist::Suggestions result = engine->engine->suggest(accepted);
+        assist::Suggestions result = source ? source(*engine->engine, accepted) : engine->engine->suggest(accepted);
         QMetaObject::invokeMethod(
             this,
             [this, engine, result = std::move(result), generation]() mutable {
@@ -143,6 +147,35 @@ void SuggestionController::onResult(std::shared_ptr<Engine> engine, assist::Sugg
         m_pending = false;
         request();
     }
+}
+
+void SuggestionController::setSource(std::shared_ptr<const LoadedModel> target, Source source)
+{
+    m_source = std::move(source);
+    m_sourceTarget = std::move(target);
+    if (isOn())
+        request();
+    else
+        m_actions.suggest->setChecked(true);
+}
+
+bool SuggestionController::hasSource() const
+{
+    return m_source && m_sourceTarget && m_sourceTarget == m_document->sharedModel();
+}
+
+QString SuggestionController::describeCandidate() const
+{
+    const assist::Suggestion* s = isOn() ? m_suggestions.find(m_document->currentPoint()) : nullptr;
+    const std::optional<VertexRef> c = m_document->candidate();
+    if (!s || !c || c->surface != s->vertex.surface || c->vertex != s->vertex.vertex)
+        return {};
+    QString text = tr("confidence %1").arg(double(s->confidence), 0, 'f', 2);
+    if (s->lowConfidence)
+        text += tr(", low: check it");
+    if (!s->reason.empty())
+        text += QStringLiteral("; ") + QString::fromStdString(s->reason);
+    return text;
 }
 
 void SuggestionController::waitForIdle()

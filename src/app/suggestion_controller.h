@@ -5,6 +5,7 @@
 
 #include <QObject>
 
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -23,7 +24,8 @@ struct LoadedModel;
 // suggestion from the guide face and the points accepted so far, shown as a ghost marker; the current point's
 // suggestion is its candidate, so Enter accepts it. Suggestions are recomputed on a worker thread after every
 // change of the points (the engine keeps what depends only on the two models). Accept all, accept the current
-// group (one undo step each), mirror the current point, mirror every point of its side.
+// group (one undo step each), mirror the current point, mirror every point of its side. Something else than the
+// guide face alone can make the suggestions (setSource: a detection), with all of that unchanged.
 class SuggestionController : public QObject {
     Q_OBJECT
 public:
@@ -37,6 +39,17 @@ public:
     std::vector<render::Marker> markers() const;
     // Blocks until the worker is idle and its result applied (tests).
     void waitForIdle();
+
+    // What makes the suggestions in place of engine.suggest(accepted): called on the worker thread with the engine
+    // (the guide and the target) and the points accepted so far, after every change of the points.
+    using Source = std::function<assist::Suggestions(const assist::SuggestionEngine& engine, const FdpFile& accepted)>;
+    // From now on the suggestions come from `source` while the document shows `target`; turns Suggest on and asks
+    // for them. Another model (opened or reloaded) returns to the guide face alone. GUI thread only.
+    void setSource(std::shared_ptr<const LoadedModel> target, Source source);
+    bool hasSource() const;
+    // The current point's suggestion when it is the candidate: "confidence 0.42, low: check it; landmark on the
+    // silhouette". Empty otherwise.
+    QString describeCandidate() const;
 
     void acceptAll();
     void acceptGroup();
@@ -66,6 +79,8 @@ private:
     assist::Suggestions m_suggestions;
     std::shared_ptr<Engine> m_engine;  // for the current guide and target
     bool m_candidateFromSuggestion = false;
+    Source m_source;
+    std::shared_ptr<const LoadedModel> m_sourceTarget;  // what m_source was made for
 
     std::thread m_worker;
     bool m_running = false;

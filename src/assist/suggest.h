@@ -19,6 +19,7 @@
 
 #include <memory>
 #include <mutex>
+#include <string>
 #include <vector>
 
 namespace fdp::assist {
@@ -56,6 +57,9 @@ struct Suggestion {
     float snapDistance = 0.0f;  // from `predicted` to `position`
     float surfaceMatch = 0.0f;  // SurfaceMatch::score of the point's guide surface, 0..1
     bool vertexShared = false;  // no free vertex was left on the surface: `vertex` is used by another point
+    // Why the confidence is what it is, for the artist, when the maker of the suggestion says (a detection:
+    // "landmark on the silhouette"); suggest() leaves it empty.
+    std::string reason;
 
     // As a .fdp point at `position` on `vertex`.
     FeaturePoint toFeaturePoint() const;
