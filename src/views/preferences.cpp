@@ -43,6 +43,7 @@ Preferences Preferences::load()
     p.stepOrder = s.value("points/stepOrder").toStringList();
     p.autoAccept = s.value("points/autoAccept", false).toBool();
     p.liveReload = s.value("files/liveReload", true).toBool();
+    p.predictor = s.value("detect/predictor").toString();
     return p;
 }
 
@@ -70,6 +71,7 @@ void Preferences::save() const
     s.setValue("points/stepOrder", stepOrder);
     s.setValue("points/autoAccept", autoAccept);
     s.setValue("files/liveReload", liveReload);
+    s.setValue("detect/predictor", predictor);
 }
 
 render::MarkerStyle Preferences::markerStyle() const

@@ -35,6 +35,7 @@ struct Preferences {
     QStringList stepOrder;    // the artist's own order of point ids; empty: the standard order
     bool autoAccept = false;  // a click defines the current point at once
     bool liveReload = true;   // read the model again when an exporter rewrites it, re-matching the points
+    QString predictor;        // dlib's 68-landmark shape predictor for Detect points; empty: the default search
 
     static Preferences load();
     void save() const;

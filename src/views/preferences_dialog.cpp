@@ -135,6 +135,19 @@ PreferencesDialog::PreferencesDialog(const Preferences& p, QWidget* parent) : QD
     vf->addRow(tr("Pick radius"), m_pickRadius);
     vf->addRow(tr("Navigation"), m_navigation);
 
+    QGroupBox* points = createPointsGroup(p);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(markers);
+    layout->addWidget(view);
+    layout->addWidget(points);
+    layout->addWidget(buttons);
+}
+
+QGroupBox* PreferencesDialog::createPointsGroup(const Preferences& p)
+{
     m_guideFace = new QLineEdit(p.guideFace, this);
     m_guideFace->setObjectName("guideFace");
     m_profile = new QLineEdit(p.profile, this);
@@ -147,19 +160,20 @@ PreferencesDialog::PreferencesDialog(const Preferences& p, QWidget* parent) : QD
                                               tr("Point profiles (*.profile *.txt);;All files (*)"), this));
     m_liveReload = new QCheckBox(tr("Reload the model when it changes on disk"), this);
     m_liveReload->setObjectName("liveReload");
-    m_liveReload->setToolTip(tr("When an exporter rewrites the open model, read it again and re-match the points; "
-                                "Undo gives back the points as they were."));
+    m_liveReload->setToolTip(
+        tr("When an exporter rewrites the open model, read it again and re-match the points; "
+           "Undo gives back the points as they were."));
     m_liveReload->setChecked(p.liveReload);
     pf->addRow(tr("Live reload"), m_liveReload);
-
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
-    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
-    auto* layout = new QVBoxLayout(this);
-    layout->addWidget(markers);
-    layout->addWidget(view);
-    layout->addWidget(points);
-    layout->addWidget(buttons);
+    m_predictor = new QLineEdit(p.predictor, this);
+    m_predictor->setObjectName("predictor");
+    m_predictor->setToolTip(
+        tr("dlib's 68-point shape predictor, for Points > Detect points; empty: "
+           "$FDP_DLIB_PREDICTOR, else /usr/share/dlib/shape_predictor_68_face_landmarks.dat "
+           "(Debian's libdlib-data)"));
+    pf->addRow(tr("Landmark predictor"), pathRow(m_predictor, tr("Default (libdlib-data)"),
+                                                 tr("dlib shape predictors (*.dat);;All files (*)"), this));
+    return points;
 }
 
 Preferences PreferencesDialog::preferences() const
@@ -184,6 +198,7 @@ Preferences PreferencesDialog::preferences() const
     p.guideFace = m_guideFace->text().trimmed();
     p.profile = m_profile->text().trimmed();
     p.liveReload = m_liveReload->isChecked();
+    p.predictor = m_predictor->text().trimmed();
     return p;
 }
 

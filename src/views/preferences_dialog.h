@@ -7,6 +7,7 @@
 class QCheckBox;
 class QDoubleSpinBox;
 class QComboBox;
+class QGroupBox;
 class QLineEdit;
 
 namespace fdp {
@@ -21,6 +22,8 @@ public:
     Preferences preferences() const;
 
 private:
+    QGroupBox* createPointsGroup(const Preferences& p);
+
     ColorButton* m_defined;
     ColorButton* m_current;
     ColorButton* m_candidate;
@@ -40,6 +43,7 @@ private:
     QLineEdit* m_guideFace;
     QLineEdit* m_profile;
     QCheckBox* m_liveReload;
+    QLineEdit* m_predictor;
     Preferences m_base;  // what the dialog does not edit is passed through
 };
 
