@@ -11,12 +11,13 @@ add_library(fdp_app STATIC
   model_export_controller.cpp
   lip_mode_controller.cpp
   suggestion_controller.cpp
+  detection_controller.cpp
   live_reload_controller.cpp
   rematch_messages.cpp
   ${FDP_RESOURCES})
 set_target_properties(fdp_app PROPERTIES AUTOMOC ON)
 target_include_directories(fdp_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(fdp_app PUBLIC fdp_views fdp_assist PRIVATE fdp_import)
+target_link_libraries(fdp_app PUBLIC fdp_views fdp_assist PRIVATE fdp_import fdp_detect)
 target_compile_definitions(fdp_app PRIVATE FDP_SOURCE_GUIDE_FACES="${PROJECT_SOURCE_DIR}/guide_faces")
 
 add_executable(fdpedit main.cpp)

@@ -78,6 +78,9 @@ EditorActions::EditorActions(QObject* parent)
                    QObject::tr("The guide face proposes every undefined point; Enter accepts the current one"),
                    {QKeySequence(Qt::Key_G)}, "suggest");
     suggest->setCheckable(true);
+    detect = make(parent, QObject::tr("&Detect points"),
+                  QObject::tr("Find the face on the model and propose every point from it; press again to cancel"),
+                  {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_D)});
     acceptAllSuggestions = make(parent, QObject::tr("Accept all su&ggestions"),
                                 QObject::tr("Define every undefined point at its suggestion (one undo step)"),
                                 {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Return)});
@@ -202,6 +205,7 @@ QList<QAction*> EditorActions::all() const
             validate,
             stepOrder,
             suggest,
+            detect,
             acceptAllSuggestions,
             acceptGroupSuggestions,
             mirrorPoint,

@@ -36,6 +36,7 @@ struct EditorActions {
     QAction* stepOrder;
 
     QAction* suggest;
+    QAction* detect;
     QAction* acceptAllSuggestions;
     QAction* acceptGroupSuggestions;
     QAction* mirrorPoint;

@@ -4,6 +4,7 @@
 #include "lip_mode_controller.h"
 #include "live_reload_controller.h"
 #include "suggestion_controller.h"
+#include "detection_controller.h"
 #include "point_markers.h"
 #include "model_export_controller.h"
 #include "points_file_controller.h"
@@ -215,7 +216,8 @@ void MainWindow::createMenus()
     points->addAction(a.autoAccept);
     points->addAction(a.stepOrder);
     points->addSeparator();
-    for (QAction* action : {a.suggest, a.acceptAllSuggestions, a.acceptGroupSuggestions, a.mirrorPoint, a.mirrorSide})
+    for (QAction* action :
+         {a.suggest, a.detect, a.acceptAllSuggestions, a.acceptGroupSuggestions, a.mirrorPoint, a.mirrorSide})
         points->addAction(action);
     points->addSeparator();
     points->addAction(a.validate);
@@ -375,6 +377,7 @@ void MainWindow::applyPreferences()
     m_viewport->setNavigationStyle(m_preferences.trackball ? render::NavigationStyle::Trackball
                                                            : render::NavigationStyle::Turntable);
     m_liveReload->setEnabled(m_preferences.liveReload);
+    m_detection->setPredictorPath(m_preferences.predictor);
 }
 
 void MainWindow::connectPointActions()
@@ -440,6 +443,9 @@ void MainWindow::connectPointActions()
     connect(m_suggestions, &SuggestionController::suggestionsChanged, this, &MainWindow::updateMarkers);
     connect(m_suggestions, &SuggestionController::message, this,
             [this](const QString& text) { statusBar()->showMessage(text, 8000); });
+    connect(m_suggestions, &SuggestionController::suggestionsChanged, this, &MainWindow::updatePointLabel);
+    m_detection = new DetectionController(m_document, m_guide, m_suggestions, m_messages, statusBar(), a.detect, this);
+    connect(m_detection, &DetectionController::showMessages, this, &MainWindow::showMessages);
 
     m_lipMode = new LipModeController(m_document, m_viewport, a, m_guideDock, m_lipDock, this);
     m_lipPanel->setActions({a.assignUpper, a.assignLower, a.selectUndecided, a.clearSelection, a.frameMouth,
@@ -508,9 +514,14 @@ void MainWindow::updatePointLabel()
     QString hint;
     if (!m_document->model())
         hint = QString();
-    else if (const std::optional<VertexRef> candidate = m_document->candidate())
-        hint = tr("candidate %1.%2: Enter accepts").arg(candidate->surface).arg(candidate->vertex);
-    else if (m_document->needsAttention(id))
+    else if (const std::optional<VertexRef> candidate = m_document->candidate()) {
+        const QString suggested = m_suggestions ? m_suggestions->describeCandidate() : QString();
+        hint = suggested.isEmpty() ? tr("candidate %1.%2: Enter accepts").arg(candidate->surface).arg(candidate->vertex)
+                                   : tr("suggested %1.%2 (%3): Enter accepts")
+                                         .arg(candidate->surface)
+                                         .arg(candidate->vertex)
+                                         .arg(suggested);
+    } else if (m_document->needsAttention(id))
         hint = tr("needs re-positioning: click its vertex");
     else if (const FeaturePoint* p = m_document->point(id))
         hint = tr("on %1.%2").arg(p->surface).arg(p->vertex);
@@ -599,6 +610,7 @@ void MainWindow::openModel(const QString& path, const QString& pointsPath)
     if (!m_pointsFile->maybeSave())
         return;
     m_pendingPoints = pointsPath;
+    m_detection->cancel();
     m_progress->setValue(0);
     m_progress->show();
     m_cancel->show();
@@ -765,6 +777,7 @@ void MainWindow::closeEvent(QCloseEvent* event)
         return;
     }
     m_loader->cancel();
+    m_detection->cancel();
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());
     settings.setValue("window/state", saveState());

@@ -25,6 +25,7 @@ class PointsFileController;
 class ModelExportController;
 class LipModeController;
 class SuggestionController;
+class DetectionController;
 class LiveReloadController;
 class LipPanel;
 class Autosave;
@@ -57,6 +58,7 @@ public:
     ModelExportController* modelExport() const { return m_modelExport; }
     LipModeController* lipMode() const { return m_lipMode; }
     SuggestionController* suggestions() const { return m_suggestions; }
+    DetectionController* detection() const { return m_detection; }
     LiveReloadController* liveReload() const { return m_liveReload; }
     LipPanel* lipPanel() const { return m_lipPanel; }
     Autosave* autosave() const { return m_autosave; }
@@ -116,6 +118,7 @@ private:
     ModelExportController* m_modelExport;
     LipModeController* m_lipMode = nullptr;
     SuggestionController* m_suggestions = nullptr;
+    DetectionController* m_detection = nullptr;
     LiveReloadController* m_liveReload = nullptr;
     LipPanel* m_lipPanel = nullptr;
     QDockWidget* m_guideDock = nullptr;
