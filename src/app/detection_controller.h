@@ -48,7 +48,7 @@ public:
     void cancel();
     // The last detection's close-up with its landmarks drawn (null before the first face found).
     const QImage& picture() const { return m_picture; }
-    // Opens the picture in a small window of its own.
+    // Opens the picture, cropped to the face and a margin, in a small window of its own.
     void showPicture();
 
 signals:
@@ -84,6 +84,7 @@ private:
     std::shared_ptr<const detect::LandmarkModel> m_landmarks;  // read once, kept
     std::string m_landmarksPath;                               // the file it was read from
     QImage m_picture;
+    QRect m_pictureFace;  // the part of it the dialog shows
 
     std::thread m_worker;
     std::shared_ptr<std::atomic<bool>> m_cancel;
