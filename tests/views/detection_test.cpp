@@ -196,5 +196,24 @@ TEST_F(DetectionTest, ASecondPressCancelsAndClosingTheWindowWhileRunningDoesNotH
     EXPECT_LT(clock.elapsed(), 10000) << "the worker stops at its next step and is joined";
 }
 
+TEST_F(DetectionTest, AMissingPredictorIsNamedWithItsPackageAndThePreference)
+{
+    const QByteArray saved = qgetenv("FDP_DLIB_PREDICTOR");
+    qputenv("FDP_DLIB_PREDICTOR", dir->filePath("no-such-predictor.dat").toLocal8Bit());
+    QSignalSpy finished(window->detection(), &DetectionController::finished);
+    pressDetect();
+    if (saved.isEmpty())
+        qunsetenv("FDP_DLIB_PREDICTOR");
+    else
+        qputenv("FDP_DLIB_PREDICTOR", saved);
+    ASSERT_EQ(finished.size(), 1);
+    EXPECT_FALSE(finished.front().front().toBool());
+    EXPECT_FALSE(window->detection()->isRunning());
+    const QStringList said = messages().filter("libdlib-data");
+    ASSERT_EQ(said.size(), 1) << messages().join("\n").toStdString();
+    EXPECT_TRUE(said.front().contains("Preferences > Landmark predictor"));
+    EXPECT_TRUE(document->points().points.empty());
+}
+
 }  // namespace
 }  // namespace fdp
