@@ -303,8 +303,8 @@ void DetectionController::reportFound(const Outcome& outcome)
     const detect::FaceLandmarks& box = search.face;
     const float side = 1.6f * std::max(box.right - box.left, box.bottom - box.top);
     const QPointF centre(0.5 * (box.left + box.right), 0.5 * (box.top + box.bottom));
-    m_pictureFace = QRectF(centre.x() - 0.5 * side, centre.y() - 0.5 * side, side, side).toAlignedRect() &
-                    m_picture.rect();
+    m_pictureFace =
+        QRectF(centre.x() - 0.5 * side, centre.y() - 0.5 * side, side, side).toAlignedRect() & m_picture.rect();
 
     std::size_t landmarks = 0, guide = 0, low = 0;
     for (const detect::PlacedPoint& p : placement.points) {
@@ -364,8 +364,8 @@ void DetectionController::showPicture()
     dialog->setWindowTitle(tr("What was detected"));
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     auto* picture = new QLabel(dialog);
-    picture->setPixmap(QPixmap::fromImage(m_picture.copy(m_pictureFace).scaled(600, 600, Qt::KeepAspectRatio,
-                                                                                  Qt::SmoothTransformation)));
+    picture->setPixmap(QPixmap::fromImage(
+        m_picture.copy(m_pictureFace).scaled(600, 600, Qt::KeepAspectRatio, Qt::SmoothTransformation)));
     auto* legend = new QLabel(tr("The close-up the landmarks were found on. Green: a landmark that is the point; "
                                  "yellow: near it; orange: on the silhouette (where it lands on the mesh depends on "
                                  "the view); white: the other landmarks."),
