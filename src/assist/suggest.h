@@ -21,6 +21,7 @@
 #include <memory>
 #include <mutex>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace fdp::assist {
@@ -94,6 +95,9 @@ struct Suggestion {
     // face sizes); -1 without the registration or with no pair there.
     float surfaceResidual = -1.0f;
     Doubt doubt = Doubt::None;  // when lowConfidence: the factor that lowered it most
+    // Why the confidence is what it is, for the artist, when the maker of the suggestion says (a detection:
+    // "landmark on the silhouette"); suggest() leaves it empty.
+    std::string reason;
 
     // As a .fdp point at `position` on `vertex`.
     FeaturePoint toFeaturePoint() const;
