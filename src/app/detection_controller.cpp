@@ -51,15 +51,6 @@ namespace {
 constexpr int kStatusTime = 15000;  // ms: a summary that names points takes a while to read
 constexpr int kPictureRole = Qt::UserRole + 17;
 
-// The points the artist has accepted: defined and on a vertex of the model (flagged ones are not accepted).
-FdpFile acceptedPoints(const Document& document)
-{
-    FdpFile accepted;
-    for (const FeaturePoint& p : document.points().points)
-        if (!document.needsAttention(p.id()))
-            accepted.points.push_back(p);
-    return accepted;
-}
 
 // The placement as suggestions for what the artist has not given: the SuggestionController shows and accepts
 // them as it does the guide face's.

@@ -44,7 +44,9 @@ std::shared_ptr<SuggestionController::Engine> makeEngine(std::shared_ptr<const L
     return e;
 }
 
-// The points the artist has accepted: defined and on a vertex of the model (flagged ones are not accepted).
+
+}  // namespace
+
 FdpFile acceptedPoints(const Document& document)
 {
     FdpFile accepted;
@@ -53,8 +55,6 @@ FdpFile acceptedPoints(const Document& document)
             accepted.points.push_back(p);
     return accepted;
 }
-
-}  // namespace
 
 SuggestionController::SuggestionController(Document* document, GuideView* guide, const EditorActions& actions,
                                            QWidget* window)

@@ -20,6 +20,10 @@ class GuideView;
 struct EditorActions;
 struct LoadedModel;
 
+// The points the artist has accepted: defined and on a vertex of the model (flagged ones are not accepted). The
+// suggestions and the detection start from them.
+FdpFile acceptedPoints(const Document& document);
+
 // Assisted placement in the window (issue 6): while "Suggest points" is on, every undefined point has a
 // suggestion from the guide face and the points accepted so far, shown as a ghost marker; the current point's
 // suggestion is its candidate, so Enter accepts it. Suggestions are recomputed on a worker thread after every
