@@ -57,6 +57,7 @@ public:
     // `hint` (Newton's method on the design parameters).
     vec3 atXY(float x, float y, const vec3& hint) const { return solve(0, 1, {x, y}, hint); }
     vec3 atYZ(float y, float z, const vec3& hint) const { return solve(1, 2, {y, z}, hint); }
+    vec3 atXZ(float x, float z, const vec3& hint) const { return solve(0, 2, {x, z}, hint); }
 
 private:
     vec3 solve(int c0, int c1, glm::vec2 target, const vec3& hint) const
@@ -167,8 +168,15 @@ void addSkinLandmarks(const SkinShape& s, std::vector<RawLandmark>& out)
         // Chin corners: between the lower lip's side midpoints and the lip corners, halfway down the chin.
         const float cx = 0.5f * (0.5f * (p83.x + p82.x) + p83.x);
         const float cy = 0.5f * (p210.y + p21.y);
-        add("2.11", loc.atXY(cx, cy, {cx, cy, p210.z}));
-        add("2.12", loc.atXY(-cx, cy, {-cx, cy, p210.z}));
+        // On the chin's front. A narrower chin has no front at (cx, cy): the skin point there is on its underside,
+        // 4 cm further back (variants 1, 3, 7, 8). Then the front point at cx level with the bottom of the chin's
+        // depth is taken.
+        const auto front = [&](float x) {
+            const vec3 p = loc.atXY(x, cy, {x, cy, p210.z});
+            return p.z >= p21.z - 0.1f * (p210.z - p21.z) ? p : loc.atXZ(x, p21.z, {x, cy, p21.z});
+        };
+        add("2.11", front(cx));
+        add("2.12", front(-cx));
     }
     // Jaw angles (gonion), on the sides below the ears.
     for (float side : {1.0f, -1.0f}) {

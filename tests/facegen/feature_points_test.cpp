@@ -123,6 +123,26 @@ TEST(FacePoints, EarsAreWhereEarsBelong)
     EXPECT_GT(p("10.3").x, p("10.7").x + 0.5f * cm);
 }
 
+// The chin corners lie on the chin's front, between the chin boss and the bottom of the chin in depth, on every
+// variant: narrower chins once had them on the chin's underside, 4 cm back (variants 1, 3, 7, 8).
+TEST(FacePoints, ChinCornersAreOnTheChinsFront)
+{
+    const float cm = 0.25f / 23.3f;
+    for (int variant = 0; variant < 12; ++variant) {
+        FaceOptions o;
+        o.variant = variant;
+        o.targetVertices = 3000;
+        const FaceModel m = generateFace(o);
+        const auto p = [&](const char* id) { return vertexOf(m, id); };
+        for (const char* corner : {"2.11", "2.12"}) {
+            EXPECT_GT(p(corner).z, p("2.1").z - 0.3f * cm) << "variant " << variant << ", " << corner;
+            EXPECT_LT(p(corner).z, p("2.10").z) << "variant " << variant << ", " << corner;
+            EXPECT_GT(p(corner).y, p("2.1").y) << "variant " << variant << ", " << corner;
+            EXPECT_LT(p(corner).y, p("2.10").y) << "variant " << variant << ", " << corner;
+        }
+    }
+}
+
 TEST(FacePoints, HairCoversTheTopOfTheSkull)
 {
     const FaceModel m = generateFace(FaceOptions{});
