@@ -1,9 +1,12 @@
 #include "suggest.h"
 
+#include "assist/part_presence.h"
+
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -28,6 +31,10 @@ constexpr float kHalfAnchor = 1.0f;
 constexpr float kCoveredWithin = 0.025f;
 constexpr double kCoveredCosine = 0.5;
 constexpr float kAbsentCoverage = 0.5f;
+// ... and then only when it claims less than this share of the target, relative to its share of the guide
+// (part_presence.h), target vertices within kClaimReach face sizes.
+constexpr float kAbsentClaim = 0.5f;
+constexpr float kClaimReach = 0.05f;
 // A surface whose votes are at least this share is matched beyond doubt.
 constexpr float kSureSurfaceShare = 0.6f;
 
@@ -471,6 +478,7 @@ Suggestions SuggestionEngine::suggest(const FdpFile& accepted, std::span<const W
 
     std::vector<Pending> pending;
     std::map<std::pair<int, int>, float> coverages;  // per (guide surface, connected part)
+    std::optional<PartPresence> presence;            // made when a part's coverage is in doubt
     for (const GuidePoint& g : s.guidePoints) {
         if (std::find(anchors.acceptedIds.begin(), anchors.acceptedIds.end(), g.id) != anchors.acceptedIds.end())
             continue;
@@ -488,6 +496,15 @@ Suggestions SuggestionEngine::suggest(const FdpFile& accepted, std::span<const W
                                                           part.first, part.second, s.targetIndex, registration, aligned,
                                                           result.faceSize)).first;
                 covered = it->second;
+                // Few of the part's vertices found the target's surface: it may be missing there, or only
+                // shaped otherwise (another ear, a tongue fitted loosely). The target's side decides.
+                if (covered < kAbsentCoverage) {
+                    if (!presence)
+                        presence.emplace(s.guideIndex, s.components, guideSurfaces, s.targetIndex, aligned,
+                                         kClaimReach * result.faceSize);
+                    if (presence->ratio(part.first, part.second) >= kAbsentClaim)
+                        covered = 1.0f;
+                }
             }
             if (isAbsent(p, s.targetIndex, options, covered, result))
                 continue;

@@ -178,6 +178,31 @@ TEST_F(FdptoolDetect, BackOfTheHeadOnlyIsNoFace)
     EXPECT_FALSE(std::filesystem::exists(dir / "back-out.fdp"));
 }
 
+// The realistic head of ../shared/data (skipped without it): ears, tongue and teeth are found present (the guide's
+// registered parts once claimed too little of them and 17 points were left undefined), only 11.5 (hair
+// thickness; the head is bald) is undefined, and the placed points are near the truth placed by eye.
+TEST_F(FdptoolDetect, TheRealisticHeadHasEveryPartButHair)
+{
+    const std::filesystem::path head = std::filesystem::path(FDP_SHARED_DATA_DIR) / "makehuman-head.wrl";
+    if (!std::filesystem::exists(head))
+        GTEST_SKIP() << head << " is not here";
+    const ToolRun r = runFdptool("detect " + quoted(head) + " -o " + quoted(dir / "head.fdp"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_NE(r.out.find("1 undefined"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("11.5\tundefined"), std::string::npos) << r.out;
+    const FdpFile out = readFdpFile((dir / "head.fdp").string()).file;
+    const FdpFile truth = readFdpFile(std::string(FDP_SOURCE_DIR) + "/tests/data/fdp/makehuman-head-truth.fdp").file;
+    const float size = glm::length(at(*truth.find({3, 5})) - at(*truth.find({2, 1})));
+    std::vector<float> errors;
+    for (const FeaturePoint& t : truth.points) {
+        const FeaturePoint* p = out.find(t.id());
+        ASSERT_NE(p, nullptr) << formatFeaturePointId(t.id()) << " undefined";
+        errors.push_back(glm::length(at(*p) - at(t)) / size);
+    }
+    std::sort(errors.begin(), errors.end());
+    EXPECT_LT(errors[errors.size() / 2], 0.05f);
+}
+
 TEST_F(FdptoolDetect, AMissingPredictorIsNamed)
 {
     makeFace("nopredictor", 0, "0,0,0");
