@@ -471,7 +471,12 @@ Suggestions SuggestionEngine::suggest(const FdpFile& accepted, std::span<const W
             alignedFrom.push_back(aligned(p.from));
             to.push_back(p.to);
         }
-    const Warp warp(alignedFrom, to, options.warp);
+    // After a registration the warp only mends what is left at the exact anchors, near them: the registration
+    // is right away from them (a thin-plate spline carried three given points' leftovers over the whole head).
+    WarpOptions warpOptions = options.warp;
+    if (result.registered && options.correctionWidth > 0.0f)
+        warpOptions.localWidth = double(options.correctionWidth * result.faceSize);
+    const Warp warp(alignedFrom, to, warpOptions);
     result.warpPairs = int(alignedFrom.size());
     const auto map = [&](const glm::dvec3& p) { return warp.apply(aligned(p)); };
     result.surfaces = matchSurfaces(s.guideIndex, s.targetIndex, map, guideSurfaces);

@@ -52,6 +52,10 @@ struct SuggestOptions {
     // With the registration, a point whose registered place lies farther than this (in face sizes) from every
     // target surface does not exist on the target (ears on a face mask): it goes to Suggestions::absent.
     float absentBeyond = 0.08f;
+    // With the registration, the warp through the exact anchors is local: a Gaussian of this width (face
+    // sizes); 0 keeps the thin-plate spline. Measured on the placement and detection benchmarks: 0.3 lowered the
+    // p90 with 6 accepted from 3.68% to 3.40%, with 3 given (detection) from 6.19% to 5.72%.
+    float correctionWidth = 0.3f;
 };
 
 // A point known on the target with some certainty, e.g. from a landmark detector: it steers the alignment and

@@ -42,6 +42,10 @@ Warp::Warp(std::span<const glm::dvec3> from, std::span<const glm::dvec3> to, con
         m_translation = meanShift;
         return;
     }
+    if (options.localWidth > 0.0) {
+        solveLocal(from, to, options);
+        return;
+    }
     const bool affine = options.affine && spansSpace(from);
     const int polynomial = affine ? 4 : 1;
     const int size = int(n) + polynomial;
@@ -83,9 +87,45 @@ Warp::Warp(std::span<const glm::dvec3> from, std::span<const glm::dvec3> to, con
     }
 }
 
+void Warp::solveLocal(std::span<const glm::dvec3> from, std::span<const glm::dvec3> to, const WarpOptions& options)
+{
+    const std::size_t n = from.size();
+    const int size = int(n);
+    const double k = 1.0 / (2.0 * options.localWidth * options.localWidth);
+    std::vector<double> a(n * n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = 0; j < n; ++j) {
+            const glm::dvec3 d = from[i] - from[j];
+            a[i * n + j] = std::exp(-k * glm::dot(d, d));
+        }
+        a[i * n + i] += options.smoothing;
+    }
+    std::vector<double> solution[3];
+    for (int axis = 0; axis < 3; ++axis) {
+        std::vector<double> b(n);
+        for (std::size_t i = 0; i < n; ++i)
+            b[i] = (to[i] - from[i])[axis];
+        if (!solveLinear(a, b, size, solution[axis]))
+            return;  // coincident pairs: the identity
+    }
+    m_localWidth = options.localWidth;
+    m_centres.assign(from.begin(), from.end());
+    m_weights.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+        m_weights[i] = {solution[0][i], solution[1][i], solution[2][i]};
+}
+
 glm::dvec3 Warp::apply(const glm::dvec3& p) const
 {
     glm::dvec3 shift = m_translation + m_linear * p;
+    if (m_localWidth > 0.0) {
+        const double k = 1.0 / (2.0 * m_localWidth * m_localWidth);
+        for (std::size_t i = 0; i < m_centres.size(); ++i) {
+            const glm::dvec3 d = p - m_centres[i];
+            shift += m_weights[i] * std::exp(-k * glm::dot(d, d));
+        }
+        return p + shift;
+    }
     for (std::size_t i = 0; i < m_centres.size(); ++i)
         shift += m_weights[i] * glm::length(p - m_centres[i]);
     return p + shift;

@@ -20,6 +20,10 @@ struct WarpOptions {
     // few points of the face's front can shear the back of the head; the similarity fitted before the warp
     // already carries the global part.
     bool affine = true;
+    // > 0: a local correction instead: a Gaussian kernel of this width (model units), no polynomial part, so the
+    // shift at the pairs fades to nothing a few widths away. For the leftovers of a surface registration, which
+    // is right away from its anchors.
+    double localWidth = 0.0;
 };
 
 class Warp {
@@ -34,10 +38,13 @@ public:
     bool identity() const { return m_centres.empty() && m_translation == glm::dvec3(0.0); }
 
 private:
+    void solveLocal(std::span<const glm::dvec3> from, std::span<const glm::dvec3> to, const WarpOptions& options);
+
     std::vector<glm::dvec3> m_centres;
     std::vector<glm::dvec3> m_weights;
     glm::dmat3 m_linear{0.0};  // displacement's linear part; 0 without an affine part
     glm::dvec3 m_translation{0.0};
+    double m_localWidth = 0.0;  // > 0: Gaussian kernel
 };
 
 }  // namespace fdp::assist

@@ -50,9 +50,10 @@ struct PlacementOptions {
     // jaw line but the chin) are placed by the guide, which the registration fits to the head's own shape.
     float anchorWeight = 0.5f;
     // A landmark's pull on the registration (times its tag's weight and the detector's clarity); 1 would hold
-    // the registration at it. Measured on the generated faces: 0.1 median 2.4% / p90 7.4%, 0.5 3.6% / 11%,
-    // 1 5.6% / 21% (landmarks held exactly: 5.0% / 18%).
-    double landmarkWeight = 0.1;
+    // the registration at it. Measured on the 5 upright generated faces, no point given: 0.01 median 1.9% / p90
+    // 5.6%, 0.03 2.2% / 5.6%, 0.1 2.4% / 7.4%, 0.5 3.6% / 11%, 1 5.6% / 21% (landmarks held exactly: 5.0% /
+    // 18%); with none at all the realistic head is not found (63%). 0.03: the realistic head at its best (3.5%).
+    double landmarkWeight = 0.03;
 };
 
 Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& search, const FdpFile& given,

@@ -55,6 +55,20 @@ TEST(Warp, SmoothingPassesNearRatherThanThrough)
     EXPECT_GT(smoothError, 1e-4);
 }
 
+// A local correction passes through its pairs too, but its shift fades with distance: a few widths away the
+// warp is the identity, where a thin-plate spline keeps shifting.
+TEST(Warp, ALocalCorrectionFadesAwayFromItsPairs)
+{
+    const std::vector<glm::dvec3> to = bent();
+    const Warp local(kFrom, to, {.smoothing = 0.0, .affine = false, .localWidth = 0.3});
+    for (std::size_t i = 0; i < kFrom.size(); ++i)
+        EXPECT_LT(glm::length(local.apply(kFrom[i]) - to[i]), 1e-9);
+    const glm::dvec3 far(6.0, -5.0, 4.0);
+    EXPECT_LT(glm::length(local.apply(far) - far), 1e-9);
+    const Warp spline(kFrom, to, {.smoothing = 0.0, .affine = false});
+    EXPECT_GT(glm::length(spline.apply(far) - far), 1e-3);
+}
+
 TEST(Warp, FewOrNoPairs)
 {
     EXPECT_TRUE(Warp().identity());
