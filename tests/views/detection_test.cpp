@@ -28,6 +28,8 @@
 
 #include <gtest/gtest.h>
 
+#include "generated_face_file.h"
+
 namespace fdp {
 namespace {
 
@@ -37,19 +39,11 @@ class DetectionTest : public ::testing::Test {
 protected:
     static void SetUpTestSuite()
     {
-        dir = new QTemporaryDir;
-        facegen::FaceOptions options;
-        options.targetVertices = 8000;
-        options.variant = 3;
-        options.rotationDegrees = {0.0f, 15.0f, 0.0f};
-        face = new facegen::FaceModel(facegen::generateFace(options));
-        ASSERT_TRUE(facegen::writeVrmlFile(*face, dir->filePath("face.wrl").toStdString()));
+        file = new views_test::GeneratedFaceFile(8000, 3, {0.0f, 15.0f, 0.0f});
+        ASSERT_TRUE(file->written);
+        face = &file->model;
     }
-    static void TearDownTestSuite()
-    {
-        delete face;
-        delete dir;
-    }
+    static void TearDownTestSuite() { delete file; }
 
     void SetUp() override
     {
@@ -62,7 +56,7 @@ protected:
         ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
         QApplication::setActiveWindow(window.get());
         QSignalSpy opened(window.get(), &MainWindow::modelOpened);
-        window->openModel(dir->filePath("face.wrl"));
+        window->openModel(file->dir.filePath("face.wrl"));
         ASSERT_TRUE(opened.wait(20000));
         document = window->document();
         QElapsedTimer clock;
@@ -88,13 +82,7 @@ protected:
     // Distance from a defined point to the generator's true position, in percent of |3.5 - 2.1|.
     float errorPercent(const char* id) const
     {
-        const FeaturePoint* p = document->point(*parseFeaturePointId(id));
-        if (!p)
-            return 1e9f;
-        const float unit = glm::distance(face->landmark("3.5")->position, face->landmark("2.1")->position);
-        return 100.0f *
-               glm::distance(glm::vec3(p->position.x, p->position.y, p->position.z), face->landmark(id)->position) /
-               unit;
+        return file->errorPercent(document->point(*parseFeaturePointId(id)), id);
     }
 
     // Waits until the detection has read its predictor and is drawing the model.
@@ -111,14 +99,14 @@ protected:
         return false;
     }
 
-    static QTemporaryDir* dir;
-    static facegen::FaceModel* face;
+    static views_test::GeneratedFaceFile* file;
+    static const facegen::FaceModel* face;
     std::unique_ptr<MainWindow> window;
     Document* document = nullptr;
 };
 
-QTemporaryDir* DetectionTest::dir = nullptr;
-facegen::FaceModel* DetectionTest::face = nullptr;
+views_test::GeneratedFaceFile* DetectionTest::file = nullptr;
+const facegen::FaceModel* DetectionTest::face = nullptr;
 
 TEST_F(DetectionTest, DetectProposesEveryPointAndAcceptAllIsOneUndoStep)
 {
@@ -199,7 +187,7 @@ TEST_F(DetectionTest, ASecondPressCancelsAndClosingTheWindowWhileRunningDoesNotH
 TEST_F(DetectionTest, AMissingPredictorIsNamedWithItsPackageAndThePreference)
 {
     const QByteArray saved = qgetenv("FDP_DLIB_PREDICTOR");
-    qputenv("FDP_DLIB_PREDICTOR", dir->filePath("no-such-predictor.dat").toLocal8Bit());
+    qputenv("FDP_DLIB_PREDICTOR", file->dir.filePath("no-such-predictor.dat").toLocal8Bit());
     QSignalSpy finished(window->detection(), &DetectionController::finished);
     pressDetect();
     if (saved.isEmpty())

@@ -25,6 +25,8 @@
 
 #include <gtest/gtest.h>
 
+#include "generated_face_file.h"
+
 #include <glm/geometric.hpp>
 
 #include <functional>
@@ -37,21 +39,15 @@ class PointWorkflowTest : public ::testing::Test {
 protected:
     static void SetUpTestSuite()
     {
-        dir = new QTemporaryDir;
-        facegen::FaceOptions options;
-        options.targetVertices = 4000;
-        face = new facegen::FaceModel(facegen::generateFace(options));
-        ASSERT_TRUE(facegen::writeVrmlFile(*face, dir->filePath("face.wrl").toStdString()));
+        file = new views_test::GeneratedFaceFile(4000, 0, {0.0f, 0.0f, 0.0f});
+        ASSERT_TRUE(file->written);
+        face = &file->model;
     }
-    static void TearDownTestSuite()
-    {
-        delete face;
-        delete dir;
-    }
+    static void TearDownTestSuite() { delete file; }
 
     void SetUp() override
     {
-        QFile::remove(dir->filePath("face.fdp"));
+        QFile::remove(file->dir.filePath("face.fdp"));
         open();
     }
 
@@ -65,7 +61,7 @@ protected:
         // active window: set it directly.
         QApplication::setActiveWindow(window.get());
         QSignalSpy opened(window.get(), &MainWindow::modelOpened);
-        window->openModel(dir->filePath("face.wrl"));
+        window->openModel(file->dir.filePath("face.wrl"));
         ASSERT_TRUE(opened.wait(20000)) << "the model did not load";
         view = window->viewport();
         document = window->document();
@@ -102,15 +98,15 @@ protected:
         return {expected.surface, expected.vertex};
     }
 
-    static QTemporaryDir* dir;
-    static facegen::FaceModel* face;
+    static views_test::GeneratedFaceFile* file;
+    static const facegen::FaceModel* face;
     std::unique_ptr<MainWindow> window;
     ViewportWidget* view = nullptr;
     Document* document = nullptr;
 };
 
-QTemporaryDir* PointWorkflowTest::dir = nullptr;
-facegen::FaceModel* PointWorkflowTest::face = nullptr;
+views_test::GeneratedFaceFile* PointWorkflowTest::file = nullptr;
+const facegen::FaceModel* PointWorkflowTest::face = nullptr;
 
 TEST_F(PointWorkflowTest, ClickAndEnterDefineThePointAndStepOn)
 {
@@ -135,7 +131,7 @@ TEST_F(PointWorkflowTest, SavedPointsComeBackWithTheModel)
 {
     const std::map<std::string, VertexRef> placed = {
         {"9.3", place("9.3")}, {"2.10", place("2.10")}, {"4.1", place("4.1")}};
-    const QString saved = dir->filePath("face.fdp");
+    const QString saved = file->dir.filePath("face.fdp");
     whenShown<QFileDialog>([saved](QFileDialog* dialog) {
         EXPECT_EQ(QFileInfo(dialog->selectedFiles().value(0)).fileName(), QStringLiteral("face.fdp"))
             << "the suggested name is the model's, beside it";
@@ -170,14 +166,14 @@ TEST_F(PointWorkflowTest, ClosingWithUnsavedPointsAsksAndCancelKeepsThem)
 
     whenShown<QMessageBox>([](QMessageBox* box) { box->button(QMessageBox::Discard)->click(); });
     EXPECT_TRUE(window->close());
-    EXPECT_FALSE(QFileInfo::exists(dir->filePath("face.fdp"))) << "discard writes nothing";
+    EXPECT_FALSE(QFileInfo::exists(file->dir.filePath("face.fdp"))) << "discard writes nothing";
 }
 
 TEST_F(PointWorkflowTest, OpeningAnotherModelAsksFirst)
 {
     place("9.3");
     whenShown<QMessageBox>([](QMessageBox* box) { box->button(QMessageBox::Cancel)->click(); });
-    window->openModel(dir->filePath("face.wrl"));
+    window->openModel(file->dir.filePath("face.wrl"));
     EXPECT_NE(document->point({9, 3}), nullptr) << "cancel keeps the points and the model";
     EXPECT_FALSE(window->loader()->isRunning());
 }
