@@ -196,8 +196,8 @@ int runAccuracy(bool points)
     const std::vector<FeaturePointId> three = {{3, 5}, {3, 6}, {2, 1}};
     const std::vector<FeaturePointId> six = {{3, 5}, {3, 6}, {9, 3}, {8, 3}, {8, 4}, {2, 1}};
     std::printf("| face | none given: median / p90 | 3 given | 6 given |\n| --- | --- | --- | --- |\n");
-    Errors all[3];
-    const auto run = [&](const std::string& name, const vrml::Scene& scene, const FdpFile& truth) {
+    Errors all[3], generated[3];
+    const auto run = [&](const std::string& name, const vrml::Scene& scene, const FdpFile& truth, Errors* also) {
         Errors e[3];
         const FdpFile given[3] = {FdpFile{}, only(truth, three), only(truth, six)};
         for (int k = 0; k < 3; ++k) {
@@ -208,6 +208,8 @@ int runAccuracy(bool points)
             }
             e[k] = compare(o.placement, truth, given[k]);
             all[k].points.insert(all[k].points.end(), e[k].points.begin(), e[k].points.end());
+            if (also)
+                also[k].points.insert(also[k].points.end(), e[k].points.begin(), e[k].points.end());
         }
         printRow(name, e[0], e[1], e[2], points);
     };
@@ -216,14 +218,16 @@ int runAccuracy(bool points)
             continue;
         FdpFile truth;
         const std::string path = writeCase(c, truth);
-        run(c.name, *import::loadModel(path).scene, truth);
+        run(c.name, *import::loadModel(path).scene, truth, generated);
     }
     const std::string head = FDP_SHARED_DATA "/makehuman-head.wrl";
     const std::string headTruth = FDP_SOURCE_DIR "/tests/data/fdp/makehuman-head-truth.fdp";
     if (std::filesystem::exists(head) && std::filesystem::exists(headTruth))
-        run("realistic head", *import::loadModel(head).scene, readFdpFile(headTruth).file);
-    for (Errors& e : all)
-        std::sort(e.points.begin(), e.points.end());
+        run("realistic head", *import::loadModel(head).scene, readFdpFile(headTruth).file, nullptr);
+    for (Errors* set : {all, generated})
+        for (int k = 0; k < 3; ++k)
+            std::sort(set[k].points.begin(), set[k].points.end());
+    printRow("**generated faces**", generated[0], generated[1], generated[2], false);
     printRow("**all**", all[0], all[1], all[2], false);
     return 0;
 }

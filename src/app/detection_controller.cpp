@@ -275,6 +275,8 @@ void DetectionController::onOutcome(unsigned generation, std::shared_ptr<Outcome
                                error.isEmpty() ? QString() : QStringLiteral(": ") + error));
     } else {
         reportFound(*outcome);
+        const detect::FaceSearch& s = *outcome->search;
+        emit faceFound({s.front.x, s.front.y, s.front.z}, {s.up.x, s.up.y, s.up.z});
     }
     emit finished(bool(outcome->placement));
 }

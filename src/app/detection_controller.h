@@ -2,6 +2,7 @@
 
 #include <QImage>
 #include <QObject>
+#include <QVector3D>
 #include <QString>
 
 #include <atomic>
@@ -56,6 +57,8 @@ signals:
     void finished(bool found);
     // The Messages panel has something the artist should see.
     void showMessages();
+    // A face was found looking along `front`, with `up` (world).
+    void faceFound(const QVector3D& front, const QVector3D& up);
 
 public:
     // What a run reads and what it brings back (defined in the .cpp).

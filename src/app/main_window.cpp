@@ -445,6 +445,7 @@ void MainWindow::connectPointActions()
             [this](const QString& text) { statusBar()->showMessage(text, 8000); });
     connect(m_suggestions, &SuggestionController::suggestionsChanged, this, &MainWindow::updatePointLabel);
     m_detection = new DetectionController(m_document, m_guide, m_suggestions, m_messages, statusBar(), a.detect, this);
+    connect(m_detection, &DetectionController::faceFound, m_viewport, &ViewportWidget::viewFaceFront);
     connect(m_detection, &DetectionController::showMessages, this, &MainWindow::showMessages);
 
     m_lipMode = new LipModeController(m_document, m_viewport, a, m_guideDock, m_lipDock, this);

@@ -217,6 +217,16 @@ void ViewportWidget::setViewPreset(render::ViewPreset preset)
     update();
 }
 
+void ViewportWidget::viewFaceFront(const QVector3D& front, const QVector3D& up)
+{
+    const glm::vec3 f(front.x(), front.y(), front.z()), u(up.x(), up.y(), up.z());
+    const glm::vec3 looking = m_camera.orientation() * glm::vec3(0.0f, 0.0f, -1.0f);
+    if (glm::length(f) == 0.0f || glm::dot(glm::normalize(looking), -glm::normalize(f)) > std::cos(0.5236f))
+        return;
+    m_camera.lookAlong(-f, u);
+    frameAll();
+}
+
 void ViewportWidget::toggleProjection()
 {
     m_camera.setProjection(m_camera.projection() == render::Projection::Perspective ? render::Projection::Orthographic

@@ -83,6 +83,9 @@ public:
     // Zooms in on the hovered vertex, else on the last one picked; does nothing when there is neither.
     void frameOnVertex();
     void setViewPreset(render::ViewPreset preset);
+    // Looks at the model's face from its front (a face frame found by detection: `front` is the way the face looks),
+    // framing the whole model, unless the view already looks at it within 30 degrees.
+    void viewFaceFront(const QVector3D& front, const QVector3D& up);
     void toggleProjection();
 
     // Whether a click now would test vertices against the rendered depth (solid and textured, no x-ray).

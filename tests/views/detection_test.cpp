@@ -144,6 +144,26 @@ TEST_F(DetectionTest, DetectProposesEveryPointAndAcceptAllIsOneUndoStep)
     EXPECT_EQ(document->points().points.size(), 0u) << "one Undo takes them all back";
 }
 
+// A Z-up face opened in the front view shows the top of the head; after Detect the view looks at the face.
+TEST_F(DetectionTest, TheViewTurnsToTheFaceOfAZUpModel)
+{
+    // -90 degrees about x: the face looks along +y, its up is -z.
+    const views_test::GeneratedFaceFile zUp(4000, 5, {-90.0f, 0.0f, 0.0f});
+    ASSERT_TRUE(zUp.written);
+    QSignalSpy opened(window.get(), &MainWindow::modelOpened);
+    window->openModel(zUp.path());
+    ASSERT_TRUE(opened.wait(20000));
+    const auto looking = [&] { return window->viewport()->camera().orientation() * glm::vec3(0.0f, 0.0f, -1.0f); };
+    EXPECT_LT(glm::dot(looking(), glm::vec3(0.0f, -1.0f, 0.0f)), 0.5f) << "the model opens in its own axes";
+    QSignalSpy finished(window->detection(), &DetectionController::finished);
+    pressDetect();
+    ASSERT_TRUE(finished.wait(kDetectTimeout));
+    ASSERT_TRUE(finished.front().front().toBool()) << messages().join("\n").toStdString();
+    EXPECT_GT(glm::dot(looking(), glm::vec3(0.0f, -1.0f, 0.0f)), 0.94f) << "looking at the face, within 20 degrees";
+    const glm::vec3 up = window->viewport()->camera().orientation() * glm::vec3(0.0f, 1.0f, 0.0f);
+    EXPECT_GT(glm::dot(up, glm::vec3(0.0f, 0.0f, -1.0f)), 0.94f) << "the face's up is the screen's up";
+}
+
 TEST_F(DetectionTest, CancelWhileRunningLeavesThePointsAsTheyWere)
 {
     const facegen::Landmark* tip = face->landmark("9.3");
