@@ -120,7 +120,9 @@ Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& 
     // The landmarks steer the guide's registration, held by the surfaces: dlib's landmarks are a few percent
     // off on faces unlike its training photographs, while the registered guide follows the face's own shape
     // (docs/automatic-detection.md has the measurements of both).
-    out.suggestions = engine.suggest(given, weighted, {});
+    assist::SuggestOptions suggestOptions;
+    suggestOptions.registration.samples = options.registrationSamples;
+    out.suggestions = engine.suggest(given, weighted, suggestOptions);
     for (const FeaturePoint& p : given.points)
         out.points.push_back({p, PointSource::Given, 1.0f, false, "given"});
     for (const assist::Suggestion& s : out.suggestions.points) {

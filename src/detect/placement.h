@@ -54,6 +54,10 @@ struct PlacementOptions {
     // 5.6%, 0.03 2.2% / 5.6%, 0.1 2.4% / 7.4%, 0.5 3.6% / 11%, 1 5.6% / 21% (landmarks held exactly: 5.0% /
     // 18%); with none at all the realistic head is not found (63%). 0.03: the realistic head at its best (3.5%).
     double landmarkWeight = 0.03;
+    // Vertices of each model in the registration (assist::RegistrationOptions::samples, 1500 for Suggest). On the
+    // 20 generated faces, none given: 1500 median 1.89% / p90 4.80%, 3000 0.61% / 4.13%; the realistic head
+    // 3.5% / 16% either way. Costs about 0.15 s more at 100k vertices, once per detection.
+    std::size_t registrationSamples = 3000;
 };
 
 Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& search, const FdpFile& given,

@@ -106,6 +106,16 @@ TEST_P(FdptoolDetectPose, FindsTheFaceAndKeepsLeftAndRight)
             << formatFeaturePointId(left) << " is on the wrong side";
         EXPECT_LT(glm::length(found - at(*truth.find(left))), 0.1f * size) << formatFeaturePointId(left);
     }
+    // Over every point: the goal of docs/automatic-detection.md (median under 2%, 90th percentile under 5% of
+    // |3.5 - 2.1|), with a margin for this coarser 6000-vertex face.
+    std::vector<float> errors;
+    for (const FeaturePoint& t : truth.points)
+        if (const FeaturePoint* p = out.file.find(t.id()))
+            errors.push_back(glm::length(at(*p) - at(t)) / size);
+    ASSERT_EQ(errors.size(), 84u);
+    std::sort(errors.begin(), errors.end());
+    EXPECT_LT(errors[errors.size() / 2], 0.025f);
+    EXPECT_LT(errors[errors.size() * 9 / 10], 0.06f);
 }
 
 INSTANTIATE_TEST_SUITE_P(Orientations, FdptoolDetectPose,
