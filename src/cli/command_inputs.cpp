@@ -110,4 +110,15 @@ std::vector<render::TextureImage> loadTextures(const vrml::Scene& scene, std::st
 }
 
 
+std::optional<GuideInput> loadGuide(const std::string& path, std::string_view command, std::ostream& err)
+{
+    std::optional<vrml::Scene> scene = loadModel(path, err);
+    if (!scene)
+        return std::nullopt;
+    std::optional<FdpFile> points = readPoints(fdpBeside(path), command, "nothing written", err);
+    if (!points)
+        return std::nullopt;
+    return GuideInput{std::move(*scene), std::move(*points)};
+}
+
 }  // namespace fdp::cli

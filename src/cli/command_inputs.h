@@ -30,6 +30,14 @@ std::string standardGuideFace();
 // NAME.fdp beside NAME.wrl or NAME.wrl.gz.
 std::string fdpBeside(const std::string& model);
 
+// A guide face: its scene and the points of GUIDE.fdp beside it; nullopt, after printing why, when either cannot be
+// read ("fdptool COMMAND: ... has errors; nothing written").
+struct GuideInput {
+    vrml::Scene scene;
+    FdpFile points;
+};
+std::optional<GuideInput> loadGuide(const std::string& path, std::string_view command, std::ostream& err);
+
 // The texture of each surface that fdptool decodes without Qt (SGI, PNG); the others are left empty, with a
 // warning "fdptool COMMAND: warning: ..." each.
 std::vector<render::TextureImage> loadTextures(const vrml::Scene& scene, std::string_view command, std::ostream& err);

@@ -69,6 +69,53 @@ void printPoints(const detect::Placement& placement, std::ostream& out)
         out << formatFeaturePointId(a.id) << "\tundefined\t\t\t" << a.reason << '\n';
 }
 
+// dlib's predictor, or null after saying why.
+std::unique_ptr<detect::LandmarkModel> loadLandmarks(const std::string& predictorPath, std::ostream& err)
+{
+    std::string error;
+    std::unique_ptr<detect::LandmarkModel> model;
+    if (const std::string path = detect::findPredictor(predictorPath, &error); !path.empty())
+        model = detect::LandmarkModel::load(path, &error);
+    if (!model)
+        err << "fdptool detect: " << error << '\n';
+    return model;
+}
+
+// The placed points with the partial file's lip lists and header, the model's surface records; atomically.
+bool writeResult(const detect::Placement& placement, const FdpFile& partial, const std::string& model,
+                 const ModelGeometry& geometry, const std::string& output, std::ostream& err)
+{
+    FdpFile result = placement.toFdpFile();
+    result.upperLip = partial.upperLip;
+    result.lowerLip = partial.lowerLip;
+    result.surfaces = surfaceRecords(geometry);
+    result.headerRest = partial.headerRest.empty()
+                            ? std::filesystem::path(model).filename().string() + " 0 0 0 0 0 0"
+                            : partial.headerRest;
+    std::string error;
+    if (writeFdpFile(result, output, &error))
+        return true;
+    err << "fdptool detect: " << error << '\n';
+    return false;
+}
+
+void printSummary(const detect::Placement& placement, const detect::FaceSearch& search, const FdpFile& partial,
+                  const std::string& output, std::ostream& out)
+{
+    std::size_t low = 0, fromLandmarks = 0;
+    for (const detect::PlacedPoint& p : placement.points) {
+        low += p.lowConfidence;
+        fromLandmarks += p.source == detect::PointSource::Landmark;
+    }
+    char score[16];
+    std::snprintf(score, sizeof score, "%.2f", search.face.score);
+    out << "face found (detector score " << score << ", " << search.viewsDrawn << " views drawn); "
+        << placement.points.size() << " points: " << fromLandmarks << " from landmarks, "
+        << placement.points.size() - fromLandmarks - partial.points.size() << " from the guide face, "
+        << partial.points.size() << " given; " << low << " of low confidence, " << placement.absent.size()
+        << " undefined\nwrote " << output << '\n';
+}
+
 }  // namespace
 
 int runDetect(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
@@ -99,8 +146,7 @@ int runDetect(std::span<const std::string_view> args, std::ostream& out, std::os
         guidePath = standardGuideFace();
 
     std::string error;
-    const std::string predictor = detect::findPredictor(predictorPath, &error);
-    if (predictor.empty()) {
+    if (detect::findPredictor(predictorPath, &error).empty()) {
         err << "fdptool detect: " << error << '\n';
         return 2;
     }
@@ -112,11 +158,8 @@ int runDetect(std::span<const std::string_view> args, std::ostream& out, std::os
         err << "fdptool detect: " << model << " has no vertices; nothing written\n";
         return 1;
     }
-    const std::optional<vrml::Scene> guideScene = loadModel(guidePath, err);
-    if (!guideScene)
-        return 2;
-    std::optional<FdpFile> guidePoints = readPoints(fdpBeside(guidePath), "detect", "nothing written", err);
-    if (!guidePoints)
+    const std::optional<GuideInput> guideInput = loadGuide(guidePath, "detect", err);
+    if (!guideInput)
         return 2;
     FdpFile partial;
     if (!partialPath.empty()) {
@@ -125,15 +168,13 @@ int runDetect(std::span<const std::string_view> args, std::ostream& out, std::os
             return 2;
         partial = std::move(*points);
     }
-    const std::unique_ptr<detect::LandmarkModel> landmarks = detect::LandmarkModel::load(predictor, &error);
-    if (!landmarks) {
-        err << "fdptool detect: " << error << '\n';
+    const std::unique_ptr<detect::LandmarkModel> landmarks = loadLandmarks(predictorPath, err);
+    if (!landmarks)
         return 2;
-    }
 
     const std::vector<render::TextureImage> textures = loadTextures(*target, "detect", err);
     detect::SearchOptions options;
-    options.tilt = detect::frameTilt(*guidePoints);
+    options.tilt = detect::frameTilt(guideInput->points);
     const detect::FaceSearch search = detect::searchFace(*target, textures, *landmarks, options, &error);
     if (!search.found) {
         err << "fdptool detect: no face found in " << model << " (tried " << search.tried << ")"
@@ -148,34 +189,14 @@ int runDetect(std::span<const std::string_view> args, std::ostream& out, std::os
             err << "fdptool detect: warning: " << error << '\n';
     }
 
-    const assist::GuideFace guide{geometryOf(*guideScene), std::move(*guidePoints)};
+    const assist::GuideFace guide{geometryOf(guideInput->scene), guideInput->points};
     const assist::SuggestionEngine engine(guide, geometry);
     const detect::Placement placement = detect::placePoints(engine, search, partial);
     printPoints(placement, out);
 
-    FdpFile result = placement.toFdpFile();
-    result.upperLip = partial.upperLip;
-    result.lowerLip = partial.lowerLip;
-    result.surfaces = surfaceRecords(geometry);
-    result.headerRest = partial.headerRest.empty()
-                            ? std::filesystem::path(model).filename().string() + " 0 0 0 0 0 0"
-                            : partial.headerRest;
-    if (!writeFdpFile(result, output, &error)) {
-        err << "fdptool detect: " << error << '\n';
+    if (!writeResult(placement, partial, model, geometry, output, err))
         return 2;
-    }
-    std::size_t low = 0, fromLandmarks = 0;
-    for (const detect::PlacedPoint& p : placement.points) {
-        low += p.lowConfidence;
-        fromLandmarks += p.source == detect::PointSource::Landmark;
-    }
-    char score[16];
-    std::snprintf(score, sizeof score, "%.2f", search.face.score);
-    out << "face found (detector score " << score << ", " << search.viewsDrawn << " views drawn); "
-        << placement.points.size() << " points: " << fromLandmarks << " from landmarks, "
-        << placement.points.size() - fromLandmarks - partial.points.size() << " from the guide face, "
-        << partial.points.size() << " given; " << low << " of low confidence, " << placement.absent.size()
-        << " undefined\nwrote " << output << '\n';
+    printSummary(placement, search, partial, output, out);
     return 0;
 }
 

@@ -84,15 +84,10 @@ int runSuggest(std::span<const std::string_view> args, std::ostream& out, std::o
     const std::optional<vrml::Scene> target = loadModel(model, err);
     if (!target)
         return 2;
-    const std::optional<vrml::Scene> guideScene = loadModel(guidePath, err);
-    if (!guideScene)
+    const std::optional<GuideInput> guideInput = loadGuide(guidePath, "suggest", err);
+    if (!guideInput)
         return 2;
-    assist::GuideFace guide;
-    guide.geometry = geometryOf(*guideScene);
-    std::optional<FdpFile> guidePoints = readPoints(fdpBeside(guidePath), "suggest", "nothing written", err);
-    if (!guidePoints)
-        return 2;
-    guide.points = std::move(*guidePoints);
+    const assist::GuideFace guide{geometryOf(guideInput->scene), guideInput->points};
     FdpFile partial;
     if (!partialPath.empty()) {
         std::optional<FdpFile> read = readPoints(partialPath, "suggest", "nothing written", err);

@@ -156,117 +156,162 @@ float frameTilt(const FdpFile& points)
     return std::atan2(-up.z, up.y);
 }
 
-FaceSearch searchFace(const vrml::Scene& scene, std::span<const render::TextureImage> textures,
-                      const LandmarkModel& model, const SearchOptions& options, std::string* error)
-{
-    FaceSearch out;
-    const vrml::Bounds bounds = scene.bounds(true);
-    const bool textured = std::any_of(scene.surfaces.begin(), scene.surfaces.end(),
-                                      [](const vrml::Surface& s) { return s.hasTexture; });
-    const std::vector<Orientation> orientations = searchOrientations();
-    const int steps = int(orientations.size()) + options.closeUpRounds * (textured ? 2 : 1);
-    int step = 0;
-    const auto advance = [&](const std::string& what) {
-        ++step;
-        if (options.progress && !options.progress(float(step) / float(steps), what)) {
-            out.cancelled = true;
+namespace {
+
+// One search: its views, its progress, what it found so far.
+class Search {
+public:
+    Search(const vrml::Scene& scene, std::span<const render::TextureImage> textures, const LandmarkModel& model,
+           const SearchOptions& options, std::string* error)
+        : m_scene(scene), m_textures(textures), m_model(model), m_options(options), m_error(error),
+          m_bounds(scene.bounds(true)),
+          m_textured(std::any_of(scene.surfaces.begin(), scene.surfaces.end(),
+                                 [](const vrml::Surface& s) { return s.hasTexture; })),
+          m_steps(int(searchOrientations().size()) + options.closeUpRounds * (m_textured ? 2 : 1))
+    {
+        m_out.tried = describeTried(0, false);
+    }
+
+    FaceSearch run()
+    {
+        if (m_bounds.empty)
+            return std::move(m_out);
+        const std::optional<Found> first = searchViews();
+        m_out.tried = describeTried(m_out.viewsDrawn, false);
+        if (!first)
+            return std::move(m_out);
+        const std::optional<Found> kept = closeUps(*first);
+        m_out.tried = describeTried(m_out.viewsDrawn, m_textured);
+        if (kept)
+            finish(*kept);
+        return std::move(m_out);
+    }
+
+private:
+    // Step `what` begins; false when the caller cancelled.
+    bool advance(const std::string& what)
+    {
+        ++m_step;
+        if (m_options.progress && !m_options.progress(float(m_step) / float(m_steps), what)) {
+            m_out.cancelled = true;
             return false;
         }
         return true;
-    };
-    out.tried = describeTried(0, false);
-    if (bounds.empty)
-        return out;
-
-    std::unique_ptr<OffscreenView> view = OffscreenView::create(scene, textures, options.searchSize, error);
-    if (!view)
-        return out;
-    std::optional<Found> found;
-    for (const Orientation& o : orientations) {
-        if (!advance("Looking for the face"))
-            return out;
-        if (!view->draw(cameraFacing(bounds, o.front, o.up), render::RenderMode::Solid))
-            continue;
-        ++out.viewsDrawn;
-        const std::optional<FaceLandmarks> face = bestFace(*view, model, options.threshold, 1);
-        debugView(*view, face, "search");
-        if (face)
-            if (!found || face->score > found->face.score)
-                found = Found{*face, view->camera(), render::RenderMode::Solid, {}};
-        if (found && found->face.score >= options.clearScore)
-            break;
     }
-    out.tried = describeTried(out.viewsDrawn, false);
-    if (!found)
-        return out;
 
-    // Close-ups, each looking straight at the face frame the one before gave.
-    std::unique_ptr<OffscreenView> close = OffscreenView::create(scene, textures, options.closeUpSize, error);
-    if (!close || !view->draw(found->camera, found->mode))
-        return out;
-    std::optional<FaceFrame> frame = faceFrame(*view, found->face, options.tilt);
-    Found kept;
-    for (int round = 0; frame && round < options.closeUpRounds; ++round) {
-        render::Camera camera = cameraFacing(bounds, frame->front, frame->up);
-        // Orthographic, as a portrait taken with a long lens: coming close with a perspective camera swells the
-        // nose and shrinks the chin, and the predictor then fits the mouth to the nose.
+    // The axis views, until a clear face or the best of all.
+    std::optional<Found> searchViews()
+    {
+        m_search = OffscreenView::create(m_scene, m_textures, m_options.searchSize, m_error);
+        if (!m_search)
+            return std::nullopt;
+        std::optional<Found> found;
+        for (const Orientation& o : searchOrientations()) {
+            if (!advance("Looking for the face"))
+                return std::nullopt;
+            if (!m_search->draw(cameraFacing(m_bounds, o.front, o.up), render::RenderMode::Solid))
+                continue;
+            ++m_out.viewsDrawn;
+            const std::optional<FaceLandmarks> face = bestFace(*m_search, m_model, m_options.threshold, 1);
+            debugView(*m_search, face, "search");
+            if (face && (!found || face->score > found->face.score))
+                found = Found{*face, m_search->camera(), render::RenderMode::Solid, {}};
+            if (found && found->face.score >= m_options.clearScore)
+                break;
+        }
+        return found;
+    }
+
+    // The close-ups, each looking straight at the face frame the one before gave; the clearest is kept.
+    std::optional<Found> closeUps(const Found& first)
+    {
+        m_close = OffscreenView::create(m_scene, m_textures, m_options.closeUpSize, m_error);
+        if (!m_close || !m_search->draw(first.camera, first.mode))
+            return std::nullopt;
+        std::optional<FaceFrame> frame = faceFrame(*m_search, first.face, m_options.tilt);
+        std::optional<Found> kept;
+        for (int round = 0; frame && round < m_options.closeUpRounds; ++round) {
+            const std::optional<Found> best = closeUp(*frame);
+            if (!best)
+                break;
+            m_close->draw(best->camera, best->mode);
+            if (std::optional<FaceFrame> next = faceFrame(*m_close, best->face, m_options.tilt))
+                frame = next;
+            if (!kept || best->face.score > kept->face.score)
+                kept = best;
+        }
+        return kept;
+    }
+
+    // One close-up on `frame`, in each shading the model has; the clearer detection.
+    std::optional<Found> closeUp(const FaceFrame& frame)
+    {
+        render::Camera camera = cameraFacing(m_bounds, frame.front, frame.up);
+        // Orthographic, as a portrait taken with a long lens: no perspective to swell the nose.
         camera.setProjection(render::Projection::Orthographic);
-        camera.focus(frame->centre, options.closeUpRadius * frame->eyeToChin);
+        camera.focus(frame.centre, m_options.closeUpRadius * frame.eyeToChin);
         std::optional<Found> best;
         for (render::RenderMode mode : {render::RenderMode::Solid, render::RenderMode::Textured}) {
-            if (mode == render::RenderMode::Textured && !textured)
+            if (mode == render::RenderMode::Textured && !m_textured)
                 continue;
             if (!advance("Framing the face"))
-                return out;
-            if (!close->draw(camera, mode))
+                return std::nullopt;
+            if (!m_close->draw(camera, mode))
                 continue;
-            ++out.viewsDrawn;
-            const std::optional<FaceLandmarks> face = bestFace(*close, model, options.threshold, 2);
-            debugView(*close, face, mode == render::RenderMode::Solid ? "clay" : "textured");
-            if (face)
-                if (!best || face->score > best->face.score)
-                    best = Found{*face, camera, mode, close->rgba()};
+            ++m_out.viewsDrawn;
+            const std::optional<FaceLandmarks> face = bestFace(*m_close, m_model, m_options.threshold, 2);
+            debugView(*m_close, face, mode == render::RenderMode::Solid ? "clay" : "textured");
+            if (face && (!best || face->score > best->face.score))
+                best = Found{*face, camera, mode, m_close->rgba()};
         }
-        if (!best)
-            break;
-        // The next round frames on this one's face; the clearest close-up is kept.
-        close->draw(best->camera, best->mode);
-        if (std::optional<FaceFrame> next = faceFrame(*close, best->face, options.tilt))
-            frame = next;
-        if (kept.rgba.empty() || best->face.score > kept.face.score)
-            kept = *best;
+        return best;
     }
-    out.tried = describeTried(out.viewsDrawn, textured);
-    if (kept.rgba.empty())
-        return out;
-    found = kept;
-    // The kept close-up is the view's last frame again: its depth serves the landmarks.
-    close->draw(found->camera, found->mode);
-    out.found = true;
-    out.camera = found->camera;
-    out.mode = found->mode;
-    out.imageSize = options.closeUpSize;
-    out.rgba = found->rgba;
-    out.face = found->face;
-    out.front = frame->front;
-    out.up = frame->up;
-    out.left = frame->left;
-    for (const LandmarkPoint& p : landmarkPoints()) {
-        const glm::vec2 pixel = meanOf(out.face, p.landmarks);
-        const int radius = p.tag == LandmarkTag::Silhouette ? 10 : 3;
-        const std::optional<glm::vec3> at = close->surfacePoint(pixel, radius);
-        if (!at)
-            continue;
-        LandmarkHit hit;
-        hit.id = p.id;
-        hit.position = *at;
-        hit.ray = close->ray(pixel);
-        hit.tag = p.tag;
-        hit.pupil = p.pupil;
-        hit.offSilhouette = !close->surfacePoint(pixel, 0);
-        out.hits.push_back(hit);
+
+    // The kept close-up drawn again (its depth serves the landmarks), its face frame and landmarks on the mesh.
+    void finish(const Found& kept)
+    {
+        m_close->draw(kept.camera, kept.mode);
+        const std::optional<FaceFrame> frame = faceFrame(*m_close, kept.face, m_options.tilt);
+        if (!frame)
+            return;
+        m_out.found = true;
+        m_out.camera = kept.camera;
+        m_out.mode = kept.mode;
+        m_out.imageSize = m_options.closeUpSize;
+        m_out.rgba = kept.rgba;
+        m_out.face = kept.face;
+        m_out.front = frame->front;
+        m_out.up = frame->up;
+        m_out.left = frame->left;
+        for (const LandmarkPoint& p : landmarkPoints()) {
+            const glm::vec2 pixel = meanOf(m_out.face, p.landmarks);
+            const std::optional<glm::vec3> at =
+                m_close->surfacePoint(pixel, p.tag == LandmarkTag::Silhouette ? 10 : 3);
+            if (!at)
+                continue;
+            m_out.hits.push_back({p.id, *at, m_close->ray(pixel), p.tag, p.pupil, !m_close->surfacePoint(pixel, 0)});
+        }
     }
-    return out;
+
+    const vrml::Scene& m_scene;
+    std::span<const render::TextureImage> m_textures;
+    const LandmarkModel& m_model;
+    const SearchOptions& m_options;
+    std::string* m_error;
+    const vrml::Bounds m_bounds;
+    const bool m_textured;
+    const int m_steps;
+    int m_step = 0;
+    std::unique_ptr<OffscreenView> m_search, m_close;
+    FaceSearch m_out;
+};
+
+}  // namespace
+
+FaceSearch searchFace(const vrml::Scene& scene, std::span<const render::TextureImage> textures,
+                      const LandmarkModel& model, const SearchOptions& options, std::string* error)
+{
+    return Search(scene, textures, model, options, error).run();
 }
 
 std::vector<std::uint8_t> drawLandmarks(const FaceSearch& search)

@@ -64,42 +64,47 @@ const PlacedPoint* Placement::find(FeaturePointId id) const
     return it == points.end() ? nullptr : &*it;
 }
 
-Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& search, const FdpFile& given,
-                      const PlacementOptions& options)
-{
-    Placement out;
-    const assist::MeshIndex& target = engine.target();
-    const assist::MeshIndex& guide = engine.guide();
-    const FdpFile& guidePoints = engine.guideFace().points;
+namespace {
 
-    // The landmarks that anchor, with their guide counterparts; a similarity through them decides which target
-    // surface each guide surface is.
+// The landmarks that anchor, with their guide counterparts.
+std::vector<Anchor> anchorsOf(const assist::SuggestionEngine& engine, const FaceSearch& search, const FdpFile& given,
+                              const PlacementOptions& options)
+{
     std::vector<Anchor> anchors;
-    std::vector<glm::dvec3> from, to;
     for (const LandmarkHit& hit : search.hits) {
         if (given.find(hit.id) || tagWeight(hit.tag) < options.anchorWeight)
             continue;
-        const FeaturePoint* g = guidePoints.find(hit.id);
+        const FeaturePoint* g = engine.guideFace().points.find(hit.id);
         if (!g)
             continue;
         Anchor a{&hit, g->surface, {g->position.x, g->position.y, g->position.z}};
-        if (guide.contains({g->surface, g->vertex}))
-            a.guidePosition = glm::dvec3(guide.position({g->surface, g->vertex}));
+        if (engine.guide().contains({g->surface, g->vertex}))
+            a.guidePosition = glm::dvec3(engine.guide().position({g->surface, g->vertex}));
         else
             a.guideSurface = -1;
         anchors.push_back(a);
-        from.push_back(a.guidePosition);
-        to.push_back(glm::dvec3(hit.position));
     }
+    return anchors;
+}
+
+// The anchors on the mesh, weighted: a similarity through them decides which target surface each guide surface is;
+// pupils go onto the eyeballs, the rest onto their matched surfaces.
+std::vector<assist::WeightedAnchor> weightedAnchors(const assist::SuggestionEngine& engine, const FaceSearch& search,
+                                                    const std::vector<Anchor>& anchors, const PlacementOptions& options)
+{
+    const assist::MeshIndex& target = engine.target();
+    std::vector<glm::dvec3> from, to;
     std::vector<int> wanted;
-    for (const Anchor& a : anchors)
+    for (const Anchor& a : anchors) {
+        from.push_back(a.guidePosition);
+        to.push_back(glm::dvec3(a.hit->position));
         if (a.guideSurface >= 0 && std::find(wanted.begin(), wanted.end(), a.guideSurface) == wanted.end())
             wanted.push_back(a.guideSurface);
+    }
     std::vector<assist::SurfaceMatch> surfaces;
     if (const std::optional<assist::Similarity> s = assist::fitSimilarity(from, to))
-        surfaces = assist::matchSurfaces(guide, target, [&](const glm::dvec3& p) { return s->apply(p); }, wanted);
-
-    // The landmarks on the mesh: pupils onto the eyeballs, the rest onto their matched surfaces.
+        surfaces =
+            assist::matchSurfaces(engine.guide(), target, [&](const glm::dvec3& p) { return s->apply(p); }, wanted);
     std::vector<assist::WeightedAnchor> weighted;
     for (const Anchor& a : anchors) {
         const int surface = a.guideSurface >= 0 && std::size_t(a.guideSurface) < surfaces.size()
@@ -116,6 +121,17 @@ Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& 
                               (a.hit->offSilhouette ? 0.7 : 1.0);
         weighted.push_back({a.hit->id, at, weight});
     }
+    return weighted;
+}
+
+}  // namespace
+
+Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& search, const FdpFile& given,
+                      const PlacementOptions& options)
+{
+    Placement out;
+    const std::vector<assist::WeightedAnchor> weighted =
+        weightedAnchors(engine, search, anchorsOf(engine, search, given, options), options);
 
     // The landmarks steer the guide's registration, held by the surfaces: dlib's landmarks are a few percent
     // off on faces unlike its training photographs, while the registered guide follows the face's own shape
