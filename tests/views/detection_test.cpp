@@ -50,20 +50,9 @@ protected:
         std::string error;
         if (detect::findPredictor("", &error).empty())
             GTEST_SKIP() << error;
-        window = std::make_unique<MainWindow>();
-        window->resize(1200, 800);
-        window->show();
-        ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
-        QApplication::setActiveWindow(window.get());
-        QSignalSpy opened(window.get(), &MainWindow::modelOpened);
-        window->openModel(file->dir.filePath("face.wrl"));
-        ASSERT_TRUE(opened.wait(20000));
+        window = views_test::windowWith(file->path());
+        ASSERT_NE(window, nullptr);
         document = window->document();
-        QElapsedTimer clock;
-        clock.start();
-        while (!window->guideView()->isReady() && clock.elapsed() < 20000)
-            QTest::qWait(50);
-        ASSERT_TRUE(window->guideView()->isReady()) << window->guideView()->message().toStdString();
     }
 
     void TearDown() override { window.reset(); }  // no close(): it would ask about the unsaved points

@@ -3,10 +3,16 @@
 // A generated face written into a temporary folder as face.wrl, with its true points, for the GUI suites that open
 // one in the real window (made once per suite: SetUpTestSuite / TearDownTestSuite).
 
+#include "app/main_window.h"
 #include "facegen/face_generator.h"
 #include "fdp/fdp_file.h"
+#include "views/guide_view.h"
 
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QTest>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -47,5 +53,31 @@ struct GeneratedFaceFile {
     facegen::FaceModel model;
     bool written = false;
 };
+
+// A shown, active 1200 x 800 window with `path` open and the guide face ready; a test failure (and null) when
+// either does not happen within 20 s each.
+inline std::unique_ptr<MainWindow> windowWith(const QString& path)
+{
+    auto window = std::make_unique<MainWindow>();
+    window->resize(1200, 800);
+    window->show();
+    EXPECT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+    QApplication::setActiveWindow(window.get());
+    QSignalSpy opened(window.get(), &MainWindow::modelOpened);
+    window->openModel(path);
+    if (!opened.wait(20000)) {
+        ADD_FAILURE() << "the model did not open";
+        return nullptr;
+    }
+    QElapsedTimer clock;
+    clock.start();
+    while (!window->guideView()->isReady() && clock.elapsed() < 20000)
+        QTest::qWait(50);
+    if (!window->guideView()->isReady()) {
+        ADD_FAILURE() << window->guideView()->message().toStdString();
+        return nullptr;
+    }
+    return window;
+}
 
 }  // namespace fdp::views_test

@@ -38,20 +38,9 @@ protected:
 
     void SetUp() override
     {
-        window = std::make_unique<MainWindow>();
-        window->resize(1200, 800);
-        window->show();
-        ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
-        QApplication::setActiveWindow(window.get());
-        QSignalSpy opened(window.get(), &MainWindow::modelOpened);
-        window->openModel(file->dir.filePath("face.wrl"));
-        ASSERT_TRUE(opened.wait(20000));
+        window = views_test::windowWith(file->path());
+        ASSERT_NE(window, nullptr);
         document = window->document();
-        QElapsedTimer clock;
-        clock.start();
-        while (!window->guideView()->isReady() && clock.elapsed() < 20000)
-            QTest::qWait(50);
-        ASSERT_TRUE(window->guideView()->isReady()) << window->guideView()->message().toStdString();
         window->actions().suggest->setChecked(true);
         window->suggestions()->waitForIdle();
     }
