@@ -4,12 +4,24 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <unordered_map>
 
 namespace fdp::assist {
 namespace {
+
+struct PositionHash {
+    std::size_t operator()(const std::array<float, 3>& p) const
+    {
+        std::size_t h = 0;
+        for (float c : p)
+            h = h * 1000003u ^ std::hash<float>()(c);
+        return h;
+    }
+};
 
 bool finite(const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
@@ -65,6 +77,48 @@ glm::vec3 closestOnTriangle(const glm::vec3& p, const glm::vec3& a, const glm::v
     return a + ab * v + ac * w;
 }
 
+// Per vertex, 1 when it lies on an open border: an edge of it that only one triangle uses. Vertices at the same
+// position count as one, so a triangle soup (an STL file) or a seam an exporter split is not taken for a border.
+std::vector<std::uint8_t> borderFlags(const SurfaceGeometry& g)
+{
+    const std::size_t n = g.positions.size();
+    std::vector<std::uint8_t> border(n, 0);
+    if (g.triangles.empty())
+        return border;
+    std::vector<std::uint32_t> same(n);  // the first vertex at each one's position
+    std::unordered_map<std::array<float, 3>, std::uint32_t, PositionHash> first;
+    first.reserve(n);
+    for (std::size_t v = 0; v < n; ++v) {
+        const glm::vec3& p = g.positions[v];
+        same[v] = first.try_emplace({p.x + 0.0f, p.y + 0.0f, p.z + 0.0f}, std::uint32_t(v)).first->second;  // -0 is 0
+    }
+    std::vector<std::uint64_t> edges;
+    edges.reserve(3 * g.triangles.size());
+    for (std::size_t t = 0; t < g.triangles.size(); ++t) {
+        const auto tri = g.triangles[t];
+        if (std::max({tri[0], tri[1], tri[2]}) >= n)
+            continue;
+        for (int k = 0; k < 3; ++k) {
+            const std::uint64_t a = same[tri[k]], b = same[tri[(k + 1) % 3]];
+            if (a != b)
+                edges.push_back(std::min(a, b) << 32 | std::max(a, b));
+        }
+    }
+    std::sort(edges.begin(), edges.end());
+    std::vector<std::uint8_t> open(n, 0);  // per first vertex
+    for (std::size_t i = 0; i < edges.size();) {
+        std::size_t j = i + 1;
+        while (j < edges.size() && edges[j] == edges[i])
+            ++j;
+        if (j - i == 1)
+            open[edges[i] >> 32] = open[edges[i] & 0xffffffffu] = 1;
+        i = j;
+    }
+    for (std::size_t v = 0; v < n; ++v)
+        border[v] = open[same[v]];
+    return border;
+}
+
 }  // namespace
 
 MeshIndex::MeshIndex(const ModelGeometry& model) : m_model(model)
@@ -118,9 +172,16 @@ MeshIndex::MeshIndex(const ModelGeometry& model) : m_model(model)
                         triangles[fill[v]++] = std::uint32_t(t);
             }
         }
+        m_border.push_back(borderFlags(surface));
         m_firstTriangle.push_back(std::move(first));
         m_triangles.push_back(std::move(triangles));
     }
+}
+
+bool MeshIndex::onBorder(const VertexRef& v) const
+{
+    const std::vector<std::uint8_t>& border = m_border[std::size_t(v.surface)];
+    return std::size_t(v.vertex) < border.size() && border[std::size_t(v.vertex)] != 0;
 }
 
 float MeshIndex::surfaceDistance(int surface, int near, const glm::vec3& p) const

@@ -47,6 +47,9 @@ public:
     float surfaceDistance(int surface, int near, const glm::vec3& p) const;
     // The point of those triangles (or `near` itself) closest to `p`.
     glm::vec3 closestPoint(int surface, int near, const glm::vec3& p) const;
+    // True when the vertex lies on an open border of its surface (an edge only one triangle uses): the cut edge
+    // of a face mask, the rim of the mouth opening, a texture seam the exporter split.
+    bool onBorder(const VertexRef& v) const;
     // The unit normal at a vertex (area-weighted over its triangles, as wound); 0 without triangles.
     glm::vec3 normal(const VertexRef& v) const;
     // The typical distance between neighbouring vertices of `surface` (the median over a sample of the distance
@@ -74,6 +77,7 @@ private:
     // m_triangles[s][m_firstTriangle[s][v] .. m_firstTriangle[s][v + 1])); empty without triangles.
     std::vector<std::vector<std::uint32_t>> m_firstTriangle;
     std::vector<std::vector<std::uint32_t>> m_triangles;
+    std::vector<std::vector<std::uint8_t>> m_border;  // per surface, per vertex: onBorder
     float m_diagonal = 0.0f;
 };
 

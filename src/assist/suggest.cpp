@@ -34,6 +34,10 @@ constexpr float kAbsentCoverage = 0.5f;
 // ... and then only when it claims less than this share of the target, relative to its share of the guide
 // (part_presence.h), target vertices within kClaimReach face sizes.
 constexpr float kAbsentClaim = 0.5f;
+// A point on the target's open edge is cut away when this share of the guide around it (kEdgeReach face sizes)
+// lies off the target: a straight cut through the point leaves about half.
+constexpr float kEdgeReach = 0.08f;
+constexpr float kCutAwayShare = 0.3f;
 constexpr float kClaimReach = 0.05f;
 // A surface whose votes are at least this share is matched beyond doubt.
 constexpr float kSureSurfaceShare = 0.6f;
@@ -298,9 +302,32 @@ float coverage(const MeshIndex& guide, const std::vector<int>& parts, int surfac
     return count > 0 ? float(covered) / float(count) : 1.0f;
 }
 
+// The share of the guide's surface around its vertex `at` (within kEdgeReach face sizes) that the registration
+// put off the target (farther than kCoveredWithin from any target surface).
+float shareOffTarget(const MeshIndex& guide, const VertexRef& at, const MeshIndex& target,
+                     const std::function<glm::dvec3(const glm::dvec3&)>& map, float size)
+{
+    const std::span<const glm::vec3> positions = guide.model()[std::size_t(at.surface)].positions;
+    const glm::vec3 centre = guide.position(at);
+    int off = 0, count = 0;
+    for (const glm::vec3& g : positions) {
+        if (!(glm::length(g - centre) <= kEdgeReach * size))
+            continue;
+        ++count;
+        const glm::vec3 q(map(glm::dvec3(g)));
+        const VertexRef t = target.nearest(q);
+        if (t.surface < 0 || target.surfaceDistance(t.surface, t.vertex, q) > kCoveredWithin * size)
+            ++off;
+    }
+    return count > 0 ? float(off) / float(count) : 0.0f;
+}
+
 // True (and the point listed in result.absent) when no target surface lies near the registered point, or the
-// part of the guide it lies on found no counterpart (`covered` below kAbsentCoverage).
-bool isAbsent(const Pending& p, const MeshIndex& target, const SuggestOptions& options, float covered,
+// part of the guide it lies on found no counterpart (`covered` below kAbsentCoverage), or it lies on an open
+// edge of the target where the guide's surface goes on (a face mask cut through the point's place; the mouth's
+// rim is an edge of both).
+bool isAbsent(const Pending& p, const MeshIndex& guide, const MeshIndex& target,
+              const std::function<glm::dvec3(const glm::dvec3&)>& map, const SuggestOptions& options, float covered,
               Suggestions& result)
 {
     if (covered < kAbsentCoverage) {
@@ -319,8 +346,13 @@ bool isAbsent(const Pending& p, const MeshIndex& target, const SuggestOptions& o
             if (const VertexRef w = target.nearestOn(t, q); w.surface >= 0)
                 distance = std::min(distance, target.surfaceDistance(t, w.vertex, q));
     const float size = result.faceSize > 0.0f ? result.faceSize : 1.0f;
-    if (distance / size <= options.absentBeyond)
-        return false;
+    if (distance / size <= options.absentBeyond) {
+        if (!target.onBorder(v) || p.guide->surface < 0 || guide.onBorder({p.guide->surface, p.guide->vertex}) ||
+            shareOffTarget(guide, {p.guide->surface, p.guide->vertex}, target, map, size) < kCutAwayShare)
+            return false;
+        result.absent.push_back({p.guide->id, q, distance / size, "on the model's open edge, the guide goes on past it"});
+        return true;
+    }
     result.absent.push_back({p.guide->id, q, distance / size, "no target surface near its place"});
     return true;
 }
@@ -511,7 +543,7 @@ Suggestions SuggestionEngine::suggest(const FdpFile& accepted, std::span<const W
                         covered = 1.0f;
                 }
             }
-            if (isAbsent(p, s.targetIndex, options, covered, result))
+            if (isAbsent(p, s.guideIndex, s.targetIndex, aligned, options, covered, result))
                 continue;
         }
         prepare(p, s.targetIndex, anchors, result, registration);

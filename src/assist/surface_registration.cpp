@@ -23,6 +23,7 @@ struct Sample {
     glm::dvec3 position{0.0};  // in its own model's coordinates
     glm::dvec3 normal{0.0};    // 0 when the model has no triangles
     int surface = -1;
+    bool border = false;       // on an open border of its surface (MeshIndex::onBorder)
 };
 
 // About `count` vertices spread over the model's `surfaces` (all when empty), every k-th one.
@@ -37,7 +38,7 @@ std::vector<Sample> sampleModel(const MeshIndex& model, std::size_t count, const
     for (double at = 0.5 * step; at < double(eligible.size()); at += step) {
         const std::size_t i = eligible[std::size_t(at)];
         const VertexRef v = model.refs()[i];
-        out.push_back({glm::dvec3(model.positions()[i]), glm::dvec3(model.normal(v)), v.surface});
+        out.push_back({glm::dvec3(model.positions()[i]), glm::dvec3(model.normal(v)), v.surface, model.onBorder(v)});
     }
     return out;
 }
@@ -64,7 +65,10 @@ bool normalsAgree(const glm::dvec3& a, const glm::dvec3& b, double orientation, 
 
 // Both ways: every guide sample to the closest point of the target (of its matched surface when `matched` is
 // given, else of any surface), every target sample to the nearest mapped guide sample (of the guide surface
-// matched to its surface, when given). Pairs whose normals disagree are left out.
+// matched to its surface, when given). Pairs whose normals disagree are left out, and so are pairs from inside
+// one surface to the other's open border (Amberg, Romdhani and Vetter's rule): where the guide goes on and the
+// target stops (a face mask's cut edge), or the other way round (a longer neck), the border is not where the
+// one continuing belongs, and the smoothness carries it on instead.
 std::vector<Pair> pairUp(const MeshIndex& target, const std::vector<Sample>& guide, const Mapped& mapped,
                          const std::vector<Sample>& targetSamples, const std::vector<int>* matched,
                          double orientation, double cosine)
@@ -83,6 +87,8 @@ std::vector<Pair> pairUp(const MeshIndex& target, const std::vector<Sample>& gui
             v = target.nearest(p);
         }
         if (v.surface < 0)
+            continue;
+        if (!guide[i].border && target.onBorder(v))
             continue;
         const glm::dvec3 q(target.closestPoint(v.surface, v.vertex, p));
         if (!normalsAgree(mapped.normals[i], glm::dvec3(target.normal(v)), orientation, cosine))
@@ -103,6 +109,8 @@ std::vector<Pair> pairUp(const MeshIndex& target, const std::vector<Sample>& gui
             return wanted < 0 || guide[std::size_t(i)].surface == wanted;
         });
         if (!hit.found() || !normalsAgree(mapped.normals[std::size_t(hit.index)], t.normal, orientation, cosine))
+            continue;
+        if (t.border != guide[std::size_t(hit.index)].border)
             continue;
         pairs.push_back({hit.index, t.position, double(hit.distance), false});
     }

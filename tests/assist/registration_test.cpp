@@ -230,6 +230,16 @@ TEST(Registration, PointsWhosePlaceIsCutAwayAreAbsentNotSnappedToTheBorder)
         return (s == 0 || s == 6) &&
                (toHead * face.model.surfaces[std::size_t(s)].positions[std::size_t(v)]).z < behind;
     });
+    // A face mask: the skin and hair cut by a plane in front of the jaw corners, so the ears, the jaw corners
+    // and the back of the head are gone. Registered without the border rule, the guide's jaw corners were laid
+    // onto the cut edge and suggested there.
+    const float jaw = (toHead * face.truePosition({2, 13})).z, lips = (toHead * face.truePosition({8, 3})).z;
+    const CutFace faceMask(face, [&](int s, int v) {
+        return (s == 0 || s == 6) &&
+               (toHead * face.model.surfaces[std::size_t(s)].positions[std::size_t(v)]).z < jaw + 0.3f * (lips - jaw);
+    });
+    std::vector<FeaturePointId> maskCut = {{2, 13}, {2, 14}, {7, 1}, {11, 6}};
+    maskCut.insert(maskCut.end(), ears.begin(), ears.end());
     const CutFace noTongue(face, [](int s, int) { return s == 5; });
     const struct {
         const CutFace& cut;
@@ -237,6 +247,7 @@ TEST(Registration, PointsWhosePlaceIsCutAwayAreAbsentNotSnappedToTheBorder)
     } cases[] = {
         {noEars, {"no ears", ears}},
         {mask, {"no back of the head", {{11, 6}, {7, 1}}}},
+        {faceMask, {"a face mask", maskCut}},
         {noTongue, {"no tongue", {{6, 1}, {6, 2}, {6, 3}, {6, 4}}}},
     };
     for (const auto& [cut, c] : cases) {
