@@ -4,6 +4,8 @@ add_library(fdp_vrml STATIC
   input.cpp
   read_ahead.cpp
   lexer.cpp
+  half_worker.cpp
+  bulk_number_reader.cpp
   node_spec.cpp
   node.cpp
   parser.cpp

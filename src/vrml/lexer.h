@@ -11,6 +11,8 @@
 
 namespace fdp::vrml {
 
+class BulkNumberReader;
+
 // Tokenizer for the VRML97 classic encoding (ISO/IEC 14772-1, clause 5 and annex A). It reads straight from
 // the Input window: numbers are converted in place (no token objects for the millions of numbers a face
 // model holds), white space, commas and comments are skipped, and line and column are tracked for messages.
@@ -82,8 +84,9 @@ private:
     bool readNumbers(std::vector<T>& out);
     template <typename T>
     bool readNumbersInBulk(std::vector<T>& out);
-    struct Bulk;
-    std::unique_ptr<Bulk> m_bulk;  // the helper thread, started by the first large array
+    // Offset in the whole stream of `p`, a position in the window.
+    std::uint64_t streamOffset(const char* p) const;
+    std::unique_ptr<BulkNumberReader> m_bulk;  // the helper thread, started by the first large array
     std::uint64_t m_bulkRetryAt = 0;
 
     Input& m_input;
