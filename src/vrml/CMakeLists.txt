@@ -9,6 +9,9 @@ add_library(fdp_vrml STATIC
   node_spec.cpp
   node.cpp
   parser.cpp
+  file_parser.cpp
+  file_parser_protos.cpp
+  file_parser_values.cpp
   proto_expansion.cpp
   value_skip.cpp
   flatten.cpp
