@@ -16,6 +16,10 @@ add_library(fdp_vrml STATIC
   value_skip.cpp
   flatten.cpp
   surface_builder.cpp
+  per_point_surface.cpp
+  index_check.cpp
+  texture_coordinates.cpp
+  appearance.cpp
   decoration_builder.cpp
   loader.cpp
   scene.cpp

@@ -17,6 +17,8 @@
 
 namespace fdp::vrml {
 
+struct ShapeInstance;
+
 // Past this many warnings of one kind in one surface, the rest are counted in a single line.
 constexpr int kWarningsPerKind = 5;
 
@@ -69,5 +71,9 @@ inline glm::vec4 colorAt(const std::vector<float>& f, std::size_t i)
 {
     return {f[3 * i], f[3 * i + 1], f[3 * i + 2], 1.0f};
 }
+
+// Empties the numbers of `field` of `node` when the instance may release them (ShapeInstance::releasable);
+// defined in surface_builder.cpp.
+void releaseParsedNumbers(const ShapeInstance& instance, const Node* node, std::string_view field);
 
 }  // namespace fdp::vrml

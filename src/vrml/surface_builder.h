@@ -1,5 +1,6 @@
 #pragma once
 
+#include "appearance.h"
 #include "diagnostic.h"
 #include "node.h"
 #include "scene.h"
@@ -34,9 +35,5 @@ Surface buildSurface(const ShapeInstance& instance, Diagnostics& diagnostics);
 // Builds the display-only geometry of IndexedLineSet, PointSet, Box, Sphere, Cylinder and Cone. Returns false
 // (and adds nothing) for other geometry types.
 bool buildDecoration(const ShapeInstance& instance, Decoration& out, Diagnostics& diagnostics);
-
-// Material and texture of an Appearance node (null for none).
-void readAppearance(const Node* appearance, const std::string& modelFile, Material& material, bool& hasMaterial,
-                    Texture& texture, bool& hasTexture, Diagnostics& diagnostics);
 
 }  // namespace fdp::vrml
