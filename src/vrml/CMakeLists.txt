@@ -4,13 +4,22 @@ add_library(fdp_vrml STATIC
   input.cpp
   read_ahead.cpp
   lexer.cpp
+  half_worker.cpp
+  bulk_number_reader.cpp
   node_spec.cpp
   node.cpp
   parser.cpp
+  file_parser.cpp
+  file_parser_protos.cpp
+  file_parser_values.cpp
   proto_expansion.cpp
   value_skip.cpp
   flatten.cpp
   surface_builder.cpp
+  per_point_surface.cpp
+  index_check.cpp
+  texture_coordinates.cpp
+  appearance.cpp
   decoration_builder.cpp
   loader.cpp
   scene.cpp
