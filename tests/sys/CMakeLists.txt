@@ -1,0 +1,1 @@
+fdp_add_test_suite(sys_tests fdp_sys)
