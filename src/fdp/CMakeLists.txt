@@ -3,6 +3,9 @@
 add_library(fdp_fdp STATIC
   feature_points.cpp
   fdp_file.cpp
+  fdp_reader.cpp
+  fdp_tokens.cpp
+  fdp_writer.cpp
   lip_classification.cpp
   model_geometry.cpp
   profile.cpp
@@ -15,4 +18,4 @@ add_library(fdp_fdp STATIC
   json_text.cpp
 )
 target_include_directories(fdp_fdp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(fdp_fdp PUBLIC glm::glm)
+target_link_libraries(fdp_fdp PUBLIC glm::glm PRIVATE fdp_sys)
