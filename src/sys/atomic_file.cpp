@@ -180,8 +180,8 @@ bool writeThroughTemporary(const std::string& path, const FillTemporary& fill, s
         return setError(error, "the path names no file");
     const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
     TemporaryFile temporary;
-    if (!temporary.create(folder, target, error) || !temporary.takeModeOf(target, error) ||
-        !fill(temporary, error) || !temporary.syncAndClose(error) || !temporary.renameOver(target, error))
+    if (!temporary.create(folder, target, error) || !temporary.takeModeOf(target, error) || !fill(temporary, error) ||
+        !temporary.syncAndClose(error) || !temporary.renameOver(target, error))
         return false;
     syncDirectory(folder.string(), nullptr);
     return true;
@@ -214,7 +214,8 @@ bool writeFileAtomically(const std::string& path, const std::function<bool(std::
             if (buffer.writeError() != 0)
                 return setError(error, failure("cannot write " + inQuotes(temporary.path()), buffer.writeError()));
             if (!produced || !stream)
-                return setError(error, "cannot write " + inQuotes(temporary.path()) + ": the contents were not produced");
+                return setError(error,
+                                "cannot write " + inQuotes(temporary.path()) + ": the contents were not produced");
             return true;
         },
         error);

@@ -169,8 +169,7 @@ TEST(AtomicFile, AWriterThatFailsMidwayLeavesTheOldFileAndNoTemporary)
         },
         &error);
     EXPECT_FALSE(written);
-    EXPECT_NE(error.find("cannot write '" + (folder.path() / ".face.wrl.tmp-").string()), std::string::npos)
-        << error;
+    EXPECT_NE(error.find("cannot write '" + (folder.path() / ".face.wrl.tmp-").string()), std::string::npos) << error;
     EXPECT_EQ(readText(target), "old");
     EXPECT_EQ(folder.names(), std::vector<std::string>{"face.wrl"});
 }
