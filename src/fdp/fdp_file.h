@@ -124,10 +124,9 @@ ReadResult readFdpFile(const std::string& path);
 // is empty.
 std::string writeFdp(const FdpFile& file, std::string_view defaultName = "untitled");
 
-// Writes atomically through sys::writeFileAtomically: a temporary file in the target's folder, flushed and fsynced,
-// then renamed over `path`. On failure returns false, leaves any existing file at `path` untouched, removes the
-// temporary and, when `error` is not null, sets it to a message the UI can show as it is ("cannot save '<path>':
-// <what failed>: <reason>"). An existing file's permissions are kept.
+// Writes atomically: a temporary file in the target's folder, flushed and fsynced, then renamed over `path`.
+// On failure returns false, leaves any existing file at `path` untouched, removes the temporary and, when
+// `error` is not null, sets it to a message the UI can show as it is. An existing file's permissions are kept.
 bool writeFdpFile(const FdpFile& file, const std::string& path, std::string* error);
 
 }  // namespace fdp
