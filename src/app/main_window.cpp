@@ -40,6 +40,7 @@
 #include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSaveFile>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -721,7 +722,8 @@ void MainWindow::saveScreenshot()
     const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), suggested, tr("PNG images (*.png)"));
     if (path.isEmpty())
         return;
-    if (!m_viewport->screenshot().save(path, "PNG"))
+    QSaveFile file(path);  // atomic: a failed save leaves an existing image as it was
+    if (!file.open(QIODevice::WriteOnly) || !m_viewport->screenshot().save(&file, "PNG") || !file.commit())
         QMessageBox::warning(this, tr("Save screenshot"), tr("Could not write %1").arg(path));
     else
         statusBar()->showMessage(tr("Saved %1").arg(path), 4000);

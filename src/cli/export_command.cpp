@@ -7,10 +7,10 @@
 #include "fdp/fdp_file.h"
 #include "fdp/model_geometry.h"
 #include "fdp/point_formats.h"
+#include "sys/atomic_file.h"
 #include "vrml/loader.h"
 
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -73,11 +73,8 @@ int runExport(std::span<const std::string_view> args, std::ostream& out, std::os
         out << text;
         return 0;
     }
-    std::ofstream file(output, std::ios::binary);
-    file << text;
-    file.close();
-    if (!file) {
-        err << "fdptool export: cannot write " << output << '\n';
+    if (std::string failure; !sys::writeFileAtomically(output, text, &failure)) {
+        err << "fdptool export: cannot write " << output << ": " << failure << '\n';
         return 1;
     }
     std::size_t skipped = 0;

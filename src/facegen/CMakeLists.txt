@@ -16,4 +16,4 @@ add_library(fdp_facegen STATIC
   vrml_writer.cpp
 )
 target_include_directories(fdp_facegen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(fdp_facegen PUBLIC glm::glm fdp_fdp PRIVATE Threads::Threads)
+target_link_libraries(fdp_facegen PUBLIC glm::glm fdp_fdp PRIVATE fdp_sys Threads::Threads)

@@ -1,18 +1,17 @@
 #include "face_generator.h"
 #include "number_text.h"
 
+#include "sys/atomic_file.h"
+
 #include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <future>
 #include <memory>
 #include <ostream>
 #include <string_view>
-#include <system_error>
 #include <vector>
 
 namespace fdp::facegen {
@@ -218,36 +217,17 @@ void writeVrml(const FaceModel& model, std::ostream& stream)
 
 bool writeVrmlFile(const FaceModel& model, const std::string& path, std::string* error)
 {
-    namespace fs = std::filesystem;
-    const fs::path target(path);
-    const fs::path temporary = fs::path(path + ".part");
-    {
-        std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-        if (!file) {
-            if (error)
-                *error = "cannot open " + temporary.string() + " for writing";
-            return false;
-        }
-        writeVrml(model, file);
-        file.close();
-        if (!file) {
-            if (error)
-                *error = "write to " + temporary.string() + " failed (disk full?)";
-            std::error_code ignored;
-            fs::remove(temporary, ignored);
-            return false;
-        }
-    }
-    std::error_code ec;
-    fs::rename(temporary, target, ec);
-    if (ec) {
-        if (error)
-            *error = "cannot rename " + temporary.string() + " to " + target.string() + ": " + ec.message();
-        std::error_code ignored;
-        fs::remove(temporary, ignored);
-        return false;
-    }
-    return true;
+    std::string failure;
+    const bool written = sys::writeFileAtomically(
+        path,
+        [&model](std::ostream& out) {
+            writeVrml(model, out);
+            return true;  // a failed write shows in the stream's state, which the writer checks
+        },
+        &failure);
+    if (!written && error)
+        *error = "cannot write '" + path + "': " + failure;
+    return written;
 }
 
 }  // namespace fdp::facegen

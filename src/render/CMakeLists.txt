@@ -20,7 +20,7 @@ add_library(fdp_image STATIC
   sgi_image.cpp
 )
 target_include_directories(fdp_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(fdp_image PUBLIC glm::glm PRIVATE ZLIB::ZLIB)
+target_link_libraries(fdp_image PUBLIC glm::glm PRIVATE fdp_sys ZLIB::ZLIB)
 
 add_library(fdp_render STATIC
   camera.cpp

@@ -1,5 +1,7 @@
 #include "png_io.h"
 
+#include "sys/atomic_file.h"
+
 #include <zlib.h>
 
 #include <algorithm>
@@ -350,9 +352,9 @@ bool writePngFile(const std::string& path, const TextureImage& image, std::strin
     std::vector<std::uint8_t> png;
     if (!encodePng(image, png, error))
         return false;
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out || !out.write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size())))
-        return fail(error, path + ": cannot write the file");
+    std::string failure;
+    if (!sys::writeFileAtomically(path, {reinterpret_cast<const char*>(png.data()), png.size()}, &failure))
+        return fail(error, path + ": cannot write the file: " + failure);
     return true;
 }
 

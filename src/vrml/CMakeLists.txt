@@ -22,4 +22,4 @@ add_library(fdp_vrml STATIC
   scene_writer.cpp
 )
 target_include_directories(fdp_vrml PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(fdp_vrml PUBLIC glm::glm PRIVATE ZLIB::ZLIB Threads::Threads)
+target_link_libraries(fdp_vrml PUBLIC glm::glm PRIVATE fdp_sys ZLIB::ZLIB Threads::Threads)

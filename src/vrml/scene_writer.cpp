@@ -1,17 +1,13 @@
 #include "scene_writer.h"
 
+#include "sys/atomic_file.h"
+
 #include <zlib.h>
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <fcntl.h>
 #include <filesystem>
-#include <sys/stat.h>
-#include <unistd.h>
 
-#include <atomic>
 #include <iterator>
 #include <cstdio>
 #include <string_view>
@@ -290,19 +286,6 @@ bool gzipText(const std::string& text, std::string& out)
     return rc == Z_STREAM_END;
 }
 
-bool writeAll(int fd, std::string_view data)
-{
-    while (!data.empty()) {
-        const ssize_t n = ::write(fd, data.data(), data.size());
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n <= 0)
-            return false;
-        data.remove_prefix(std::size_t(n));
-    }
-    return true;
-}
-
 }  // namespace
 
 std::string vrmlName(const std::string& name)
@@ -371,33 +354,8 @@ WriteResult writeSceneFile(const Scene& scene, const std::string& path, const Wr
         }
         data = std::move(compressed);
     }
-    const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    static std::atomic<unsigned> counter{0};
-    fs::path temporary;
-    int fd = -1;
-    for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-        temporary = folder / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + '-' +
-                              std::to_string(counter++));
-        fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd < 0 && errno != EEXIST)
-            break;
-    }
-    if (fd < 0) {
-        result.error =
-            "cannot write '" + path + "': cannot create a file in '" + folder.string() + "': " + std::strerror(errno);
-        return result;
-    }
     std::string failure;
-    if (!writeAll(fd, data))
-        failure = std::string("cannot write: ") + std::strerror(errno);
-    else if (::fsync(fd) != 0)
-        failure = std::string("cannot flush to disk: ") + std::strerror(errno);
-    if (::close(fd) != 0 && failure.empty())
-        failure = std::string("cannot close: ") + std::strerror(errno);
-    if (failure.empty() && ::rename(temporary.c_str(), target.c_str()) != 0)
-        failure = std::string("cannot replace the file: ") + std::strerror(errno);
-    if (!failure.empty()) {
-        ::unlink(temporary.c_str());
+    if (!sys::writeFileAtomically(path, data, &failure)) {
         result.error = "cannot write '" + path + "': " + failure;
         return result;
     }
