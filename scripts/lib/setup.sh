@@ -9,7 +9,7 @@ FDP_PACKAGES=(
   cmake ninja-build g++ pkg-config ccache
   qt6-base-dev libqt6opengl6-dev qt6-svg-dev libglm-dev libosmesa6-dev zlib1g-dev python3-glad libassimp-dev
   libgtest-dev libbenchmark-dev libcoin-dev clang libclang-rt-14-dev libdlib-dev libdlib-data
-  xvfb xauth desktop-file-utils
+  xvfb xauth desktop-file-utils universal-ctags clang-format-14
 )
 
 fdp_install_packages() {
@@ -30,12 +30,13 @@ fdp_install_packages() {
   fi
 }
 
-# Configures build/ the first time (a build type and cmake options may be given then).
+# Configures FDP_BUILD the first time from a preset of CMakePresets.json (default: "default", RelWithDebInfo);
+# more cmake options may follow the preset's name. FDP_BUILD replaces the preset's own build folder.
 fdp_configure() {
-  local type=${1:-RelWithDebInfo}
+  local preset=${1:-default}
   shift || true
   if [ ! -f "$FDP_BUILD/CMakeCache.txt" ]; then
-    cmake -S "$FDP_ROOT" -B "$FDP_BUILD" -G Ninja -DCMAKE_BUILD_TYPE="$type" "$@"
+    cmake -S "$FDP_ROOT" --preset "$preset" -B "$FDP_BUILD" "$@"
   fi
 }
 
