@@ -39,6 +39,7 @@ if(FDP_SANITIZE)
 endif()
 
 find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 

@@ -1,5 +1,5 @@
 #include "commands.h"
-#include "json_writer.h"
+#include "json_output.h"
 
 #include "import/model_import.h"
 #include "vrml/loader.h"
@@ -55,119 +55,87 @@ std::string describeTexture(const vrml::Texture& t, bool has)
     return (t.urls.empty() ? std::string("(no url)") : t.urls.front()) + " (not found)";
 }
 
-void writeVec(JsonWriter& json, const glm::vec3& v)
+Json vecJson(const glm::vec3& v) { return Json::array({jsonNumber(v.x), jsonNumber(v.y), jsonNumber(v.z)}); }
+
+Json materialJson(const vrml::Material& m)
 {
-    json.beginArray();
-    json.value(double(v.x));
-    json.value(double(v.y));
-    json.value(double(v.z));
-    json.endArray();
+    Json material = Json::object();
+    material["diffuseColor"] = vecJson(m.diffuseColor);
+    material["ambientIntensity"] = jsonNumber(m.ambientIntensity);
+    material["emissiveColor"] = vecJson(m.emissiveColor);
+    material["specularColor"] = vecJson(m.specularColor);
+    material["shininess"] = jsonNumber(m.shininess);
+    material["transparency"] = jsonNumber(m.transparency);
+    return material;
 }
 
+Json textureJson(const vrml::Texture& t)
+{
+    Json texture = Json::object();
+    texture["urls"] = t.urls;
+    texture["path"] = t.path.empty() ? Json(nullptr) : Json(t.path);
+    texture["pixelTexture"] = t.isPixelTexture();
+    return texture;
+}
+
+Json surfaceJson(std::size_t index, const vrml::Surface& s)
+{
+    Json surface = Json::object();
+    surface["index"] = index;
+    surface["name"] = s.name;
+    surface["vertices"] = s.positions.size();
+    surface["triangles"] = s.triangles.size();
+    surface["material"] = s.hasMaterial ? materialJson(s.material) : Json(nullptr);
+    surface["texture"] = s.hasTexture ? textureJson(s.texture) : Json(nullptr);
+    return surface;
+}
+
+Json decorationJson(const vrml::Decoration& d)
+{
+    Json decoration = Json::object();
+    decoration["name"] = d.name;
+    decoration["type"] = d.nodeType;
+    decoration["vertices"] = d.positions.size();
+    return decoration;
+}
+
+Json boundsJson(const vrml::Bounds& b)
+{
+    if (b.empty)
+        return nullptr;
+    Json bounds = Json::object();
+    bounds["min"] = vecJson(b.min);
+    bounds["max"] = vecJson(b.max);
+    return bounds;
+}
+
+Json warningJson(const vrml::Diagnostic& d)
+{
+    Json warning = Json::object();
+    warning["file"] = d.file;
+    warning["line"] = d.pos.line;
+    warning["column"] = d.pos.column;
+    warning["message"] = d.message;
+    return warning;
+}
+
+// The schema is docs/fdptool-info-json.md.
 void writeJson(const std::string& path, const vrml::LoadResult& result, std::ostream& out)
 {
     const vrml::Scene& scene = *result.scene;
-    JsonWriter json(out);
-    json.beginObject();
-    json.key("file");
-    json.value(path);
-    json.key("surfaces");
-    json.beginArray();
-    for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
-        const vrml::Surface& s = scene.surfaces[i];
-        json.beginObject();
-        json.key("index");
-        json.value(i);
-        json.key("name");
-        json.value(s.name);
-        json.key("vertices");
-        json.value(s.positions.size());
-        json.key("triangles");
-        json.value(s.triangles.size());
-        json.key("material");
-        if (s.hasMaterial) {
-            const vrml::Material& m = s.material;
-            json.beginObject();
-            json.key("diffuseColor");
-            writeVec(json, m.diffuseColor);
-            json.key("ambientIntensity");
-            json.value(double(m.ambientIntensity));
-            json.key("emissiveColor");
-            writeVec(json, m.emissiveColor);
-            json.key("specularColor");
-            writeVec(json, m.specularColor);
-            json.key("shininess");
-            json.value(double(m.shininess));
-            json.key("transparency");
-            json.value(double(m.transparency));
-            json.endObject();
-        } else {
-            json.null();
-        }
-        json.key("texture");
-        if (s.hasTexture) {
-            json.beginObject();
-            json.key("urls");
-            json.beginArray();
-            for (const std::string& u : s.texture.urls)
-                json.value(u);
-            json.endArray();
-            json.key("path");
-            if (s.texture.path.empty())
-                json.null();
-            else
-                json.value(s.texture.path);
-            json.key("pixelTexture");
-            json.value(s.texture.isPixelTexture());
-            json.endObject();
-        } else {
-            json.null();
-        }
-        json.endObject();
-    }
-    json.endArray();
-    json.key("decorations");
-    json.beginArray();
-    for (const vrml::Decoration& d : scene.decorations) {
-        json.beginObject();
-        json.key("name");
-        json.value(d.name);
-        json.key("type");
-        json.value(d.nodeType);
-        json.key("vertices");
-        json.value(d.positions.size());
-        json.endObject();
-    }
-    json.endArray();
-    json.key("bounds");
-    const vrml::Bounds b = scene.bounds();
-    if (b.empty) {
-        json.null();
-    } else {
-        json.beginObject();
-        json.key("min");
-        writeVec(json, b.min);
-        json.key("max");
-        writeVec(json, b.max);
-        json.endObject();
-    }
-    json.key("warnings");
-    json.beginArray();
-    for (const vrml::Diagnostic& d : result.diagnostics) {
-        json.beginObject();
-        json.key("file");
-        json.value(d.file);
-        json.key("line");
-        json.value(d.pos.line);
-        json.key("column");
-        json.value(d.pos.column);
-        json.key("message");
-        json.value(d.message);
-        json.endObject();
-    }
-    json.endArray();
-    json.endObject();
-    out << '\n';
+    Json info = Json::object();
+    info["file"] = path;
+    info["surfaces"] = Json::array();
+    for (std::size_t i = 0; i < scene.surfaces.size(); ++i)
+        info["surfaces"].push_back(surfaceJson(i, scene.surfaces[i]));
+    info["decorations"] = Json::array();
+    for (const vrml::Decoration& d : scene.decorations)
+        info["decorations"].push_back(decorationJson(d));
+    info["bounds"] = boundsJson(scene.bounds());
+    info["warnings"] = Json::array();
+    for (const vrml::Diagnostic& d : result.diagnostics)
+        info["warnings"].push_back(warningJson(d));
+    writeJsonLine(info, out);
 }
 
 void writeText(const std::string& path, const vrml::LoadResult& result, std::ostream& out)

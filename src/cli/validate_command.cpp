@@ -3,7 +3,7 @@
 #include "arguments.h"
 
 #include "command_inputs.h"
-#include "json_writer.h"
+#include "json_output.h"
 
 #include "fdp/fdp_file.h"
 #include "fdp/model_geometry.h"
@@ -35,43 +35,30 @@ const char* severityName(ValidationIssue::Severity s)
     return s == ValidationIssue::Severity::Error ? "error" : "warning";
 }
 
+Json issueJson(const ValidationIssue& issue)
+{
+    Json json = Json::object();
+    json["severity"] = severityName(issue.severity);
+    json["rule"] = issue.rule;
+    json["point"] = issue.point ? Json(formatFeaturePointId(*issue.point)) : Json(nullptr);
+    json["message"] = issue.message;
+    return json;
+}
+
 void writeJson(const std::string& model, const std::string& fdp, const PointProfile& profile,
                const ValidationReport& report, std::ostream& out)
 {
-    JsonWriter json(out);
-    json.beginObject();
-    json.key("model");
-    json.value(model);
-    json.key("fdp");
-    json.value(fdp);
-    json.key("profile");
-    json.value(profile.name);
-    json.key("passed");
-    json.value(report.passed());
-    json.key("errors");
-    json.value(report.errorCount());
-    json.key("warnings");
-    json.value(report.warningCount());
-    json.key("issues");
-    json.beginArray();
-    for (const ValidationIssue& issue : report.issues) {
-        json.beginObject();
-        json.key("severity");
-        json.value(severityName(issue.severity));
-        json.key("rule");
-        json.value(issue.rule);
-        json.key("point");
-        if (issue.point)
-            json.value(formatFeaturePointId(*issue.point));
-        else
-            json.null();
-        json.key("message");
-        json.value(issue.message);
-        json.endObject();
-    }
-    json.endArray();
-    json.endObject();
-    out << '\n';
+    Json json = Json::object();
+    json["model"] = model;
+    json["fdp"] = fdp;
+    json["profile"] = profile.name;
+    json["passed"] = report.passed();
+    json["errors"] = report.errorCount();
+    json["warnings"] = report.warningCount();
+    json["issues"] = Json::array();
+    for (const ValidationIssue& issue : report.issues)
+        json["issues"].push_back(issueJson(issue));
+    writeJsonLine(json, out);
 }
 
 }  // namespace
