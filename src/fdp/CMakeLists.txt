@@ -12,7 +12,14 @@ add_library(fdp_fdp STATIC
   validate.cpp
   vertex_grid.cpp
   point_formats.cpp
-  json_text.cpp
+  point_export_text.cpp
+  point_import_reader.cpp
+  points_json.cpp
+  points_csv.cpp
+  points_pp.cpp
+  points_ljson.cpp
+  points_xface.cpp
+  json_reader.cpp
 )
 target_include_directories(fdp_fdp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(fdp_fdp PUBLIC glm::glm)
+target_link_libraries(fdp_fdp PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json)

@@ -2,8 +2,9 @@
 
 // The feature points in the formats other tools read (docs/point-formats.md): fdpedit's JSON, CSV, MeshLab
 // PickPoints (.pp), landmarker.io LJSON and Xface's XML FDP. Export writes all five; JSON, CSV and .pp import.
-// Plain C++, no Qt; text is written and parsed by hand. Nothing here throws on bad input: import returns the
-// points it could read with an Error diagnostic ("file:line:column") for each record it had to drop.
+// Plain C++, no Qt; one .cpp per format (point_format_parts.h), JSON read with nlohmann-json. Nothing here throws
+// on bad input: import returns the points it could read with an Error diagnostic ("file:line:column") for each
+// record it had to drop.
 
 #include "fdp/fdp_file.h"
 #include "fdp/model_geometry.h"
