@@ -395,18 +395,22 @@ LipAdmission checkLipAdmission(const FdpFile& file, const ModelGeometry& model,
     return admission;
 }
 
-LipClassificationResult classifyLips(const FdpFile& file, const ModelGeometry& model, const LipOptions& options)
-{
-    LipClassificationResult result;
-    result.admission = checkLipAdmission(file, model);
-    if (!result.admission.admitted())
-        return result;
+namespace {
 
+// The admitted points at their model vertices.
+PlacedPoints placedPointsOf(const FdpFile& file, const ModelGeometry& model)
+{
     PlacedPoints points;
     for (const FeaturePointId id : kRequired) {
         const FeaturePoint* p = file.find(id);
         points[id] = {{p->surface, p->vertex}, model[std::size_t(p->surface)].positions[std::size_t(p->vertex)]};
     }
+    return points;
+}
+
+// The frame, the lip surfaces and, in the frame's projection, the inner contours, mouth line and base line.
+LipClassification mouthGeometryOf(const PlacedPoints& points, const LipOptions& options)
+{
     std::string why;
     LipClassification c;
     c.frame = *frameOf(points, why);
@@ -421,60 +425,95 @@ LipClassificationResult classifyLips(const FdpFile& file, const ModelGeometry& m
         c.mouthLine[i] = (c.upperContour[i] + c.lowerContour[i]) * 0.5f;
     }
     c.baseLine = {c.frame.project(points.at({2, 5}).position), c.frame.project(points.at({2, 4}).position)};
+    return c;
+}
 
-    RegionGraph g = regionOf(model, c.surfaces, c.frame, points, options);
-    const float cornerRadius = options.cornerZone * c.frame.mouthWidth;
+void markCornerZones(RegionGraph& g, const std::array<glm::vec2, 2>& baseLine, float cornerRadius)
+{
     g.inCornerZone.resize(g.refs.size());
     for (std::size_t i = 0; i < g.refs.size(); ++i)
-        g.inCornerZone[i] = glm::length(g.projected[i] - c.baseLine[0]) <= cornerRadius ||
-                            glm::length(g.projected[i] - c.baseLine[1]) <= cornerRadius;
+        g.inCornerZone[i] = glm::length(g.projected[i] - baseLine[0]) <= cornerRadius ||
+                            glm::length(g.projected[i] - baseLine[1]) <= cornerRadius;
+}
+
+// How far each region vertex is, over the mesh, from the upper and from the lower lip's inner contour.
+struct LipDistances {
+    std::vector<float> fromUpper, fromLower;
+    bool lipsJoinedAcrossOpening = false;
+};
+
+LipDistances distancesFromTheLips(const RegionGraph& g, const PlacedPoints& points, float cornerRadius)
+{
     std::vector<std::uint8_t> contours(g.refs.size(), 0);
     traceContour(g, points, kUpperContour, kOnUpper, contours);
     traceContour(g, points, kLowerContour, kOnLower, contours);
     const std::vector<int> upperSeeds = seedsOf(g, contours, kOnUpper);
     const std::vector<int> lowerSeeds = seedsOf(g, contours, kOnLower);
-    std::vector<float> fromUpper = distancesFrom(g, upperSeeds, nullptr);
-    std::vector<float> fromLower;
-    c.lipsJoinedAcrossOpening = joinedAcrossOpening(fromUpper, lowerSeeds, cornerRadius);
-    if (c.lipsJoinedAcrossOpening) {
-        fromUpper = distancesFrom(g, upperSeeds, &contours);
-        fromLower = distancesFrom(g, lowerSeeds, &contours);
+    LipDistances d;
+    d.fromUpper = distancesFrom(g, upperSeeds, nullptr);
+    d.lipsJoinedAcrossOpening = joinedAcrossOpening(d.fromUpper, lowerSeeds, cornerRadius);
+    if (d.lipsJoinedAcrossOpening) {
+        d.fromUpper = distancesFrom(g, upperSeeds, &contours);
+        d.fromLower = distancesFrom(g, lowerSeeds, &contours);
     } else {
-        fromLower = distancesFrom(g, lowerSeeds, nullptr);
+        d.fromLower = distancesFrom(g, lowerSeeds, nullptr);
     }
+    return d;
+}
 
-    const float ambiguity = options.ambiguityMargin * c.frame.mouthWidth;
+LipVertexClass classifyVertex(const LipClassification& c, const RegionGraph& g, std::size_t i,
+                              const LipDistances& distances)
+{
+    const float ambiguity = c.options.ambiguityMargin * c.frame.mouthWidth;
     // Base line from the right corner 2.5 to the left corner 2.4: "above" is to its left.
     const glm::vec2 b0 = c.baseLine[0], b1 = c.baseLine[1];
-    c.vertices.reserve(g.refs.size());
-    for (std::size_t i = 0; i < g.refs.size(); ++i) {
-        LipVertexClass v;
-        v.surface = g.refs[i].surface;
-        v.vertex = g.refs[i].vertex;
-        v.byFmcRule = orient(b0, b1, g.projected[i]) >= 0.0f ? Lip::Upper : Lip::Lower;
-        v.upperDistance = fromUpper[i];
-        v.lowerDistance = fromLower[i];
-        // Where the distances over the mesh cannot decide, the side of the mouth line does.
-        const float above = aboveMouthLine(c, g.projected[i]);
-        const Lip bySide = above > 0.0f ? Lip::Upper : (above < 0.0f ? Lip::Lower : v.byFmcRule);
-        const float difference = v.upperDistance - v.lowerDistance;  // NaN when neither front arrived
-        const float along = glm::dot(g.projected[i] - b0, b1 - b0) / glm::dot(b1 - b0, b1 - b0);
-        if (along < -1e-4f || along > 1.0f + 1e-4f) {
-            // Beyond the inner corners the lips have met and nothing parts them: what lies there is corner and
-            // cheek skin, which the continued mouth line divides as well as anything.
-            v.estimate = bySide;
-            v.ambiguous = std::isnan(difference) && !g.inCornerZone[i];
-        } else if (g.inCornerZone[i]) {
-            v.ambiguous = std::fabs(above) <= ambiguity;
-            v.estimate = bySide;
-        } else if (!(std::fabs(difference) > ambiguity)) {
-            v.ambiguous = true;
-            v.estimate = bySide;
-        } else {
-            v.estimate = difference < 0.0f ? Lip::Upper : Lip::Lower;
-        }
-        c.vertices.push_back(v);
+    LipVertexClass v;
+    v.surface = g.refs[i].surface;
+    v.vertex = g.refs[i].vertex;
+    v.byFmcRule = orient(b0, b1, g.projected[i]) >= 0.0f ? Lip::Upper : Lip::Lower;
+    v.upperDistance = distances.fromUpper[i];
+    v.lowerDistance = distances.fromLower[i];
+    // Where the distances over the mesh cannot decide, the side of the mouth line does.
+    const float above = aboveMouthLine(c, g.projected[i]);
+    const Lip bySide = above > 0.0f ? Lip::Upper : (above < 0.0f ? Lip::Lower : v.byFmcRule);
+    const float difference = v.upperDistance - v.lowerDistance;  // NaN when neither front arrived
+    const float along = glm::dot(g.projected[i] - b0, b1 - b0) / glm::dot(b1 - b0, b1 - b0);
+    if (along < -1e-4f || along > 1.0f + 1e-4f) {
+        // Beyond the inner corners the lips have met and nothing parts them: what lies there is corner and
+        // cheek skin, which the continued mouth line divides as well as anything.
+        v.estimate = bySide;
+        v.ambiguous = std::isnan(difference) && !g.inCornerZone[i];
+    } else if (g.inCornerZone[i]) {
+        v.ambiguous = std::fabs(above) <= ambiguity;
+        v.estimate = bySide;
+    } else if (!(std::fabs(difference) > ambiguity)) {
+        v.ambiguous = true;
+        v.estimate = bySide;
+    } else {
+        v.estimate = difference < 0.0f ? Lip::Upper : Lip::Lower;
     }
+    return v;
+}
+
+}  // namespace
+
+LipClassificationResult classifyLips(const FdpFile& file, const ModelGeometry& model, const LipOptions& options)
+{
+    LipClassificationResult result;
+    result.admission = checkLipAdmission(file, model);
+    if (!result.admission.admitted())
+        return result;
+
+    const PlacedPoints points = placedPointsOf(file, model);
+    LipClassification c = mouthGeometryOf(points, options);
+    RegionGraph g = regionOf(model, c.surfaces, c.frame, points, options);
+    const float cornerRadius = options.cornerZone * c.frame.mouthWidth;
+    markCornerZones(g, c.baseLine, cornerRadius);
+    const LipDistances distances = distancesFromTheLips(g, points, cornerRadius);
+    c.lipsJoinedAcrossOpening = distances.lipsJoinedAcrossOpening;
+    c.vertices.reserve(g.refs.size());
+    for (std::size_t i = 0; i < g.refs.size(); ++i)
+        c.vertices.push_back(classifyVertex(c, g, i, distances));
     // Surfaces were visited in ascending order and vertices within each: already ordered for indexOf.
     result.classification = std::move(c);
     return result;
