@@ -21,5 +21,7 @@ add_library(fdp_fdp STATIC
   points_xface.cpp
   json_reader.cpp
 )
+# nlohmann-json reads the point JSON (json_reader.h); no public header needs it.
+target_link_libraries(fdp_fdp PRIVATE nlohmann_json::nlohmann_json)
 target_include_directories(fdp_fdp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(fdp_fdp PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(fdp_fdp PUBLIC glm::glm)
