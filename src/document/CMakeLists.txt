@@ -2,12 +2,13 @@
 find_package(Qt6 REQUIRED COMPONENTS Core Gui)
 add_library(fdp_document STATIC
   autosave.cpp
+  commands/lip_commands.cpp
+  commands/point_commands.cpp
   document.cpp
   document_reload.cpp
   file_stamp.cpp
   model_reloader.cpp
   model_watcher.cpp
-  point_commands.cpp
   lip_session.cpp
   model_loader.cpp
 )

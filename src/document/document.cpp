@@ -1,8 +1,8 @@
 #include "document.h"
 
+#include "commands/point_commands.h"
 #include "fdp/model_geometry.h"
 #include "lip_session.h"
-#include "point_commands.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -286,16 +286,46 @@ std::optional<FeaturePointId> Document::pointAt(VertexRef vertex) const
     return found;
 }
 
-void Document::definePoint(FeaturePointId id, VertexRef vertex)
+std::optional<FeaturePoint> Document::pointOn(FeaturePointId id, VertexRef vertex) const
 {
     const std::optional<Position> position = vertexPosition(vertex);
     if (!position || !findFeaturePoint(id))
+        return std::nullopt;
+    return FeaturePoint{id.group, id.index, *position, vertex.surface, vertex.vertex};
+}
+
+void Document::definePoint(FeaturePointId id, VertexRef vertex)
+{
+    const std::optional<FeaturePoint> value = pointOn(id, vertex);
+    if (!value)
         return;
-    const FeaturePoint value{id.group, id.index, *position, vertex.surface, vertex.vertex};
     const FeaturePoint* before = point(id);
-    if (before && *before == value)
+    if (before && *before == *value)
         return;
-    m_undo->push(new SetPointCommand(this, id, before ? std::optional(*before) : std::nullopt, value));
+    m_undo->push(new SetPointCommand(this, {id, before ? std::optional(*before) : std::nullopt, value}));
+}
+
+bool Document::definePoints(const std::vector<PointDefinition>& batch, const QString& text)
+{
+    std::vector<PointChange> changes;
+    // What each point is after the definitions so far: a later definition of the same id starts from there.
+    const auto valueSoFar = [this, &changes](FeaturePointId id) -> std::optional<FeaturePoint> {
+        for (auto it = changes.rbegin(); it != changes.rend(); ++it)
+            if (it->id == id)
+                return it->after;
+        const FeaturePoint* now = point(id);
+        return now ? std::optional(*now) : std::nullopt;
+    };
+    for (const PointDefinition& definition : batch) {
+        std::optional<FeaturePoint> value = pointOn(definition.id, definition.vertex);
+        std::optional<FeaturePoint> before = value ? valueSoFar(definition.id) : std::nullopt;
+        if (value && !(before && *before == *value))
+            changes.push_back({definition.id, std::move(before), std::move(value)});
+    }
+    if (changes.empty())
+        return false;
+    m_undo->push(new SetPointsCommand(this, std::move(changes), text));
+    return true;
 }
 
 void Document::clearPoint(FeaturePointId id)
@@ -303,7 +333,7 @@ void Document::clearPoint(FeaturePointId id)
     const FeaturePoint* before = point(id);
     if (!before)
         return;
-    m_undo->push(new SetPointCommand(this, id, *before, std::nullopt));
+    m_undo->push(new SetPointCommand(this, {id, *before, std::nullopt}));
 }
 
 void Document::applyPoint(FeaturePointId id, const std::optional<FeaturePoint>& value)

@@ -28,6 +28,12 @@ struct VertexRef {
     bool operator==(const VertexRef&) const = default;
 };
 
+// One point of a batch to define: `id` on `vertex`.
+struct PointDefinition {
+    FeaturePointId id;
+    VertexRef vertex;
+};
+
 // How a feature point stands, most urgent first.
 enum class PointState {
     NeedsAttention,  // flagged by re-matching (or placed on a vertex the model no longer has)
@@ -130,6 +136,11 @@ public:
     // point is already there); clearPoint undefines it (ignored when undefined).
     void definePoint(FeaturePointId id, VertexRef vertex);
     void clearPoint(FeaturePointId id);
+    // Defines a batch of points as ONE undo command named `text` (accept all suggestions, mirror a side): each
+    // definition is ignored as definePoint would ignore it, a later one for the same id wins. Undo restores
+    // every point as it was, redo defines them again; each makes its point current in turn, so the last point
+    // defined is current afterwards. Pushes nothing and returns false when no definition changes a point.
+    bool definePoints(const std::vector<PointDefinition>& batch, const QString& text);
     QUndoStack* undoStack() const { return m_undo; }
 
     // Lip mode: the classification of the lip region and the artist's assignment (lip_session.h).
@@ -182,7 +193,7 @@ signals:
     void lipListsChanged();
 
 private:
-    friend class SetPointCommand;
+    friend class SetPointsCommand;
     friend class LipAssignmentCommand;
     friend class ReplacePointsCommand;
     // Replaces the points and lip lists at once without touching the undo stack; emits pointChanged for each point
@@ -193,6 +204,8 @@ private:
     void applyLipLists(std::vector<LipVertex> upper, std::vector<LipVertex> lower);
     // Applies a point's new value (nullopt: undefined) without touching the undo stack.
     void applyPoint(FeaturePointId id, const std::optional<FeaturePoint>& value);
+    // The point `id` would be on `vertex`; nullopt when the model has no such vertex or the catalogue no such id.
+    std::optional<FeaturePoint> pointOn(FeaturePointId id, VertexRef vertex) const;
     void resetPoints(FdpFile points, FdpFile saved);
     void updateModified();
 

@@ -1,9 +1,9 @@
 // Document's live reload (document.h: reloadModel): kept apart from the rest of the document so each stays short.
 #include "document.h"
 
+#include "commands/point_commands.h"
 #include "fdp/model_geometry.h"
 #include "lip_session.h"
-#include "point_commands.h"
 
 #include <QUndoStack>
 

@@ -1,38 +1,13 @@
 #include "lip_session.h"
 
+#include "commands/lip_commands.h"
 #include "document.h"
 
-#include <QUndoCommand>
 #include <QUndoStack>
 
 #include <algorithm>
 
 namespace fdp {
-
-// One assignment step: the region's assignment and decided flags, and the points' lip lists, before and after.
-class LipAssignmentCommand : public QUndoCommand {
-public:
-    LipAssignmentCommand(LipSession* session, const QString& text, LipSession::State before, LipSession::State after,
-                         std::pair<std::vector<LipVertex>, std::vector<LipVertex>> listsBefore,
-                         std::pair<std::vector<LipVertex>, std::vector<LipVertex>> listsAfter)
-        : QUndoCommand(text), m_session(session), m_before(std::move(before)), m_after(std::move(after)),
-          m_listsBefore(std::move(listsBefore)), m_listsAfter(std::move(listsAfter))
-    {}
-
-    void undo() override { apply(m_before, m_listsBefore); }
-    void redo() override { apply(m_after, m_listsAfter); }
-
-private:
-    void apply(const LipSession::State& state, const std::pair<std::vector<LipVertex>, std::vector<LipVertex>>& lists)
-    {
-        m_session->m_document->applyLipLists(lists.first, lists.second);
-        m_session->apply(state);
-    }
-
-    LipSession* m_session;
-    LipSession::State m_before, m_after;
-    std::pair<std::vector<LipVertex>, std::vector<LipVertex>> m_listsBefore, m_listsAfter;
-};
 
 namespace {
 

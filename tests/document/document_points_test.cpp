@@ -104,6 +104,62 @@ TEST_F(DocumentPoints, EditsThatChangeNothingAreNotPushed)
     EXPECT_EQ(document.undoStack()->count(), 1);
 }
 
+TEST_F(DocumentPoints, ABatchOfDefinitionsIsOneUndoStep)
+{
+    document.definePoint(k2_1, {0, 1});
+    const FeaturePoint movedFrom = *document.point(k2_1);
+    QSignalSpy changed(&document, &Document::pointChanged);
+    // 2.1 moves, 2.2 and 8.3 are new; a vertex the model lacks and a point already there change nothing.
+    EXPECT_TRUE(document.definePoints({{k2_1, {1, 2}}, {k2_2, {0, 3}}, {k8_3, {0, 99}}, {k8_3, {0, 5}}},
+                                      QStringLiteral("Accept 3 suggestions")));
+    EXPECT_EQ(document.undoStack()->count(), 2) << "one push for the whole batch";
+    EXPECT_EQ(document.undoStack()->undoText(), QStringLiteral("Accept 3 suggestions"));
+    EXPECT_EQ(changed.count(), 3);
+    EXPECT_EQ(document.point(k2_1)->surface, 1);
+    EXPECT_EQ(document.point(k2_2)->vertex, 3);
+    EXPECT_EQ(document.point(k8_3)->vertex, 5);
+    EXPECT_EQ(document.currentPoint(), k8_3) << "the last point defined is current";
+
+    document.undoStack()->undo();
+    ASSERT_NE(document.point(k2_1), nullptr);
+    EXPECT_EQ(*document.point(k2_1), movedFrom) << "undo puts a moved point back where it was";
+    EXPECT_EQ(document.point(k2_2), nullptr);
+    EXPECT_EQ(document.point(k8_3), nullptr);
+    EXPECT_EQ(document.points().points.size(), 1u);
+    EXPECT_EQ(document.currentPoint(), k2_1) << "the first point of the batch is current after the undo";
+
+    document.undoStack()->redo();
+    EXPECT_EQ(document.point(k2_1)->surface, 1);
+    EXPECT_EQ(document.point(k2_1)->vertex, 2);
+    EXPECT_EQ(document.point(k2_2)->vertex, 3);
+    EXPECT_EQ(document.point(k8_3)->vertex, 5);
+    EXPECT_EQ(document.points().points.size(), 3u);
+    EXPECT_EQ(document.undoStack()->count(), 2);
+
+    document.undoStack()->undo();
+    document.undoStack()->undo();
+    EXPECT_TRUE(document.points().points.empty());
+    EXPECT_FALSE(document.isModified());
+}
+
+TEST_F(DocumentPoints, ABatchThatChangesNothingIsNotPushed)
+{
+    document.definePoint(k2_1, {0, 1});
+    EXPECT_FALSE(document.definePoints({}, QStringLiteral("nothing")));
+    EXPECT_FALSE(document.definePoints({{k2_1, {0, 1}}, {k2_2, {7, 0}}, {{13, 1}, {0, 0}}}, QStringLiteral("same")));
+    EXPECT_EQ(document.undoStack()->count(), 1);
+}
+
+TEST_F(DocumentPoints, ALaterDefinitionOfTheSamePointInABatchWinsAndUndoGoesBackToTheStart)
+{
+    ASSERT_TRUE(document.definePoints({{k2_1, {0, 1}}, {k2_1, {0, 2}}}, QStringLiteral("twice")));
+    EXPECT_EQ(document.point(k2_1)->vertex, 2);
+    document.undoStack()->undo();
+    EXPECT_EQ(document.point(k2_1), nullptr);
+    document.undoStack()->redo();
+    EXPECT_EQ(document.point(k2_1)->vertex, 2);
+}
+
 TEST_F(DocumentPoints, AcceptDefinesTheCurrentPointAndMovesToTheNextOpenOne)
 {
     document.definePoint(k2_2, {0, 3});  // already defined: skipped by the step
