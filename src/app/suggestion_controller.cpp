@@ -10,7 +10,6 @@
 #include <QAction>
 #include <QCoreApplication>
 #include <QElapsedTimer>
-#include <QUndoStack>
 
 namespace fdp {
 
@@ -222,13 +221,13 @@ void SuggestionController::accept(const std::vector<const assist::Suggestion*>& 
     if (chosen.empty())
         return;
     const assist::Suggestion* firstDoubtful = nullptr;
-    m_document->undoStack()->beginMacro(text);
+    std::vector<PointDefinition> batch;
     for (const assist::Suggestion* s : chosen) {
-        m_document->definePoint(s->id, {s->vertex.surface, s->vertex.vertex});
+        batch.push_back({s->id, {s->vertex.surface, s->vertex.vertex}});
         if (s->lowConfidence && !firstDoubtful)
             firstDoubtful = s;
     }
-    m_document->undoStack()->endMacro();
+    m_document->definePoints(batch, text);
     // The artist checks the doubtful ones first.
     if (firstDoubtful)
         m_document->setCurrentPoint(firstDoubtful->id);
@@ -325,12 +324,12 @@ void SuggestionController::mirrorSide()
         emit message(tr("Every point of this side already has its partner."));
         return;
     }
-    m_document->undoStack()->beginMacro(tr("Mirror %1 points to the %2 side")
-                                            .arg(mirrored.size())
-                                            .arg(info->side == FaceSide::Left ? tr("right") : tr("left")));
+    std::vector<PointDefinition> batch;
     for (const FeaturePoint& p : mirrored)
-        m_document->definePoint(p.id(), {p.surface, p.vertex});
-    m_document->undoStack()->endMacro();
+        batch.push_back({p.id(), {p.surface, p.vertex}});
+    m_document->definePoints(batch, tr("Mirror %1 points to the %2 side")
+                                        .arg(mirrored.size())
+                                        .arg(info->side == FaceSide::Left ? tr("right") : tr("left")));
     emit message(tr("Mirrored %1 points.").arg(mirrored.size()));
 }
 
