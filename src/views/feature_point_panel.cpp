@@ -93,6 +93,41 @@ FeaturePointPanel::FeaturePointPanel(Document* document, QWidget* parent)
     m_filter->setSourceModel(m_model);
     m_filter->setRecursiveFilteringEnabled(true);
 
+    // Created in tab order (buttons, jump field, tree, then the card), laid out with the card on top.
+    QHBoxLayout* buttons = buildButtonRow();
+    QHBoxLayout* progressRow = buildProgressRow();
+    buildJumpField();
+    buildTree();
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->setSpacing(5);
+    layout->addWidget(buildCurrentCard());
+    layout->addLayout(buttons);
+    layout->addLayout(progressRow);
+    layout->addWidget(m_jump);
+    layout->addWidget(m_tree, 1);
+
+    connect(m_tree->selectionModel(), &QItemSelectionModel::currentChanged, this,
+            [this](const QModelIndex& current) { onTreeCurrentChanged(current); });
+    connect(m_tree, &QTreeView::clicked, this, [this](const QModelIndex& index) { onTreeCurrentChanged(index); });
+    connect(m_jump, &QLineEdit::textChanged, this, &FeaturePointPanel::onFilterEdited);
+    connect(m_jump, &QLineEdit::returnPressed, this, &FeaturePointPanel::onJump);
+    connectDocument();
+    // A group row inserted (visage's group 12) comes collapsed: open it like the others.
+    connect(m_filter, &QAbstractItemModel::rowsInserted, this, [this](const QModelIndex& parent, int first, int last) {
+        if (!parent.isValid())
+            for (int row = first; row <= last; ++row)
+                m_tree->expand(m_filter->index(row, 0));
+    });
+
+    updateCurrentCard();
+    updateProgress();
+    updateColumns();
+    selectCurrentRow();
+}
+
+QHBoxLayout* FeaturePointPanel::buildButtonRow()
+{
     m_previous = makeButton(this, "previousButton");
     m_next = makeButton(this, "nextButton");
     m_accept = makeButton(this, "acceptButton");
@@ -102,7 +137,11 @@ FeaturePointPanel::FeaturePointPanel(Document* document, QWidget* parent)
     buttons->setSpacing(3);
     for (QToolButton* b : {m_previous, m_next, m_accept, m_clear})
         buttons->addWidget(b);
+    return buttons;
+}
 
+QHBoxLayout* FeaturePointPanel::buildProgressRow()
+{
     m_progress = new QProgressBar(this);
     m_progress->setObjectName("pointProgress");
     m_progress->setTextVisible(true);
@@ -118,7 +157,11 @@ FeaturePointPanel::FeaturePointPanel(Document* document, QWidget* parent)
     progressRow->setContentsMargins(0, 0, 0, 0);
     progressRow->addWidget(m_progress, 1);
     progressRow->addWidget(m_issues);
+    return progressRow;
+}
 
+QLineEdit* FeaturePointPanel::buildJumpField()
+{
     m_jump = new QLineEdit(this);
     m_jump->setObjectName("jumpField");
     m_jump->setPlaceholderText(tr("Go to point (8.3) or filter (lip corner)…"));
@@ -128,7 +171,11 @@ FeaturePointPanel::FeaturePointPanel(Document* document, QWidget* parent)
            "Esc clears; Down moves into the list.");
     m_jump->setToolTip(m_jumpToolTip);
     m_jump->installEventFilter(this);
+    return m_jump;
+}
 
+QTreeView* FeaturePointPanel::buildTree()
+{
     m_tree = new QTreeView(this);
     m_tree->setObjectName("featurePointTree");
     m_tree->setModel(m_filter);
@@ -153,22 +200,11 @@ FeaturePointPanel::FeaturePointPanel(Document* document, QWidget* parent)
         header->resizeSection(column, 34);
     }
     m_tree->expandAll();
+    return m_tree;
+}
 
-    auto* layout = new QVBoxLayout(this);
-    layout->setContentsMargins(4, 4, 4, 4);
-    layout->setSpacing(5);
-    layout->addWidget(buildCurrentCard());
-    layout->addLayout(buttons);
-    layout->addLayout(progressRow);
-    layout->addWidget(m_jump);
-    layout->addWidget(m_tree, 1);
-
-    connect(m_tree->selectionModel(), &QItemSelectionModel::currentChanged, this,
-            [this](const QModelIndex& current) { onTreeCurrentChanged(current); });
-    connect(m_tree, &QTreeView::clicked, this, [this](const QModelIndex& index) { onTreeCurrentChanged(index); });
-    connect(m_jump, &QLineEdit::textChanged, this, &FeaturePointPanel::onFilterEdited);
-    connect(m_jump, &QLineEdit::returnPressed, this, &FeaturePointPanel::onJump);
-
+void FeaturePointPanel::connectDocument()
+{
     connect(m_document, &Document::currentPointChanged, this, [this] {
         updateCurrentCard();
         selectCurrentRow();
@@ -190,17 +226,6 @@ FeaturePointPanel::FeaturePointPanel(Document* document, QWidget* parent)
         updateProgress();
         updateColumns();
     });
-    // A group row inserted (visage's group 12) comes collapsed: open it like the others.
-    connect(m_filter, &QAbstractItemModel::rowsInserted, this, [this](const QModelIndex& parent, int first, int last) {
-        if (!parent.isValid())
-            for (int row = first; row <= last; ++row)
-                m_tree->expand(m_filter->index(row, 0));
-    });
-
-    updateCurrentCard();
-    updateProgress();
-    updateColumns();
-    selectCurrentRow();
 }
 
 FeaturePointPanel::~FeaturePointPanel() = default;

@@ -9,6 +9,7 @@
 
 class QAction;
 class QFrame;
+class QHBoxLayout;
 class QLabel;
 class QLineEdit;
 class QModelIndex;
@@ -65,6 +66,11 @@ protected:
 
 private:
     QWidget* buildCurrentCard();
+    QHBoxLayout* buildButtonRow();
+    QHBoxLayout* buildProgressRow();
+    QLineEdit* buildJumpField();
+    QTreeView* buildTree();
+    void connectDocument();
     void updateCurrentCard();
     void updateProgress();
     void updateColumns();
