@@ -6,6 +6,10 @@ qt_add_resources(FDP_RESOURCES ${PROJECT_SOURCE_DIR}/resources/fdpedit.qrc)
 add_library(fdp_app STATIC
   main_window.cpp
   editor_actions.cpp
+  editor_menus.cpp
+  recent_files_menu.cpp
+  recovery_controller.cpp
+  status_labels.cpp
   point_markers.cpp
   points_file_controller.cpp
   model_export_controller.cpp

@@ -5,15 +5,15 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QIcon>
+#include <QUndoStack>
 
 namespace fdp {
 
 namespace {
 
-QAction* make(QObject* parent, const QString& text, const QString& tip, const QList<QKeySequence>& keys,
-              const char* icon = nullptr)
+// The icon, shortcuts, tooltip (naming the first shortcut) and status tip every action has.
+QAction* decorate(QAction* a, const QString& tip, const QList<QKeySequence>& keys, const char* icon)
 {
-    auto* a = new QAction(text, parent);
     if (icon)
         a->setIcon(QIcon(QStringLiteral(":/icons/%1.svg").arg(icon)));
     a->setShortcuts(keys);
@@ -25,11 +25,28 @@ QAction* make(QObject* parent, const QString& text, const QString& tip, const QL
     return a;
 }
 
+QAction* make(QObject* parent, const QString& text, const QString& tip, const QList<QKeySequence>& keys,
+              const char* icon = nullptr)
+{
+    return decorate(new QAction(text, parent), tip, keys, icon);
+}
+
 QKeySequence keypad(int key, int modifiers = 0) { return QKeySequence(Qt::KeypadModifier | modifiers | key); }
 
 }  // namespace
 
-EditorActions::EditorActions(QObject* parent)
+EditorActions::EditorActions(QObject* parent, QUndoStack* undoStack)
+{
+    createFileActions(parent);
+    createPointActions(parent, undoStack);
+    createSuggestionActions(parent);
+    createLipActions(parent);
+    createViewActions(parent);
+    createCameraActions(parent);
+    createSurfaceAndHelpActions(parent);
+}
+
+void EditorActions::createFileActions(QObject* parent)
 {
     open = make(parent, QObject::tr("&Open model..."),
                 QObject::tr("Open a face model (VRML97, OBJ, PLY, STL, glTF, FBX, COLLADA)"), {QKeySequence::Open},
@@ -49,10 +66,16 @@ EditorActions::EditorActions(QObject* parent)
     preferences =
         make(parent, QObject::tr("&Preferences..."), QObject::tr("Marker colours and size, background, navigation"),
              {QKeySequence(Qt::CTRL | Qt::Key_Comma)});
+}
 
-    undo = make(parent, QObject::tr("&Undo"), QObject::tr("Undo the last point edit"), {QKeySequence::Undo}, "undo");
-    redo = make(parent, QObject::tr("&Redo"), QObject::tr("Redo the point edit undone last"),
-                {QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)}, "redo");
+void EditorActions::createPointActions(QObject* parent, QUndoStack* undoStack)
+{
+    // The stack keeps their texts ("&Undo Define 8.3 on 0.5") and whether they are enabled.
+    undo = decorate(undoStack->createUndoAction(parent, QObject::tr("&Undo")), QObject::tr("Undo the last point edit"),
+                    {QKeySequence::Undo}, "undo");
+    redo = decorate(undoStack->createRedoAction(parent, QObject::tr("&Redo")),
+                    QObject::tr("Redo the point edit undone last"),
+                    {QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)}, "redo");
     acceptPoint = make(parent, QObject::tr("&Accept vertex"),
                        QObject::tr("Put the current point on the picked vertex and go to the next open point"),
                        {QKeySequence(Qt::Key_Return), QKeySequence(Qt::Key_Enter)}, "accept");
@@ -73,7 +96,10 @@ EditorActions::EditorActions(QObject* parent)
     validate = make(parent, QObject::tr("&Validate"), QObject::tr("Check the points the way FMC needs them"),
                     {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_V)}, "validate");
     stepOrder = make(parent, QObject::tr("Step &order..."), QObject::tr("Your own order of the points"), {});
+}
 
+void EditorActions::createSuggestionActions(QObject* parent)
+{
     suggest = make(parent, QObject::tr("&Suggest points"),
                    QObject::tr("The guide face proposes every undefined point; Enter accepts the current one"),
                    {QKeySequence(Qt::Key_G)}, "suggest");
@@ -93,7 +119,10 @@ EditorActions::EditorActions(QObject* parent)
     mirrorSide = make(parent, QObject::tr("Mirror this &side"),
                       QObject::tr("Give every point of the current point's side its partner on the other side"),
                       {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_M)});
+}
 
+void EditorActions::createLipActions(QObject* parent)
+{
     lipMode =
         make(parent, QObject::tr("Check &lips"),
              QObject::tr("Lip mode: the upper and lower lip vertices FMC would move, the doubtful ones to decide"),
@@ -123,7 +152,10 @@ EditorActions::EditorActions(QObject* parent)
     for (QAction* a : {assignUpper, assignLower, selectUndecided, clearSelection, frameMouth, isolateLips, hideUpperLip,
                        hideLowerLip})
         a->setEnabled(false);
+}
 
+void EditorActions::createViewActions(QObject* parent)
+{
     modes = new QActionGroup(parent);
     textured = make(parent, QObject::tr("&Textured"), QObject::tr("Materials, lighting and textures"),
                     {QKeySequence(Qt::Key_6)}, "mode-textured");
@@ -147,7 +179,10 @@ EditorActions::EditorActions(QObject* parent)
     labels = make(parent, QObject::tr("Point &labels"), QObject::tr("Show feature point ids next to the markers"),
                   {QKeySequence(Qt::ALT | Qt::Key_L)}, "labels");
     labels->setCheckable(true);
+}
 
+void EditorActions::createCameraActions(QObject* parent)
+{
     frameAll = make(parent, QObject::tr("&Frame all"), QObject::tr("Fit the whole model in the view"),
                     {QKeySequence(Qt::Key_Home), QKeySequence(Qt::Key_A | Qt::SHIFT)}, "frame-all");
     frameVertex = make(parent, QObject::tr("Frame &vertex"),
@@ -168,7 +203,10 @@ EditorActions::EditorActions(QObject* parent)
     projection = make(parent, QObject::tr("&Orthographic"), QObject::tr("Switch between perspective and orthographic"),
                       {keypad(Qt::Key_5), QKeySequence(Qt::ALT | Qt::Key_5)}, "projection");
     projection->setCheckable(true);
+}
 
+void EditorActions::createSurfaceAndHelpActions(QObject* parent)
+{
     isolate = make(parent, QObject::tr("&Isolate surface"),
                    QObject::tr("Show only the surface under the cursor or selected in the list"),
                    {QKeySequence(Qt::Key_Slash)}, "isolate");

@@ -6,13 +6,15 @@
 class QAction;
 class QActionGroup;
 class QObject;
+class QUndoStack;
 
 namespace fdp {
 
 // Every command of the main window, with its text, icon, shortcut and tooltip. Created in one place so the
-// menus, the toolbar and the shortcut sheet show the same thing.
+// menus, the toolbar and the shortcut sheet show the same thing. Undo and redo are `undoStack`'s own actions:
+// they trigger it, follow its texts and are enabled when it can undo or redo.
 struct EditorActions {
-    explicit EditorActions(QObject* parent);
+    EditorActions(QObject* parent, QUndoStack* undoStack);
 
     QAction* open;
     QAction* openPoints;
@@ -82,6 +84,15 @@ struct EditorActions {
 
     // The File > Open filter: every model format fdpedit reads (import/model_import.h), then each one alone.
     static QString modelFileFilter();
+
+private:
+    void createFileActions(QObject* parent);
+    void createPointActions(QObject* parent, QUndoStack* undoStack);
+    void createSuggestionActions(QObject* parent);
+    void createLipActions(QObject* parent);
+    void createViewActions(QObject* parent);
+    void createCameraActions(QObject* parent);
+    void createSurfaceAndHelpActions(QObject* parent);
 };
 
 }  // namespace fdp

@@ -10,6 +10,7 @@
 #include <QDockWidget>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QUndoStack>
 
 namespace fdp {
 
@@ -27,6 +28,8 @@ LipModeController::LipModeController(Document* document, ViewportWidget* view, c
         if (m_document->lips()->isActive())
             updatePickSubset();
     });
+    connect(document, &Document::pointChanged, this, &LipModeController::onPointChanged);
+    connect(document, &Document::pointsReset, this, [this] { m_allRequiredDefined = allRequiredDefined(); });
     connect(view, &ViewportWidget::clicked, this, &LipModeController::onClicked);
     connect(view, &ViewportWidget::selectionDragged, this, &LipModeController::onSelectionDragged);
 
@@ -188,6 +191,19 @@ void LipModeController::isolateLipSurface()
         return;
     const int surface = c->surfaces.front();
     m_document->setIsolatedSurface(m_document->isolatedSurface() == surface ? -1 : surface);
+}
+
+bool LipModeController::allRequiredDefined() const
+{
+    return m_document->requiredDefinedCount() == m_document->requiredCount();
+}
+
+void LipModeController::onPointChanged()
+{
+    const bool all = allRequiredDefined();
+    if (all && !m_allRequiredDefined && !m_document->undoStack()->isClean() && m_document->model())
+        offerLipCheck();
+    m_allRequiredDefined = all;
 }
 
 void LipModeController::offerLipCheck()

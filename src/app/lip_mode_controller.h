@@ -17,7 +17,8 @@ struct EditorActions;
 
 // Lip mode in the window (thesis 5.3): entering closes the guide view and opens the lip panel, the main view
 // shows and picks only the lip region's vertices and selects with click, Shift+click, box and lasso; U and L
-// assign. Leaving puts the view back as it was.
+// assign. Leaving puts the view back as it was. When an edit defines the last required point, it offers the lip
+// check once (not after opening a file that has them all).
 class LipModeController : public QObject {
     Q_OBJECT
 public:
@@ -27,8 +28,6 @@ public:
     // Opens lip mode, or says in a message box what is missing. True when lip mode is on afterwards.
     bool enter();
     void leave();
-    // After the last required point is accepted: asks (without blocking) whether to check the lips now.
-    void offerLipCheck();
     // Whether a point is drawn and pickable with the mouth opened (true for everything when it is not).
     bool isShown(const glm::vec3& p) const;
 
@@ -36,6 +35,10 @@ signals:
     void markersChanged();
 
 private:
+    // After the last required point is accepted: asks (without blocking) whether to check the lips now.
+    void offerLipCheck();
+    void onPointChanged();
+    bool allRequiredDefined() const;
     void onActiveChanged(bool active);
     void onClicked(int surface, int vertex, Qt::KeyboardModifiers modifiers);
     void onSelectionDragged(const QPolygonF& polygon, Qt::KeyboardModifiers modifiers);
@@ -52,6 +55,7 @@ private:
     QDockWidget* m_lipDock;
     QWidget* m_window;
     bool m_guideWasVisible = true;
+    bool m_allRequiredDefined = false;  // to offer the lip check once, when the last required point is accepted
     glm::vec4 m_clip{0.0f, 0.0f, 0.0f, 1.0f};
 };
 

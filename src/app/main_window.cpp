@@ -1,13 +1,17 @@
 #include "main_window.h"
 
+#include "detection_controller.h"
 #include "editor_actions.h"
+#include "editor_menus.h"
 #include "lip_mode_controller.h"
 #include "live_reload_controller.h"
-#include "suggestion_controller.h"
-#include "detection_controller.h"
-#include "point_markers.h"
 #include "model_export_controller.h"
+#include "point_markers.h"
 #include "points_file_controller.h"
+#include "recent_files_menu.h"
+#include "recovery_controller.h"
+#include "status_labels.h"
+#include "suggestion_controller.h"
 
 #include "document/autosave.h"
 #include "document/document.h"
@@ -25,40 +29,27 @@
 #include "views/viewport_widget.h"
 
 #include <QAction>
-#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QLabel>
 #include <QLineEdit>
-#include <QLockFile>
-#include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QProgressBar>
-#include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
-#include <QToolBar>
-#include <QToolButton>
-#include <QUndoStack>
 
 // The icons are compiled into the fdp_app static library; a static library's resources must be registered.
 static void initResources() { Q_INIT_RESOURCE(fdpedit); }
 
 namespace fdp {
 
-namespace {
-constexpr int kMaxRecent = 10;
-}  // namespace
-
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), m_document(new Document(this)), m_loader(new ModelLoader(this)),
-      m_actions(std::make_unique<EditorActions>(this))
+      m_actions(std::make_unique<EditorActions>(this, m_document->undoStack()))
 {
     initResources();
     setWindowTitle("fdpedit");
@@ -74,14 +65,20 @@ MainWindow::MainWindow(QWidget* parent)
     m_autosave = new Autosave(m_document);
     connect(m_autosave, &Autosave::failed, this,
             [this](const QString& message) { statusBar()->showMessage(tr("Autosave failed: %1").arg(message), 8000); });
-    createMenus();
-    createToolBar();
-    createStatusBar();
+    m_recentFiles = new RecentFilesMenu(this);
+    connect(m_recentFiles, &RecentFilesMenu::openRequested, this, [this](const QString& path) { openModel(path); });
+    addEditorMenus(*this, *m_actions, m_recentFiles);
+    addEditorToolBar(*this, *m_actions);
+    m_status = new StatusLabels(m_document, m_loader, statusBar());
     m_liveReload = new LiveReloadController(m_document, m_messages, statusBar(), this);
     connect(m_liveReload, &LiveReloadController::showMessages, this, &MainWindow::showMessages);
-    connect(m_document, &Document::sceneReplaced, this, &MainWindow::updateModelLabel);
+    m_recovery = new RecoveryController(m_document, m_autosave, m_messages, statusBar(), this);
+    connect(m_recovery, &RecoveryController::openModelRequested, this,
+            [this](const QString& path) { openModel(path); });
     connectActions();
     connectPointActions();
+    createAssistControllers();
+    connectDocument();
     // The model's first frame before the guide's (GuideView::holdLoading): the guide loads once the main view has
     // shown a frame with no model loading, or the load failed.
     m_guide->holdLoading();
@@ -93,12 +90,11 @@ MainWindow::MainWindow(QWidget* parent)
     applyPreferences();
     applyWorkflowPreferences();
     updateTitle();
-    updatePointLabel();
+    m_status->updatePointLabel();
 
-    connect(m_loader, &ModelLoader::progress, this, [this](double f) { m_progress->setValue(int(f * 1000)); });
     connect(m_loader, &ModelLoader::loaded, this, &MainWindow::onLoaded);
     connect(m_loader, &ModelLoader::failed, this, &MainWindow::onLoadFailed);
-    connect(m_viewport, &ViewportWidget::hoverChanged, this, &MainWindow::onHover);
+    connect(m_viewport, &ViewportWidget::hoverChanged, m_status, &StatusLabels::showHover);
     connect(m_viewport, &ViewportWidget::vertexPicked, this, &MainWindow::onVertexPicked);
     connect(m_viewport, &ViewportWidget::glFailed, this, [this](const QString& message) {
         releaseGuide();
@@ -117,7 +113,7 @@ MainWindow::MainWindow(QWidget* parent)
         resizeDocks({m_guideDock}, {440}, Qt::Horizontal);
     }
     // Once the window is up: a recovery file that no running editor owns is the work of one that crashed.
-    QTimer::singleShot(0, this, &MainWindow::offerRecovery);
+    QTimer::singleShot(0, m_recovery, &RecoveryController::offer);
 }
 
 MainWindow::~MainWindow() = default;
@@ -179,142 +175,6 @@ void MainWindow::showMessages()
     if (!m_layoutRestored && !m_messagesShownBefore)
         resizeDocks({dock}, {130}, Qt::Vertical);
     m_messagesShownBefore = true;
-}
-
-void MainWindow::createMenus()
-{
-    const EditorActions& a = *m_actions;
-    QMenu* file = menuBar()->addMenu(tr("&File"));
-    file->addAction(a.open);
-    m_recentMenu = file->addMenu(tr("Open &recent"));
-    rebuildRecentMenu();
-    file->addAction(a.openPoints);
-    file->addSeparator();
-    file->addAction(a.save);
-    file->addAction(a.saveAs);
-    file->addAction(a.exportVrml);
-    file->addSeparator();
-    file->addAction(a.screenshot);
-    file->addSeparator();
-    file->addAction(a.quit);
-
-    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    edit->addAction(a.undo);
-    edit->addAction(a.redo);
-    edit->addSeparator();
-    edit->addAction(a.preferences);
-
-    QMenu* points = menuBar()->addMenu(tr("&Points"));
-    points->addAction(a.acceptPoint);
-    points->addAction(a.clearPoint);
-    points->addSeparator();
-    points->addAction(a.previousPoint);
-    points->addAction(a.nextPoint);
-    points->addAction(a.nextOpenPoint);
-    points->addAction(a.jumpToPoint);
-    points->addSeparator();
-    points->addAction(a.autoAccept);
-    points->addAction(a.stepOrder);
-    points->addSeparator();
-    for (QAction* action :
-         {a.suggest, a.detect, a.acceptAllSuggestions, a.acceptGroupSuggestions, a.mirrorPoint, a.mirrorSide})
-        points->addAction(action);
-    points->addSeparator();
-    points->addAction(a.validate);
-    points->addSeparator();
-    points->addAction(a.lipMode);
-    QMenu* lips = points->addMenu(tr("&Lips"));
-    for (QAction* action : {a.assignUpper, a.assignLower, a.selectUndecided, a.clearSelection, a.frameMouth,
-                            a.isolateLips, a.hideUpperLip, a.hideLowerLip})
-        lips->addAction(action);
-
-    QMenu* view = menuBar()->addMenu(tr("&View"));
-    for (QAction* mode : a.modes->actions())
-        view->addAction(mode);
-    view->addSeparator();
-    view->addAction(a.xray);
-    view->addAction(a.labels);
-    view->addSeparator();
-    view->addAction(a.frameAll);
-    view->addAction(a.frameVertex);
-    QMenu* cameras = view->addMenu(tr("&Camera"));
-    for (QAction* c : {a.viewFront, a.viewBack, a.viewLeft, a.viewRight, a.viewTop, a.viewBottom})
-        cameras->addAction(c);
-    cameras->addSeparator();
-    cameras->addAction(a.projection);
-    view->addSeparator();
-    for (QDockWidget* dock : findChildren<QDockWidget*>())
-        view->addAction(dock->toggleViewAction());
-
-    QMenu* surfaces = menuBar()->addMenu(tr("&Surfaces"));
-    surfaces->addAction(a.isolate);
-    surfaces->addAction(a.hideSurface);
-    surfaces->addAction(a.showAll);
-
-    QMenu* help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(a.shortcuts);
-    help->addAction(a.about);
-
-    // Shortcuts work wherever the focus is in the window, also for actions not on a toolbar.
-    addActions(a.all());
-}
-
-void MainWindow::createToolBar()
-{
-    const EditorActions& a = *m_actions;
-    QToolBar* bar = addToolBar(tr("Tools"));
-    bar->setObjectName("mainToolBar");
-    bar->setIconSize(QSize(22, 22));
-    bar->addAction(a.open);
-    bar->addAction(a.save);
-    bar->addAction(a.undo);
-    bar->addAction(a.redo);
-    bar->addSeparator();
-    for (QAction* mode : a.modes->actions())
-        bar->addAction(mode);
-    bar->addSeparator();
-    bar->addAction(a.xray);
-    bar->addAction(a.labels);
-    bar->addSeparator();
-    bar->addAction(a.frameAll);
-    bar->addAction(a.viewFront);
-    bar->addAction(a.viewLeft);
-    bar->addAction(a.viewTop);
-    bar->addAction(a.projection);
-    bar->addSeparator();
-    bar->addAction(a.isolate);
-    bar->addAction(a.showAll);
-    bar->addSeparator();
-    bar->addAction(a.suggest);
-    bar->addAction(a.mirrorPoint);
-    bar->addAction(a.validate);
-    bar->addAction(a.lipMode);
-    bar->addAction(a.screenshot);
-}
-
-void MainWindow::createStatusBar()
-{
-    m_hoverLabel = new QLabel(this);
-    m_hoverLabel->setObjectName("hoverLabel");
-    m_hoverLabel->setMinimumWidth(380);
-    m_pointLabel = new QLabel(this);
-    m_pointLabel->setObjectName("pointLabel");
-    m_modelLabel = new QLabel(this);
-    m_progress = new QProgressBar(this);
-    m_progress->setRange(0, 1000);
-    m_progress->setMaximumWidth(220);
-    m_progress->setTextVisible(false);
-    m_progress->hide();
-    m_cancel = new QToolButton(this);
-    m_cancel->setText(tr("Cancel"));
-    m_cancel->setToolTip(tr("Stop loading the model"));
-    m_cancel->hide();
-    connect(m_cancel, &QToolButton::clicked, m_loader, &ModelLoader::cancel);
-    statusBar()->addWidget(m_pointLabel);
-    statusBar()->addWidget(m_hoverLabel);
-    statusBar()->addPermanentWidget(m_progress);
-    statusBar()->addPermanentWidget(m_cancel);
-    statusBar()->addPermanentWidget(m_modelLabel);
 }
 
 void MainWindow::connectActions()
@@ -383,22 +243,6 @@ void MainWindow::applyPreferences()
 void MainWindow::connectPointActions()
 {
     const EditorActions& a = *m_actions;
-    QUndoStack* undo = m_document->undoStack();
-    connect(a.undo, &QAction::triggered, undo, &QUndoStack::undo);
-    connect(a.redo, &QAction::triggered, undo, &QUndoStack::redo);
-    connect(undo, &QUndoStack::canUndoChanged, a.undo, &QAction::setEnabled);
-    connect(undo, &QUndoStack::canRedoChanged, a.redo, &QAction::setEnabled);
-    QAction* undoAction = a.undo;
-    QAction* redoAction = a.redo;
-    connect(undo, &QUndoStack::undoTextChanged, undoAction, [undoAction](const QString& text) {
-        undoAction->setText(text.isEmpty() ? tr("&Undo") : tr("&Undo %1").arg(text));
-    });
-    connect(undo, &QUndoStack::redoTextChanged, redoAction, [redoAction](const QString& text) {
-        redoAction->setText(text.isEmpty() ? tr("&Redo") : tr("&Redo %1").arg(text));
-    });
-    a.undo->setEnabled(false);
-    a.redo->setEnabled(false);
-
     connect(a.openPoints, &QAction::triggered, m_pointsFile, &PointsFileController::choosePointsFile);
     connect(a.save, &QAction::triggered, m_pointsFile, &PointsFileController::save);
     connect(a.saveAs, &QAction::triggered, m_pointsFile, &PointsFileController::saveAs);
@@ -438,12 +282,17 @@ void MainWindow::connectPointActions()
     connect(a.validate, &QAction::triggered, this, &MainWindow::runValidation);
     connect(a.stepOrder, &QAction::triggered, this, &MainWindow::editStepOrder);
     m_pointPanel->setActions(a.previousPoint, a.nextPoint, a.acceptPoint, a.clearPoint);
+}
 
+void MainWindow::createAssistControllers()
+{
+    const EditorActions& a = *m_actions;
     m_suggestions = new SuggestionController(m_document, m_guide, a, this);
     connect(m_suggestions, &SuggestionController::suggestionsChanged, this, &MainWindow::updateMarkers);
     connect(m_suggestions, &SuggestionController::message, this,
             [this](const QString& text) { statusBar()->showMessage(text, 8000); });
-    connect(m_suggestions, &SuggestionController::suggestionsChanged, this, &MainWindow::updatePointLabel);
+    connect(m_suggestions, &SuggestionController::suggestionsChanged, m_status, &StatusLabels::updatePointLabel);
+    m_status->setCandidateDescription([this] { return m_suggestions->describeCandidate(); });
     m_detection = new DetectionController(m_document, m_guide, m_suggestions, m_messages, statusBar(), a.detect, this);
     connect(m_detection, &DetectionController::faceFound, m_viewport, &ViewportWidget::viewFaceFront);
     connect(m_detection, &DetectionController::showMessages, this, &MainWindow::showMessages);
@@ -452,24 +301,15 @@ void MainWindow::connectPointActions()
     m_lipPanel->setActions({a.assignUpper, a.assignLower, a.selectUndecided, a.clearSelection, a.frameMouth,
                             a.isolateLips, a.hideUpperLip, a.hideLowerLip, a.lipMode});
     connect(m_lipMode, &LipModeController::markersChanged, this, &MainWindow::updateMarkers);
-    connect(m_document, &Document::pointChanged, this, [this] {
-        const bool all = m_document->requiredDefinedCount() == m_document->requiredCount();
-        if (all && !m_allRequiredDefined && !m_document->undoStack()->isClean() && m_document->model())
-            m_lipMode->offerLipCheck();
-        m_allRequiredDefined = all;
-    });
-    connect(m_document, &Document::pointsReset, this,
-            [this] { m_allRequiredDefined = m_document->requiredDefinedCount() == m_document->requiredCount(); });
+}
 
+void MainWindow::connectDocument()
+{
     for (auto signal : {&Document::pointsReset, &Document::candidateChanged})
         connect(m_document, signal, this, &MainWindow::updateMarkers);
     connect(m_document, &Document::pointChanged, this, &MainWindow::updateMarkers);
-    connect(m_document, &Document::candidateChanged, this, &MainWindow::updatePointLabel);
-    connect(m_document, &Document::pointChanged, this, &MainWindow::updatePointLabel);
-    connect(m_document, &Document::pointsReset, this, &MainWindow::updatePointLabel);
     connect(m_document, &Document::currentPointChanged, this, [this](FeaturePointId id) {
         updateMarkers();
-        updatePointLabel();
         m_guide->showPoint(id);
     });
     connect(m_document, &Document::modifiedChanged, this, &MainWindow::updateTitle);
@@ -506,34 +346,6 @@ void MainWindow::applyWorkflowPreferences()
     const QString guide = m_preferences.guideFace.isEmpty() ? standardGuideFace() : m_preferences.guideFace;
     if (guide != m_guide->guidePath())
         m_guide->setGuideFace(guide);
-}
-
-void MainWindow::updatePointLabel()
-{
-    const FeaturePointId id = m_document->currentPoint();
-    const FeaturePointInfo* info = findFeaturePoint(id);
-    QString hint;
-    if (!m_document->model())
-        hint = QString();
-    else if (const std::optional<VertexRef> candidate = m_document->candidate()) {
-        const QString suggested = m_suggestions ? m_suggestions->describeCandidate() : QString();
-        hint = suggested.isEmpty() ? tr("candidate %1.%2: Enter accepts").arg(candidate->surface).arg(candidate->vertex)
-                                   : tr("suggested %1.%2 (%3): Enter accepts")
-                                         .arg(candidate->surface)
-                                         .arg(candidate->vertex)
-                                         .arg(suggested);
-    } else if (m_document->needsAttention(id))
-        hint = tr("needs re-positioning: click its vertex");
-    else if (const FeaturePoint* p = m_document->point(id))
-        hint = tr("on %1.%2").arg(p->surface).arg(p->vertex);
-    else
-        hint = tr("click its vertex");
-    m_pointLabel->setText(
-        QStringLiteral("<b>%1</b> %2%3")
-            .arg(QString::fromStdString(formatFeaturePointId(id)),
-                 info ? QString::fromUtf8(info->description.data(), int(info->description.size())).toHtmlEscaped()
-                      : QString(),
-                 hint.isEmpty() ? QString() : QStringLiteral(" &mdash; ") + hint.toHtmlEscaped()));
 }
 
 void MainWindow::updateMarkers()
@@ -612,48 +424,29 @@ void MainWindow::openModel(const QString& path, const QString& pointsPath)
         return;
     m_pendingPoints = pointsPath;
     m_detection->cancel();
-    m_progress->setValue(0);
-    m_progress->show();
-    m_cancel->show();
-    m_modelLabel->setText(tr("Loading %1...").arg(QFileInfo(path).fileName()));
+    m_status->loadStarted(path);
     m_loader->start(path);
 }
 
 void MainWindow::onLoaded(std::shared_ptr<LoadedModel> model)
 {
-    m_progress->hide();
-    m_cancel->hide();
+    m_status->loadFinished();
     const QString path = QString::fromStdString(model->path);
     m_messages->setDiagnostics(model->diagnostics);
     if (!model->diagnostics.empty())
         showMessages();
     m_document->setModel(std::move(model));
-    addRecentFile(path);
+    m_recentFiles->add(path);
     const QString pending = std::exchange(m_pendingPoints, QString());
-    if (m_recovery && QFileInfo(path).absoluteFilePath() == m_recovery->modelPath)
-        restoreRecovery();
-    else if (!pending.isEmpty())
-        m_pointsFile->openPoints(pending);
-    else
-        m_pointsFile->openBesideModel();
+    if (!m_recovery->restoreFor(path)) {
+        if (!pending.isEmpty())
+            m_pointsFile->openPoints(pending);
+        else
+            m_pointsFile->openBesideModel();
+    }
     updateTitle();
     updateMarkers();
     emit modelOpened(path);
-}
-
-void MainWindow::updateModelLabel()
-{
-    const LoadedModel* model = m_document->model();
-    if (!model)
-        return;
-    const vrml::Scene& scene = model->scene;
-    m_modelLabel->setText(
-        tr("%1: %2 surfaces, %3 vertices, %4 triangles%5")
-            .arg(QFileInfo(m_document->path()).fileName())
-            .arg(scene.surfaces.size())
-            .arg(QLocale().toString(qulonglong(scene.vertexCount())))
-            .arg(QLocale().toString(qulonglong(scene.triangleCount())))
-            .arg(model->diagnostics.empty() ? QString() : tr(", %n warning(s)", "", int(model->diagnostics.size()))));
 }
 
 void MainWindow::releaseGuide()
@@ -665,15 +458,8 @@ void MainWindow::releaseGuide()
 void MainWindow::onLoadFailed(const QString& message, bool cancelled)
 {
     releaseGuide();
-    m_progress->hide();
-    m_cancel->hide();
-    m_modelLabel->setText(cancelled ? tr("Loading cancelled") : tr("Could not open the model"));
-    if (m_recovery) {
-        m_messages->addMessage(tr("The recovered points are kept and offered again at the next start."),
-                               MessagesPanel::Kind::Warning);
-        m_recovery.reset();
-        m_recoveryClaim.reset();
-    }
+    m_status->loadFailed(cancelled);
+    m_recovery->loadFailed();
     if (!cancelled) {
         m_messages->addError(message);
         showMessages();
@@ -682,26 +468,6 @@ void MainWindow::onLoadFailed(const QString& message, bool cancelled)
     // Discard at the question before the open removed the recovery file, but the points are still here, unsaved.
     m_autosave->schedule();
     emit modelFailed(message);
-}
-
-void MainWindow::onHover(const HoverInfo& h)
-{
-    if (h.surface < 0) {
-        m_hoverLabel->clear();
-        return;
-    }
-    const vrml::Scene* scene = m_document->scene();
-    const QString name = scene ? QString::fromStdString(scene->surfaces[std::size_t(h.surface)].name) : QString();
-    m_hoverLabel->setText(
-        tr("%1.%2  (%3)   x %4  y %5  z %6%7")
-            .arg(h.surface)
-            .arg(h.vertex)
-            .arg(name)
-            .arg(double(h.position.x()), 0, 'g', 6)
-            .arg(double(h.position.y()), 0, 'g', 6)
-            .arg(double(h.position.z()), 0, 'g', 6)
-            .arg(h.occluded ? tr("   behind the surface, %1 from the eye").arg(double(h.viewDistance), 0, 'g', 4)
-                            : QString()));
 }
 
 void MainWindow::chooseModel()
@@ -746,31 +512,6 @@ void MainWindow::showAbout()
                            .arg(QApplication::applicationVersion(), m_viewport->glDescription().toHtmlEscaped()));
 }
 
-void MainWindow::addRecentFile(const QString& path)
-{
-    QSettings settings;
-    QStringList recent = settings.value("files/recent").toStringList();
-    const QString absolute = QFileInfo(path).absoluteFilePath();
-    recent.removeAll(absolute);
-    recent.prepend(absolute);
-    while (recent.size() > kMaxRecent)
-        recent.removeLast();
-    settings.setValue("files/recent", recent);
-    rebuildRecentMenu();
-}
-
-void MainWindow::rebuildRecentMenu()
-{
-    m_recentMenu->clear();
-    const QStringList recent = QSettings().value("files/recent").toStringList();
-    for (const QString& path : recent) {
-        QAction* a = m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] { openModel(path); });
-        a->setToolTip(path);
-        a->setStatusTip(path);
-    }
-    m_recentMenu->setEnabled(!recent.isEmpty());
-}
-
 void MainWindow::closeEvent(QCloseEvent* event)
 {
     if (!m_pointsFile->maybeSave()) {
@@ -805,67 +546,6 @@ void MainWindow::dropEvent(QDropEvent* event)
         openModel(path);
     }
     event->acceptProposedAction();
-}
-
-void MainWindow::offerRecovery()
-{
-    for (const QString& file : findOrphanedRecoveries(m_autosave->directory())) {
-        std::unique_ptr<QLockFile> claim = claimRecovery(file);
-        QString error;
-        std::optional<Recovery> recovery = claim ? readRecovery(file, &error) : std::nullopt;
-        if (!recovery) {
-            if (!error.isEmpty())
-                m_messages->addMessage(tr("Recovery: %1").arg(error), MessagesPanel::Kind::Warning);
-            continue;
-        }
-        m_recoveryClaim = std::move(claim);
-        m_recovery = std::make_unique<Recovery>(std::move(*recovery));
-        break;
-    }
-    if (!m_recovery)
-        return;
-    const Recovery& r = *m_recovery;
-    // Window-modal but not blocking: the window is usable behind it, and nothing waits on it.
-    auto* box = new QMessageBox(QMessageBox::Question, tr("Recover unsaved points"),
-                                tr("fdpedit did not close properly last time. Its unsaved feature points were kept."),
-                                QMessageBox::NoButton, this);
-    box->setObjectName("recoveryOffer");
-    box->setInformativeText(
-        tr("Model: %1\nPoints file: %2\nAutosaved: %3\n\nRestore opens the model with these points; you then save "
-           "them. Later asks again at the next start.")
-            .arg(r.modelPath, r.pointsPath.isEmpty() ? tr("(new points, not saved yet)") : r.pointsPath,
-                 QLocale().toString(r.time.toLocalTime(), QLocale::LongFormat)));
-    QPushButton* restore = box->addButton(tr("Restore"), QMessageBox::AcceptRole);
-    QPushButton* discard = box->addButton(tr("Discard"), QMessageBox::DestructiveRole);
-    box->addButton(tr("Later"), QMessageBox::RejectRole);
-    box->setDefaultButton(restore);
-    box->setAttribute(Qt::WA_DeleteOnClose);
-    connect(box, &QMessageBox::finished, this, [this, box, restore, discard] {
-        if (box->clickedButton() == restore && m_recovery) {
-            openModel(m_recovery->modelPath);
-            return;
-        }
-        if (box->clickedButton() == discard && m_recovery)
-            removeRecovery(m_recovery->file);
-        m_recovery.reset();
-        m_recoveryClaim.reset();
-    });
-    box->open();
-}
-
-void MainWindow::restoreRecovery()
-{
-    const std::unique_ptr<Recovery> r = std::move(m_recovery);
-    m_document->restorePoints(r->points, r->pointsPath);
-    m_document->setCurrentPoint(r->current);
-    // Ours now: written to this editor's recovery file before the old one goes.
-    if (m_autosave->saveNow())
-        removeRecovery(r->file);
-    m_recoveryClaim.reset();
-    m_messages->addMessage(tr("Restored the unsaved points autosaved %1; save them to keep them.")
-                               .arg(QLocale().toString(r->time.toLocalTime(), QLocale::ShortFormat)),
-                           MessagesPanel::Kind::Note);
-    statusBar()->showMessage(tr("Recovered points restored: save to keep them."), 8000);
 }
 
 }  // namespace fdp

@@ -5,12 +5,7 @@
 #include <QMainWindow>
 #include <memory>
 
-class QLabel;
-class QProgressBar;
-class QToolButton;
-class QMenu;
 class QDockWidget;
-class QLockFile;
 
 namespace fdp {
 
@@ -29,10 +24,11 @@ class DetectionController;
 class LiveReloadController;
 class LipPanel;
 class Autosave;
-struct Recovery;
+class RecentFilesMenu;
+class RecoveryController;
+class StatusLabels;
 struct EditorActions;
 struct LoadedModel;
-struct HoverInfo;
 
 // The editor window. It wires the document, the views, the panels and the actions together; the work itself
 // happens in those.
@@ -62,6 +58,7 @@ public:
     LiveReloadController* liveReload() const { return m_liveReload; }
     LipPanel* lipPanel() const { return m_lipPanel; }
     Autosave* autosave() const { return m_autosave; }
+    RecoveryController* recovery() const { return m_recovery; }
     // The guide face used when the preferences name none: guide_faces/standard.wrl.gz.
     static QString standardGuideFace();
 
@@ -76,35 +73,29 @@ protected:
     void dropEvent(QDropEvent* event) override;
 
 private:
-    void createMenus();
     void showMessages();
-    void createToolBar();
     void createDocks();
-    void createStatusBar();
     void connectActions();
     void applyPreferences();
     void onLoaded(std::shared_ptr<LoadedModel> model);
     void onLoadFailed(const QString& message, bool cancelled);
-    void updateModelLabel();
     void releaseGuide();
-    void onHover(const HoverInfo& hover);
     void chooseModel();
     void saveScreenshot();
     void editPreferences();
     void showAbout();
     int surfaceForCommand() const;
-    void addRecentFile(const QString& path);
-    void rebuildRecentMenu();
     void connectPointActions();
+    // Suggestions, detection and lip mode, with their actions.
+    void createAssistControllers();
+    // The markers, the title and the guide follow the document.
+    void connectDocument();
     void updateMarkers();
     void updateTitle();
-    void updatePointLabel();
     void onVertexPicked(int surface, int vertex);
     void runValidation();
     void editStepOrder();
     void applyWorkflowPreferences();
-    void offerRecovery();
-    void restoreRecovery();
 
     Document* m_document;
     ModelLoader* m_loader;
@@ -123,20 +114,14 @@ private:
     LipPanel* m_lipPanel = nullptr;
     QDockWidget* m_guideDock = nullptr;
     QDockWidget* m_lipDock = nullptr;
-    bool m_allRequiredDefined = false;  // to offer the lip check once, when the last required point is accepted
     bool m_layoutRestored = false;       // the window state of the last session was restored
     QMetaObject::Connection m_guideRelease;
     bool m_messagesShownBefore = false;
     QString m_pendingPoints;            // to open when the model being loaded arrives
     Autosave* m_autosave;
-    std::unique_ptr<Recovery> m_recovery;        // offered or being restored after a crash
-    std::unique_ptr<QLockFile> m_recoveryClaim;  // so no other editor offers it meanwhile
-    QMenu* m_recentMenu = nullptr;
-    QLabel* m_hoverLabel;
-    QLabel* m_pointLabel;  // the current point, visible even with the points panel closed
-    QLabel* m_modelLabel;
-    QProgressBar* m_progress;
-    QToolButton* m_cancel;
+    RecoveryController* m_recovery = nullptr;
+    RecentFilesMenu* m_recentFiles = nullptr;
+    StatusLabels* m_status = nullptr;
     Preferences m_preferences;
 };
 

@@ -43,7 +43,6 @@ std::shared_ptr<SuggestionController::Engine> makeEngine(std::shared_ptr<const L
     return e;
 }
 
-
 }  // namespace
 
 FdpFile acceptedPoints(const Document& document)
