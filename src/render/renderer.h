@@ -42,20 +42,19 @@ public:
         std::uint64_t refineSteps = 0;        // frames that drew slices of a progressive frame at rest
         std::uint64_t previewFrames = 0;      // frames that showed the preview while a progressive frame was drawn
     };
-    // Scenes of at least this many triangles are heavy. They keep their scene layer between frames (about 32
-    // bytes a pixel more): a frame whose camera, viewport, scene and mesh settings are unchanged only draws the
-    // markers. While RenderSettings::interactive is set they are drawn without multisampling.
+    // What these defaults cost and save, in memory and frame times: docs/performance.md, "The renderer".
+    // Scenes of at least this many triangles are heavy. They keep their scene layer between frames: a frame whose
+    // camera, viewport, scene and mesh settings are unchanged only draws the markers. While
+    // RenderSettings::interactive is set they are drawn without multisampling.
     static constexpr std::size_t kDefaultSceneCacheTriangles = 100'000;
     // While the camera moves, textured and solid frames of a scene of more than twice this many triangles draw
-    // a coarse version of its big surfaces instead, about this many triangles in all (a 2M-triangle scan at a
-    // tenth of the cost); the frame after the camera rests is drawn in full again. Wireframe and points modes
-    // always show every vertex and edge.
+    // a coarse version of its big surfaces instead, about this many triangles in all; the frame after the camera
+    // rests is drawn in full again. Wireframe and points modes always show every vertex and edge.
     static constexpr std::size_t kDefaultInteractiveTriangles = 150'000;
     // With RenderSettings::progressive, the full-quality frame of a heavy textured or solid scene whose camera
     // has come to rest is drawn over several frames, in slices of this many triangles, as many slices a frame
-    // as kDefaultRefineMilliseconds allow (a 2M-triangle scan on llvmpipe: about 30 frames of 35-40 ms instead
-    // of one of 0.7 s). Until it is complete, frames show the coarse single-sampled layer of the same view with
-    // the markers over it, so the window keeps answering; on a GPU the first frame usually finishes it.
+    // as kDefaultRefineMilliseconds allow. Until it is complete, frames show the coarse single-sampled layer of
+    // the same view with the markers over it, so the window keeps answering.
     static constexpr std::size_t kDefaultRefineSlice = 20'000;
     static constexpr double kDefaultRefineMilliseconds = 20.0;
 
