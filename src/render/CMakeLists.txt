@@ -26,6 +26,10 @@ add_library(fdp_render STATIC
   camera.cpp
   picking.cpp
   renderer.cpp
+  render_target.cpp
+  scene_layer_cache.cpp
+  progressive_refinement.cpp
+  scene_pass.cpp
   shaders.cpp
   gpu_mesh.cpp
   mesh_lod.cpp
