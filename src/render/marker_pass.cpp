@@ -124,6 +124,82 @@ void MarkerPass::destroy(const GladGLContext& gl)
     m_markerVao = m_markerVbo = m_labelVao = m_labelVbo = m_atlas = 0;
 }
 
+namespace {
+
+// Back to front by layer, then by depth, so that overlapping markers blend in order. The front marker of the
+// hover cluster goes over the other point markers whatever their kind, under the candidate and the ring.
+std::vector<std::size_t> drawOrder(std::span<const Marker> markers, const std::vector<MarkerLook>& looks,
+                                   const glm::mat4& view)
+{
+    const auto layerOf = [&](std::size_t i) {
+        return looks[i].front ? 2 * layer(MarkerKind::Attention) + 1 : 2 * layer(markers[i].kind);
+    };
+    std::vector<std::size_t> order(markers.size());
+    std::vector<float> depth(markers.size());
+    for (std::size_t i = 0; i < markers.size(); ++i) {
+        order[i] = i;
+        depth[i] = (view * glm::vec4(markers[i].position, 1.0f)).z;
+    }
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        const int la = layerOf(a), lb = layerOf(b);
+        return la != lb ? la < lb : depth[a] < depth[b];
+    });
+    return order;
+}
+
+std::vector<MarkerInstance> markerInstances(std::span<const Marker> markers, const std::vector<std::size_t>& order,
+                                            const std::vector<MarkerLook>& looks, const MarkerStyle& style)
+{
+    std::vector<MarkerInstance> instances;
+    instances.reserve(markers.size());
+    for (std::size_t i : order) {
+        const Marker& m = markers[i];
+        const glm::vec4 c = colorOf(style, m.kind);
+        const MarkerLook& l = looks[i];
+        instances.push_back({{m.position.x, m.position.y, m.position.z},
+                             {c.r, c.g, c.b, c.a},
+                             float(m.kind),
+                             {l.scale, l.halo ? 1.0f : 0.0f, l.dim}});
+    }
+    return instances;
+}
+
+// Labels right of the marker, centred on it vertically, `scale` device pixels to a font pixel.
+std::vector<GlyphInstance> labelGlyphs(std::span<const Marker> markers, const std::vector<std::size_t>& order,
+                                       const std::vector<MarkerLook>& looks, float radius, float dpr, float scale)
+{
+    std::vector<GlyphInstance> glyphs;
+    for (std::size_t i : order) {
+        const Marker& m = markers[i];
+        if (m.label.empty() || m.kind == MarkerKind::Hover)
+            continue;
+        const float r = radius * looks[i].scale;
+        const float halo = looks[i].halo ? kHaloWidth * dpr : 0.0f;
+        float x = std::round(markerReach(m.kind, r, dpr) + halo + 2.0f * dpr);
+        const float y = std::round(-0.5f * font::kCellHeight * scale);
+        for (char ch : m.label) {
+            const int g = font::glyphIndex(ch);
+            if (g >= 0 && ch != ' ')
+                glyphs.push_back(
+                    {{m.position.x, m.position.y, m.position.z}, {x - scale, y}, float(g), {r, looks[i].dim}});
+            x += font::kAdvance * scale;
+        }
+    }
+    return glyphs;
+}
+
+// One instanced draw of the quads of `instances`, through the vertex array whose per-instance buffer is `vbo`.
+template <typename Instance>
+void drawInstances(const GladGLContext& gl, GLuint vao, GLuint vbo, const std::vector<Instance>& instances)
+{
+    gl.BindVertexArray(vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
+    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(instances.size() * sizeof(Instance)), instances.data(), GL_STREAM_DRAW);
+    gl.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(instances.size()));
+}
+
+}  // namespace
+
 void MarkerPass::draw(const GladGLContext& gl, const Frame& frame, std::span<const Marker> markers)
 {
     if (markers.empty())
@@ -135,65 +211,12 @@ void MarkerPass::draw(const GladGLContext& gl, const Frame& frame, std::span<con
 
     const std::vector<MarkerLook> looks =
         markerLooks(markers, MarkerView{frame.view, frame.projection, frame.targetDepth}, viewport, settings.markers);
-
-    // Back to front by layer, then by depth, so that overlapping markers blend in order. The front marker of the
-    // hover cluster goes over the other point markers whatever their kind, under the candidate and the ring.
-    const auto layerOf = [&](std::size_t i) {
-        return looks[i].front ? 2 * layer(MarkerKind::Attention) + 1 : 2 * layer(markers[i].kind);
-    };
-    std::vector<std::size_t> order(markers.size());
-    std::vector<float> depth(markers.size());
-    for (std::size_t i = 0; i < markers.size(); ++i) {
-        order[i] = i;
-        depth[i] = (frame.view * glm::vec4(markers[i].position, 1.0f)).z;
-    }
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        const int la = layerOf(a), lb = layerOf(b);
-        return la != lb ? la < lb : depth[a] < depth[b];
-    });
-
-    std::vector<MarkerInstance> instances;
-    instances.reserve(markers.size());
-    for (std::size_t i : order) {
-        const Marker& m = markers[i];
-        const glm::vec4 c = colorOf(settings.markers, m.kind);
-        const MarkerLook& l = looks[i];
-        instances.push_back({{m.position.x, m.position.y, m.position.z},
-                             {c.r, c.g, c.b, c.a},
-                             float(m.kind),
-                             {l.scale, l.halo ? 1.0f : 0.0f, l.dim}});
-    }
-
-    // Labels right of the marker, centred on it vertically; integer scaling keeps the pixel font crisp.
-    std::vector<GlyphInstance> glyphs;
+    const std::vector<std::size_t> order = drawOrder(markers, looks, frame.view);
+    const std::vector<MarkerInstance> instances = markerInstances(markers, order, looks, settings.markers);
+    // Integer scaling keeps the pixel font crisp.
     const float scale = std::max(1.0f, std::round(dpr));
-    if (settings.markers.labels) {
-        for (std::size_t i : order) {
-            const Marker& m = markers[i];
-            if (m.label.empty() || m.kind == MarkerKind::Hover)
-                continue;
-            const float r = radius * looks[i].scale;
-            const float halo = looks[i].halo ? kHaloWidth * dpr : 0.0f;
-            float x = std::round(markerReach(m.kind, r, dpr) + halo + 2.0f * dpr);
-            const float y = std::round(-0.5f * font::kCellHeight * scale);
-            for (char ch : m.label) {
-                const int g = font::glyphIndex(ch);
-                if (g >= 0 && ch != ' ')
-                    glyphs.push_back(
-                        {{m.position.x, m.position.y, m.position.z}, {x - scale, y}, float(g), {r, looks[i].dim}});
-                x += font::kAdvance * scale;
-            }
-        }
-    }
-
-    const auto setCommon = [&](GlProgram& program) {
-        gl.UseProgram(program.id());
-        const glm::mat4 viewProjection = frame.projection * frame.view;
-        gl.UniformMatrix4fv(program.location(gl, "uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
-        gl.UniformMatrix4fv(program.location(gl, "uView"), 1, GL_FALSE, glm::value_ptr(frame.view));
-        gl.UniformMatrix4fv(program.location(gl, "uProjection"), 1, GL_FALSE, glm::value_ptr(frame.projection));
-        gl.Uniform2f(program.location(gl, "uViewport"), float(viewport.width), float(viewport.height));
-    };
+    const std::vector<GlyphInstance> glyphs =
+        settings.markers.labels ? labelGlyphs(markers, order, looks, radius, dpr, scale) : std::vector<GlyphInstance>{};
 
     gl.Enable(GL_BLEND);
     gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -202,37 +225,13 @@ void MarkerPass::draw(const GladGLContext& gl, const Frame& frame, std::span<con
     gl.ActiveTexture(GL_TEXTURE1);
     gl.BindTexture(GL_TEXTURE_2D, frame.sceneDepth);
     gl.ActiveTexture(GL_TEXTURE0);
-    const auto setVisibility = [&](GlProgram& program) {
-        gl.Uniform1i(program.location(gl, "uSceneDepth"), 1);
-        gl.Uniform1f(program.location(gl, "uHiddenOpacity"), settings.xray ? 0.55f : 0.0f);
-    };
 
-    setCommon(m_markerProgram);
-    setVisibility(m_markerProgram);
-    gl.Uniform1f(m_markerProgram.location(gl, "uRadius"), radius);
-    gl.Uniform1f(m_markerProgram.location(gl, "uDpr"), dpr);
-    gl.Uniform1f(m_markerProgram.location(gl, "uPulse"), settings.pulsePhase - std::floor(settings.pulsePhase));
-    gl.Uniform1f(m_markerProgram.location(gl, "uHaloWidth"), kHaloWidth);
-    gl.BindVertexArray(m_markerVao);
-    gl.BindBuffer(GL_ARRAY_BUFFER, m_markerVbo);
-    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(instances.size() * sizeof(MarkerInstance)), instances.data(),
-                  GL_STREAM_DRAW);
-    gl.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(instances.size()));
-
+    useMarkerProgram(gl, frame, radius, dpr);
+    drawInstances(gl, m_markerVao, m_markerVbo, instances);
     if (!glyphs.empty()) {
-        setCommon(m_labelProgram);
-        setVisibility(m_labelProgram);
-        gl.Uniform2f(m_labelProgram.location(gl, "uCell"), float(font::kCellWidth), float(font::kCellHeight));
-        gl.Uniform1f(m_labelProgram.location(gl, "uScale"), scale);
-        gl.Uniform1f(m_labelProgram.location(gl, "uDpr"), dpr);
-        gl.Uniform3f(m_labelProgram.location(gl, "uTextColor"), 0.96f, 0.96f, 0.94f);
-        gl.Uniform1i(m_labelProgram.location(gl, "uAtlas"), 0);
+        useLabelProgram(gl, frame, scale, dpr);
         gl.BindTexture(GL_TEXTURE_2D, m_atlas);
-        gl.BindVertexArray(m_labelVao);
-        gl.BindBuffer(GL_ARRAY_BUFFER, m_labelVbo);
-        gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(glyphs.size() * sizeof(GlyphInstance)), glyphs.data(),
-                      GL_STREAM_DRAW);
-        gl.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(glyphs.size()));
+        drawInstances(gl, m_labelVao, m_labelVbo, glyphs);
         gl.BindTexture(GL_TEXTURE_2D, 0);
     }
     gl.ActiveTexture(GL_TEXTURE1);
@@ -243,6 +242,38 @@ void MarkerPass::draw(const GladGLContext& gl, const Frame& frame, std::span<con
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthMask(GL_TRUE);
     gl.Disable(GL_BLEND);
+}
+
+void MarkerPass::useProgram(const GladGLContext& gl, GlProgram& program, const Frame& frame)
+{
+    gl.UseProgram(program.id());
+    const glm::mat4 viewProjection = frame.projection * frame.view;
+    gl.UniformMatrix4fv(program.location(gl, "uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
+    gl.UniformMatrix4fv(program.location(gl, "uView"), 1, GL_FALSE, glm::value_ptr(frame.view));
+    gl.UniformMatrix4fv(program.location(gl, "uProjection"), 1, GL_FALSE, glm::value_ptr(frame.projection));
+    gl.Uniform2f(program.location(gl, "uViewport"), float(frame.viewport->width), float(frame.viewport->height));
+    gl.Uniform1i(program.location(gl, "uSceneDepth"), 1);
+    gl.Uniform1f(program.location(gl, "uHiddenOpacity"), frame.settings->xray ? 0.55f : 0.0f);
+}
+
+void MarkerPass::useMarkerProgram(const GladGLContext& gl, const Frame& frame, float radius, float dpr)
+{
+    const float pulse = frame.settings->pulsePhase;
+    useProgram(gl, m_markerProgram, frame);
+    gl.Uniform1f(m_markerProgram.location(gl, "uRadius"), radius);
+    gl.Uniform1f(m_markerProgram.location(gl, "uDpr"), dpr);
+    gl.Uniform1f(m_markerProgram.location(gl, "uPulse"), pulse - std::floor(pulse));
+    gl.Uniform1f(m_markerProgram.location(gl, "uHaloWidth"), kHaloWidth);
+}
+
+void MarkerPass::useLabelProgram(const GladGLContext& gl, const Frame& frame, float scale, float dpr)
+{
+    useProgram(gl, m_labelProgram, frame);
+    gl.Uniform2f(m_labelProgram.location(gl, "uCell"), float(font::kCellWidth), float(font::kCellHeight));
+    gl.Uniform1f(m_labelProgram.location(gl, "uScale"), scale);
+    gl.Uniform1f(m_labelProgram.location(gl, "uDpr"), dpr);
+    gl.Uniform3f(m_labelProgram.location(gl, "uTextColor"), 0.96f, 0.96f, 0.94f);
+    gl.Uniform1i(m_labelProgram.location(gl, "uAtlas"), 0);
 }
 
 }  // namespace fdp::render

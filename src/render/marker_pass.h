@@ -26,7 +26,7 @@ public:
         glm::mat4 projection{1.0f};
         const Viewport* viewport = nullptr;
         const RenderSettings* settings = nullptr;
-        GLuint sceneDepth = 0;  // depth texture of the frame so far (not attached to the bound framebuffer)
+        GLuint sceneDepth = 0;     // depth texture of the frame so far (not attached to the bound framebuffer)
         float targetDepth = 1.0f;  // the eye's distance to the camera's target (MarkerView)
     };
     // Draws into the bound framebuffer. A marker is hidden, with its label, when the mesh at its centre pixel is
@@ -35,6 +35,11 @@ public:
     void draw(const GladGLContext& gl, const Frame& frame, std::span<const Marker> markers);
 
 private:
+    // The program in use with the frame's matrices and viewport, and the scene depth it tests markers against.
+    static void useProgram(const GladGLContext& gl, GlProgram& program, const Frame& frame);
+    void useMarkerProgram(const GladGLContext& gl, const Frame& frame, float radius, float dpr);
+    void useLabelProgram(const GladGLContext& gl, const Frame& frame, float scale, float dpr);
+
     GlProgram m_markerProgram;
     GlProgram m_labelProgram;
     GLuint m_markerVao = 0, m_markerVbo = 0;
