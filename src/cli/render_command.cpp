@@ -13,6 +13,8 @@
 #include "vrml/loader.h"
 
 #include <charconv>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -114,20 +116,26 @@ bool parseView(std::string_view text, render::ViewPreset& view)
     return false;
 }
 
-}  // namespace
-
-int runRender(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
-{
+// What the command line asks for.
+struct RenderRequest {
+    std::string model;
     std::string output;
     int width = 800, height = 600, surface = -1;
     render::RenderSettings settings;
     render::ViewPreset view = render::ViewPreset::Front;
+    bool ortho = false;
     std::string fdpPath;
+};
+
+// The request, or none with the exit status in `exitCode` (0 after --help, 2 for wrong arguments, with the usage).
+std::optional<RenderRequest> readRequest(std::span<const std::string_view> args, std::ostream& out, std::ostream& err,
+                                         int& exitCode)
+{
     const auto wrong = [&](const std::string& message) {
         err << "fdptool render: " << message << "\n" << kRenderUsage;
-        return 2;
+        exitCode = 2;
+        return std::nullopt;
     };
-    int exitCode = 0;
     const std::optional<Arguments> read =
         readArguments(args,
                       {{"--ortho", "--labels"},
@@ -137,66 +145,38 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
                        false},
                       {"render", kRenderUsage}, out, err, exitCode);
     if (!read)
-        return exitCode;
-    const std::string model = read->input(0);
-    const bool ortho = read->flag("--ortho");
-    settings.markers.labels = read->flag("--labels");
+        return std::nullopt;
+    RenderRequest r;
+    r.model = read->input(0);
+    r.ortho = read->flag("--ortho");
+    r.settings.markers.labels = read->flag("--labels");
     for (const auto& [a, v] : read->values) {
         if (a == "--fdp")
-            fdpPath = v;
+            r.fdpPath = v;
         else if (a == "-o" || a == "--output")
-            output = v;
-        else if (a == "--size" && !parseSize(v, width, height))
+            r.output = v;
+        else if (a == "--size" && !parseSize(v, r.width, r.height))
             return wrong("bad size '" + v + "' (WxH, 1..8192 each)");
-        else if (a == "--mode" && !parseMode(v, settings.mode))
+        else if (a == "--mode" && !parseMode(v, r.settings.mode))
             return wrong("unknown mode '" + v + "'");
-        else if (a == "--view" && !parseView(v, view))
+        else if (a == "--view" && !parseView(v, r.view))
             return wrong("unknown view '" + v + "'");
-        else if (a == "--surface" && (!parseInt(v, surface) || surface < 0))
+        else if (a == "--surface" && (!parseInt(v, r.surface) || r.surface < 0))
             return wrong("bad surface number '" + v + "'");
     }
-    if (model.empty())
+    if (r.model.empty())
         return wrong("no model given");
-    if (output.empty())
+    if (r.output.empty())
         return wrong("no output file given (-o OUT.png)");
+    return r;
+}
 
-    const vrml::LoadResult result = import::loadModel(model);
-    if (!result.ok()) {
-        for (const vrml::Diagnostic& d : result.diagnostics)
-            err << d.format() << '\n';
-        return 1;
-    }
-    const vrml::Scene& scene = *result.scene;
-    if (surface >= 0 && std::size_t(surface) >= scene.surfaces.size()) {
-        err << "fdptool render: " << model << " has " << scene.surfaces.size() << " surfaces; there is no surface "
-            << surface << "\n";
-        return 2;
-    }
-    const std::vector<render::TextureImage> textures = loadTextures(scene, "render", err);
-    std::vector<render::Marker> markers;
-    if (!fdpPath.empty()) {
-        if (!readMarkers(fdpPath, scene, markers, err))
-            return 1;
-        settings.xray = true;  // a still image: every point should show
-    }
-
-    std::string error;
-    auto context = render::OsMesaContext::create(width, height, &error);
-    if (!context) {
-        err << "fdptool render: " << error << '\n';
-        return 1;
-    }
-    auto renderer = render::Renderer::create(render::OsMesaContext::procAddress(), &error);
-    if (!renderer) {
-        err << "fdptool render: " << error << '\n';
-        return 1;
-    }
-    renderer->setScene(&scene, textures);
-
+// The camera framing the whole scene, or the requested surface alone; a unit cube when there is nothing to frame.
+render::Camera framingCamera(const vrml::Scene& scene, const RenderRequest& r)
+{
     vrml::Bounds bounds;
-    if (surface >= 0) {
-        settings.isolatedSurface = surface;
-        for (const glm::vec3& p : scene.surfaces[std::size_t(surface)].positions)
+    if (r.surface >= 0) {
+        for (const glm::vec3& p : scene.surfaces[std::size_t(r.surface)].positions)
             bounds.extend(p);
     } else {
         bounds = scene.bounds(true);
@@ -206,22 +186,78 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
         bounds.extend(glm::vec3(1.0f));
     }
     render::Camera camera;
-    camera.setProjection(ortho ? render::Projection::Orthographic : render::Projection::Perspective);
-    camera.setPreset(view);
+    camera.setProjection(r.ortho ? render::Projection::Orthographic : render::Projection::Perspective);
+    camera.setPreset(r.view);
     camera.frame(bounds.min, bounds.max);
+    return camera;
+}
 
-    const render::Viewport viewport{width, height, 1.0f};
-    renderer->render(camera, viewport, settings, markers);
+// Draws one whole frame off-screen. Returns an empty image (with `error` set when a context or renderer could not
+// be made) when it was not rendered.
+render::TextureImage renderOffscreen(const vrml::Scene& scene, std::span<const render::TextureImage> textures,
+                                     const RenderRequest& r, std::span<const render::Marker> markers,
+                                     std::string& error)
+{
     render::TextureImage image;
-    image.width = width;
-    image.height = height;
+    auto context = render::OsMesaContext::create(r.width, r.height, &error);
+    if (!context)
+        return image;
+    auto renderer = render::Renderer::create(render::OsMesaContext::procAddress(), &error);
+    if (!renderer)
+        return image;
+    renderer->setScene(&scene, textures);
+    const render::Viewport viewport{r.width, r.height, 1.0f};
+    renderer->render(framingCamera(scene, r), viewport, r.settings, markers);
+    image.width = r.width;
+    image.height = r.height;
     image.rgba = renderer->readPixels(viewport);
     renderer->releaseGL();
+    return image;
+}
+
+}  // namespace
+
+int runRender(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
+{
+    int exitCode = 0;
+    std::optional<RenderRequest> request = readRequest(args, out, err, exitCode);
+    if (!request)
+        return exitCode;
+    RenderRequest& r = *request;
+
+    const vrml::LoadResult result = import::loadModel(r.model);
+    if (!result.ok()) {
+        for (const vrml::Diagnostic& d : result.diagnostics)
+            err << d.format() << '\n';
+        return 1;
+    }
+    const vrml::Scene& scene = *result.scene;
+    if (r.surface >= 0 && std::size_t(r.surface) >= scene.surfaces.size()) {
+        err << "fdptool render: " << r.model << " has " << scene.surfaces.size() << " surfaces; there is no surface "
+            << r.surface << "\n";
+        return 2;
+    }
+    const std::vector<render::TextureImage> textures = loadTextures(scene, "render", err);
+    std::vector<render::Marker> markers;
+    if (!r.fdpPath.empty()) {
+        if (!readMarkers(r.fdpPath, scene, markers, err))
+            return 1;
+        r.settings.xray = true;  // a still image: every point should show
+    }
+    if (r.surface >= 0)
+        r.settings.isolatedSurface = r.surface;
+
+    std::string error;
+    const render::TextureImage image = renderOffscreen(scene, textures, r, markers, error);
+    if (!error.empty()) {
+        err << "fdptool render: " << error << '\n';
+        return 1;
+    }
     if (image.rgba.empty()) {
         err << "fdptool render: the image could not be rendered\n";
         return 1;
     }
-    if (!render::writePngFile(output, image, &error)) {
+    if (!render::writePngFile(r.output, image, &error)) {
         err << "fdptool render: " << error << '\n';
         return 1;
     }
