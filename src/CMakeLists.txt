@@ -1,6 +1,7 @@
 # Dependencies point one way: app -> views -> document -> render -> {fdp, vrml}; detect -> {assist, render}.
 add_subdirectory(sys)
 add_subdirectory(vrml)
+add_subdirectory(image)
 add_subdirectory(import)
 add_subdirectory(fdp)
 add_subdirectory(facegen)

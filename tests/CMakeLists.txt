@@ -25,6 +25,7 @@ endfunction()
 
 add_subdirectory(vrml)
 add_subdirectory(import)
+add_subdirectory(image)
 add_subdirectory(fdp)
 add_subdirectory(facegen)
 add_subdirectory(assist)

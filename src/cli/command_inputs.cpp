@@ -1,8 +1,9 @@
 #include "command_inputs.h"
 
 #include "import/model_import.h"
-#include "render/png_io.h"
-#include "render/sgi_image.h"
+#include "image/binary_file.h"
+#include "image/png_io.h"
+#include "image/sgi_image.h"
 
 #include <filesystem>
 
@@ -71,9 +72,9 @@ std::string fdpBeside(const std::string& model)
 }
 
 // The texture of each surface the CLI can decode without Qt; the others are left empty, with a warning.
-std::vector<render::TextureImage> loadTextures(const vrml::Scene& scene, std::string_view command, std::ostream& err)
+std::vector<image::TextureImage> loadTextures(const vrml::Scene& scene, std::string_view command, std::ostream& err)
 {
-    std::vector<render::TextureImage> textures(scene.surfaces.size());
+    std::vector<image::TextureImage> textures(scene.surfaces.size());
     for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
         const vrml::Surface& s = scene.surfaces[i];
         if (!s.hasTexture || s.texture.isPixelTexture())
@@ -86,11 +87,11 @@ std::vector<render::TextureImage> loadTextures(const vrml::Scene& scene, std::st
         }
         std::vector<std::uint8_t> bytes;
         std::string error;
-        bool ok = render::readBinaryFile(s.texture.path, bytes, &error);
-        if (ok && render::looksLikeSgi(bytes))
-            ok = render::decodeSgi(bytes, textures[i], &error);
-        else if (ok && render::looksLikePng(bytes))
-            ok = render::decodePng(bytes, textures[i], &error);
+        bool ok = image::readBinaryFile(s.texture.path, bytes, &error);
+        if (ok && image::looksLikeSgi(bytes))
+            ok = image::decodeSgi(bytes, textures[i], &error);
+        else if (ok && image::looksLikePng(bytes))
+            ok = image::decodePng(bytes, textures[i], &error);
         else if (ok) {
             const char* format = imageFormatDecodedByTheEditor(bytes);
             err << "fdptool " << command << ": warning: surface " << i << ": " << s.texture.path

@@ -40,6 +40,6 @@ std::optional<GuideInput> loadGuide(const std::string& path, std::string_view co
 
 // The texture of each surface that fdptool decodes without Qt (SGI, PNG); the others are left empty, with a
 // warning "fdptool COMMAND: warning: ..." each.
-std::vector<render::TextureImage> loadTextures(const vrml::Scene& scene, std::string_view command, std::ostream& err);
+std::vector<image::TextureImage> loadTextures(const vrml::Scene& scene, std::string_view command, std::ostream& err);
 
 }  // namespace fdp::cli

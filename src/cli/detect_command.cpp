@@ -9,7 +9,7 @@
 #include "detect/placement.h"
 #include "fdp/fdp_file.h"
 #include "fdp/model_geometry.h"
-#include "render/png_io.h"
+#include "image/png_io.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -172,7 +172,7 @@ int runDetect(std::span<const std::string_view> args, std::ostream& out, std::os
     if (!landmarks)
         return 2;
 
-    const std::vector<render::TextureImage> textures = loadTextures(*target, "detect", err);
+    const std::vector<image::TextureImage> textures = loadTextures(*target, "detect", err);
     detect::SearchOptions options;
     options.tilt = detect::frameTilt(guideInput->points);
     const detect::FaceSearch search = detect::searchFace(*target, textures, *landmarks, options, &error);
@@ -184,8 +184,8 @@ int runDetect(std::span<const std::string_view> args, std::ostream& out, std::os
         return 1;
     }
     if (!imagePath.empty()) {
-        render::TextureImage image{search.imageSize, search.imageSize, detect::drawLandmarks(search)};
-        if (!render::writePngFile(imagePath, image, &error))
+        image::TextureImage image{search.imageSize, search.imageSize, detect::drawLandmarks(search)};
+        if (!image::writePngFile(imagePath, image, &error))
             err << "fdptool detect: warning: " << error << '\n';
     }
 

@@ -2,7 +2,7 @@
 
 #include "facegen/face_fdp.h"
 #include "facegen/face_generator.h"
-#include "render/png_io.h"
+#include "image/png_io.h"
 
 #include <charconv>
 #include <cmath>
@@ -127,7 +127,7 @@ int runMakeFace(std::span<const std::string_view> args, std::ostream& out, std::
         const std::string irisPath = irisPathFor(output);
         options.eyeTextureUrl = irisPath.substr(irisPath.find_last_of('/') + 1);
         const facegen::IrisImage image = facegen::irisImage();
-        if (!render::writePngFile(irisPath, {image.width, image.height, image.rgba}, &error)) {
+        if (!image::writePngFile(irisPath, {image.width, image.height, image.rgba}, &error)) {
             err << "fdptool make-face: cannot write " << irisPath << ": " << error << '\n';
             return 1;
         }

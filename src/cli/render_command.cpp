@@ -7,7 +7,7 @@
 #include "fdp/feature_points.h"
 
 #include "render/osmesa_context.h"
-#include "render/png_io.h"
+#include "image/png_io.h"
 #include "render/renderer.h"
 #include "import/model_import.h"
 #include "vrml/loader.h"
@@ -172,7 +172,7 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
             << surface << "\n";
         return 2;
     }
-    const std::vector<render::TextureImage> textures = loadTextures(scene, "render", err);
+    const std::vector<image::TextureImage> textures = loadTextures(scene, "render", err);
     std::vector<render::Marker> markers;
     if (!fdpPath.empty()) {
         if (!readMarkers(fdpPath, scene, markers, err))
@@ -212,7 +212,7 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
 
     const render::Viewport viewport{width, height, 1.0f};
     renderer->render(camera, viewport, settings, markers);
-    render::TextureImage image;
+    image::TextureImage image;
     image.width = width;
     image.height = height;
     image.rgba = renderer->readPixels(viewport);
@@ -221,7 +221,7 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
         err << "fdptool render: the image could not be rendered\n";
         return 1;
     }
-    if (!render::writePngFile(output, image, &error)) {
+    if (!image::writePngFile(output, image, &error)) {
         err << "fdptool render: " << error << '\n';
         return 1;
     }

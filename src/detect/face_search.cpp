@@ -1,7 +1,7 @@
 #include "face_search.h"
 
 #include "detect/offscreen_view.h"
-#include "render/png_io.h"
+#include "image/png_io.h"
 #include "vrml/scene.h"
 
 #include <glm/geometric.hpp>
@@ -128,10 +128,10 @@ void debugView(const OffscreenView& view, const std::optional<FaceLandmarks>& fa
     s.rgba = view.rgba();
     if (face)
         s.face = *face;
-    render::TextureImage image{view.size(), view.size(), face ? drawLandmarks(s) : view.rgba()};
+    image::TextureImage image{view.size(), view.size(), face ? drawLandmarks(s) : view.rgba()};
     char name[64];
     std::snprintf(name, sizeof name, "/%02d-%s-%.2f.png", counter++, what, face ? face->score : -9.0);
-    render::writePngFile(dir + std::string(name), image);
+    image::writePngFile(dir + std::string(name), image);
 }
 
 std::string describeTried(int views, bool textured)
@@ -161,7 +161,7 @@ namespace {
 // One search: its views, its progress, what it found so far.
 class Search {
 public:
-    Search(const vrml::Scene& scene, std::span<const render::TextureImage> textures, const LandmarkModel& model,
+    Search(const vrml::Scene& scene, std::span<const image::TextureImage> textures, const LandmarkModel& model,
            const SearchOptions& options, std::string* error)
         : m_scene(scene), m_textures(textures), m_model(model), m_options(options), m_error(error),
           m_bounds(scene.bounds(true)),
@@ -294,7 +294,7 @@ private:
     }
 
     const vrml::Scene& m_scene;
-    std::span<const render::TextureImage> m_textures;
+    std::span<const image::TextureImage> m_textures;
     const LandmarkModel& m_model;
     const SearchOptions& m_options;
     std::string* m_error;
@@ -308,7 +308,7 @@ private:
 
 }  // namespace
 
-FaceSearch searchFace(const vrml::Scene& scene, std::span<const render::TextureImage> textures,
+FaceSearch searchFace(const vrml::Scene& scene, std::span<const image::TextureImage> textures,
                       const LandmarkModel& model, const SearchOptions& options, std::string* error)
 {
     return Search(scene, textures, model, options, error).run();

@@ -74,7 +74,7 @@ struct FaceSearch {
 // 3.12 and mouth corners 8.3, 8.4; 0.3 when it lacks one.
 float frameTilt(const FdpFile& points);
 
-FaceSearch searchFace(const vrml::Scene& scene, std::span<const render::TextureImage> textures,
+FaceSearch searchFace(const vrml::Scene& scene, std::span<const image::TextureImage> textures,
                       const LandmarkModel& model, const SearchOptions& options, std::string* error);
 
 // The close-up with the face's box and landmarks drawn over it (green: landmark, yellow: near, orange:

@@ -11,7 +11,7 @@
 namespace fdp::detect {
 
 std::unique_ptr<OffscreenView> OffscreenView::create(const vrml::Scene& scene,
-                                                     std::span<const render::TextureImage> textures, int size,
+                                                     std::span<const image::TextureImage> textures, int size,
                                                      std::string* error)
 {
     std::unique_ptr<OffscreenView> view(new OffscreenView());

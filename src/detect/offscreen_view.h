@@ -29,7 +29,7 @@ namespace fdp::detect {
 class OffscreenView {
 public:
     // `scene` and `textures` must outlive the view. Null with `error` set when no GL context can be made.
-    static std::unique_ptr<OffscreenView> create(const vrml::Scene& scene, std::span<const render::TextureImage> textures,
+    static std::unique_ptr<OffscreenView> create(const vrml::Scene& scene, std::span<const image::TextureImage> textures,
                                                  int size, std::string* error);
     ~OffscreenView();
 

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "file_stamp.h"
-#include "render/renderer.h"
+#include "image/texture_image.h"
 #include "vrml/loader.h"
 
 #include <memory>
@@ -14,7 +14,7 @@ namespace fdp {
 struct LoadedModel {
     std::string path;
     vrml::Scene scene;
-    std::vector<render::TextureImage> textures;  // one per surface, empty where it has none
+    std::vector<image::TextureImage> textures;   // one per surface, empty where it has none
     vrml::Diagnostics diagnostics;               // warnings of the reader and of texture decoding
     // The files it was read from as they were then: the model file first (stamped before it was read, so a write
     // during the read is seen as a change), then its Inline files and textures. Live reload compares against it.

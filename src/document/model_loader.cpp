@@ -1,7 +1,7 @@
 #include "model_loader.h"
 
 #include "import/model_import.h"
-#include "render/sgi_image.h"
+#include "image/sgi_image.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -128,9 +128,9 @@ std::shared_ptr<LoadedModel> ModelLoader::loadNow(const QString& path, QString* 
     return model;
 }
 
-render::TextureImage decodeTexture(const vrml::Texture& texture, QString* error)
+image::TextureImage decodeTexture(const vrml::Texture& texture, QString* error)
 {
-    render::TextureImage image;
+    image::TextureImage image;
     if (texture.isPixelTexture()) {
         // VRML stores PixelTexture rows bottom to top; TextureImage wants them from the top.
         image.width = texture.width;
@@ -153,8 +153,8 @@ render::TextureImage decodeTexture(const vrml::Texture& texture, QString* error)
         }
         const QByteArray bytes = file.readAll();
         std::string message;
-        if (!render::decodeSgi({reinterpret_cast<const std::uint8_t*>(bytes.constData()), std::size_t(bytes.size())},
-                               image, &message)) {
+        if (!image::decodeSgi({reinterpret_cast<const std::uint8_t*>(bytes.constData()), std::size_t(bytes.size())},
+                              image, &message)) {
             *error = "the texture is not a readable SGI image: " + QString::fromStdString(message);
             return {};
         }

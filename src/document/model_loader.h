@@ -45,6 +45,6 @@ private:
 
 // Decodes the image a surface's texture names: PNG, JPEG and BMP through Qt, SGI (.rgb, .rgba, .bw, .sgi) with
 // our own decoder, PixelTexture from its pixels. Returns an empty image and sets `error` when it cannot.
-render::TextureImage decodeTexture(const vrml::Texture& texture, QString* error);
+image::TextureImage decodeTexture(const vrml::Texture& texture, QString* error);
 
 }  // namespace fdp

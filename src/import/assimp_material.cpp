@@ -1,11 +1,12 @@
 #include "assimp_material.h"
 
-#include "render/png_io.h"
+#include "image/png_io.h"
 #include "vrml/url.h"
 
 #include <assimp/material.h>
 #include <assimp/scene.h>
 #include <assimp/texture.h>
+#include <glm/common.hpp>
 
 #include <algorithm>
 #include <cstring>
@@ -23,7 +24,7 @@ glm::vec3 colorOr(const aiMaterial& m, const char* key, unsigned type, unsigned 
 }
 
 // Embedded textures are stored top row first (PNG, aiTexel arrays); PixelTexture wants the bottom row first.
-void flipInto(const render::TextureImage& image, vrml::Texture& texture)
+void flipInto(const image::TextureImage& image, vrml::Texture& texture)
 {
     texture.width = image.width;
     texture.height = image.height;
@@ -34,18 +35,18 @@ void flipInto(const render::TextureImage& image, vrml::Texture& texture)
                     image.rgba.data() + std::size_t(y) * row, row);
 }
 
-bool decodeEmbedded(const aiTexture& embedded, render::TextureImage& image, std::string& problem)
+bool decodeEmbedded(const aiTexture& embedded, image::TextureImage& image, std::string& problem)
 {
     if (embedded.mHeight == 0) {
         const std::span<const std::uint8_t> bytes(reinterpret_cast<const std::uint8_t*>(embedded.pcData),
                                                   embedded.mWidth);
-        if (!render::looksLikePng(bytes)) {
+        if (!image::looksLikePng(bytes)) {
             problem = std::string("the embedded texture is ") +
                       (embedded.achFormatHint[0] ? embedded.achFormatHint : "not PNG") +
                       "; fdpedit decodes embedded PNG only (save the texture as a file beside the model)";
             return false;
         }
-        return render::decodePng(bytes, image, &problem);
+        return image::decodePng(bytes, image, &problem);
     }
     constexpr unsigned kMaxSide = 16384;
     if (embedded.mWidth > kMaxSide || embedded.mHeight > kMaxSide) {
@@ -101,7 +102,7 @@ bool textureOf(const aiScene& scene, const aiMaterial& material, const std::stri
     const std::string url = name.C_Str();
     if (const aiTexture* embedded = scene.GetEmbeddedTexture(name.C_Str())) {
         std::string problem;
-        render::TextureImage image;
+        image::TextureImage image;
         if (!decodeEmbedded(*embedded, image, problem)) {
             diagnostics.push_back({vrml::Severity::Warning,
                                    modelPath,

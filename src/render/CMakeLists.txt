@@ -14,14 +14,6 @@ target_include_directories(fdp_glad SYSTEM PUBLIC ${FDP_GLAD_DIR}/include)
 set_target_properties(fdp_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(fdp_glad PRIVATE -w)
 
-# Image codecs without GL or Qt (SGI textures, PNG for the CLI and the image tests): fuzzed on their own.
-add_library(fdp_image STATIC
-  png_io.cpp
-  sgi_image.cpp
-)
-target_include_directories(fdp_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(fdp_image PUBLIC glm::glm PRIVATE ZLIB::ZLIB)
-
 add_library(fdp_render STATIC
   camera.cpp
   picking.cpp

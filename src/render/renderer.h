@@ -1,6 +1,7 @@
 #pragma once
 
 #include "camera.h"
+#include "image/texture_image.h"
 #include "render_settings.h"
 
 #include <cstddef>
@@ -16,13 +17,8 @@ struct Scene;
 
 namespace fdp::render {
 
-// Pixels of a decoded texture image: RGBA8, rows from the top. Decoding is the caller's business (Qt for
-// PNG/JPEG/BMP in the views, sgi_image.h for SGI files): the renderer only takes pixels.
-struct TextureImage {
-    int width = 0;
-    int height = 0;
-    std::vector<std::uint8_t> rgba;
-};
+// The renderer takes decoded pixels (image/texture_image.h); decoding is the caller's business.
+using image::TextureImage;
 
 // The function a GL context hands out for its entry points (Qt's QOpenGLContext::getProcAddress, OSMesa's
 // OSMesaGetProcAddress).

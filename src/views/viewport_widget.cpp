@@ -129,7 +129,7 @@ void ViewportWidget::paintGL()
         const LoadedModel* model = m_document->model();
         m_renderer->setScene(
             model ? &model->scene : nullptr,
-            model ? std::span<const render::TextureImage>(model->textures) : std::span<const render::TextureImage>());
+            model ? std::span<const image::TextureImage>(model->textures) : std::span<const image::TextureImage>());
         m_sceneDirty = false;
     }
     m_settings.pulsePhase = std::fmod(float(m_clock.elapsed()) * 0.001f * m_pulseRate, 1.0f);

@@ -1,6 +1,6 @@
 // Runs the real fdptool binary, as scripts and FMC tools do.
 #include "tool_run.h"
-#include "render/png_io.h"
+#include "image/png_io.h"
 
 #include <gtest/gtest.h>
 
@@ -77,8 +77,8 @@ TEST(FdptoolInfo, BrokenModelGivesPositionAndNonZeroExit)
 // Pixels of the defined-marker green (MarkerStyle::defined) in a PNG fdptool wrote.
 int markerPixels(const std::string& png)
 {
-    fdp::render::TextureImage image;
-    if (!fdp::render::readPngFile(png, image))
+    fdp::image::TextureImage image;
+    if (!fdp::image::readPngFile(png, image))
         return -1;
     int count = 0;
     for (std::size_t i = 0; i + 3 < image.rgba.size(); i += 4)

@@ -28,7 +28,7 @@ TEST(DecodeTexture, PngThroughQtRowsFromTheTop)
     vrml::Texture texture;
     texture.path = path.toStdString();
     QString error;
-    const render::TextureImage decoded = decodeTexture(texture, &error);
+    const image::TextureImage decoded = decodeTexture(texture, &error);
     EXPECT_TRUE(error.isEmpty()) << error.toStdString();
     ASSERT_EQ(decoded.width, 2);
     ASSERT_EQ(decoded.height, 2);
@@ -43,7 +43,7 @@ TEST(DecodeTexture, PixelTextureIsTurnedTopDown)
     texture.height = 2;
     texture.pixels = {1, 2, 3, 4, /* top row in VRML order comes last */ 5, 6, 7, 8};
     QString error;
-    const render::TextureImage decoded = decodeTexture(texture, &error);
+    const image::TextureImage decoded = decodeTexture(texture, &error);
     EXPECT_EQ(decoded.rgba, (std::vector<std::uint8_t>{5, 6, 7, 8, 1, 2, 3, 4}));
 }
 
@@ -55,7 +55,7 @@ TEST(DecodeTexture, NotAnImageGivesAMessage)
     vrml::Texture texture;
     texture.path = path.toStdString();
     QString error;
-    const render::TextureImage decoded = decodeTexture(texture, &error);
+    const image::TextureImage decoded = decodeTexture(texture, &error);
     EXPECT_EQ(decoded.width, 0);
     EXPECT_TRUE(error.contains("not a readable image")) << error.toStdString();
 }

@@ -3,7 +3,7 @@
 #include "facegen/face_fdp.h"
 #include "facegen/face_generator.h"
 #include "fdp/fdp_file.h"
-#include "render/png_io.h"
+#include "image/png_io.h"
 
 #include <gtest/gtest.h>
 
@@ -72,9 +72,9 @@ TEST(GuideFace, CommittedModelCarriesTheCurrentStamp)
 
 TEST(GuideFace, CommittedIrisIsWhatTheGeneratorDraws)
 {
-    render::TextureImage committed;
+    image::TextureImage committed;
     std::string error;
-    ASSERT_TRUE(render::readPngFile(kGuideDir + "standard-iris.png", committed, &error)) << error;
+    ASSERT_TRUE(image::readPngFile(kGuideDir + "standard-iris.png", committed, &error)) << error;
     const IrisImage now = irisImage();
     EXPECT_EQ(committed.width, now.width);
     EXPECT_EQ(committed.height, now.height);

@@ -1,6 +1,6 @@
 // Feeds arbitrary bytes to our PNG decoder (the CLI's and the image tests' texture path; the editor's other
 // formats are Qt's). Any crash, sanitizer report, leak or hang is a bug; a refusal with a message is expected.
-#include "render/png_io.h"
+#include "image/png_io.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -10,12 +10,12 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
     const std::span<const std::uint8_t> bytes(data, size);
-    fdp::render::TextureImage image;
+    fdp::image::TextureImage image;
     std::string error;
-    const bool ok = fdp::render::decodePng(bytes, image, &error);
+    const bool ok = fdp::image::decodePng(bytes, image, &error);
     if (ok != error.empty())
         __builtin_trap();
-    if (ok && !fdp::render::looksLikePng(bytes))
+    if (ok && !fdp::image::looksLikePng(bytes))
         __builtin_trap();  // nothing without the signature decodes
     if (ok && (image.width <= 0 || image.height <= 0 ||
                image.rgba.size() != std::size_t(image.width) * std::size_t(image.height) * 4))
@@ -23,8 +23,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (ok) {
         // What we decode we can encode and decode again, unchanged.
         std::vector<std::uint8_t> png;
-        fdp::render::TextureImage again;
-        if (!fdp::render::encodePng(image, png) || !fdp::render::decodePng(png, again) || again.rgba != image.rgba)
+        fdp::image::TextureImage again;
+        if (!fdp::image::encodePng(image, png) || !fdp::image::decodePng(png, again) || again.rgba != image.rgba)
             __builtin_trap();
     }
     return 0;

@@ -1,1 +1,1 @@
-fdp_add_test_suite(render_tests fdp_render fdp_render_headless ZLIB::ZLIB)
+fdp_add_test_suite(render_tests fdp_render fdp_render_headless)

@@ -2,7 +2,7 @@
 
 // Comparing rendered images with the baselines in tests/render/baselines/ and measuring what a draw changed.
 // FDP_UPDATE_BASELINES=1 writes the baselines instead; look at every one before committing it.
-#include "render/png_io.h"
+#include "image/png_io.h"
 
 #include <glm/vec4.hpp>
 #include <gtest/gtest.h>
@@ -46,7 +46,7 @@ inline bool differsAt(const Image& a, const Image& b, int x, int y)
 
 inline void writeImage(const std::string& path, const Image& image)
 {
-    TextureImage t{image.width, image.height, image.rgba};
+    image::TextureImage t{image.width, image.height, image.rgba};
     std::string error;
     EXPECT_TRUE(writePngFile(path, t, &error)) << error;
 }
@@ -66,7 +66,7 @@ inline void expectMatchesBaseline(const std::string& name, const Image& actual)
     std::filesystem::create_directories(kOutputDir);
     const std::string actualPath = kOutputDir + "/" + name + ".actual.png";
     const std::string diffPath = kOutputDir + "/" + name + ".diff.png";
-    TextureImage baseline;
+    image::TextureImage baseline;
     std::string error;
     if (!readPngFile(baselinePath, baseline, &error)) {
         writeImage(actualPath, actual);

@@ -1,5 +1,7 @@
 #include "png_io.h"
 
+#include "binary_file.h"
+
 #include <zlib.h>
 
 #include <algorithm>
@@ -8,7 +10,7 @@
 #include <cstring>
 #include <fstream>
 
-namespace fdp::render {
+namespace fdp::image {
 
 namespace {
 
@@ -319,21 +321,6 @@ bool decodePng(std::span<const std::uint8_t> data, TextureImage& image, std::str
     return true;
 }
 
-bool readBinaryFile(const std::string& path, std::vector<std::uint8_t>& bytes, std::string* error, std::size_t maxBytes)
-{
-    std::ifstream in(path, std::ios::binary | std::ios::ate);
-    if (!in)
-        return fail(error, path + ": cannot open the file");
-    const std::streamoff size = in.tellg();
-    if (size < 0 || std::size_t(size) > maxBytes)
-        return fail(error, path + ": the file is too large");
-    bytes.resize(std::size_t(size));
-    in.seekg(0);
-    if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size))
-        return fail(error, path + ": read error");
-    return true;
-}
-
 bool readPngFile(const std::string& path, TextureImage& image, std::string* error)
 {
     std::vector<std::uint8_t> bytes;
@@ -356,4 +343,4 @@ bool writePngFile(const std::string& path, const TextureImage& image, std::strin
     return true;
 }
 
-}  // namespace fdp::render
+}  // namespace fdp::image

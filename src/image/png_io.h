@@ -1,13 +1,13 @@
 #pragma once
 
-#include "renderer.h"
+#include "texture_image.h"
 
 #include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
 
-namespace fdp::render {
+namespace fdp::image {
 
 // A minimal PNG codec on zlib, so the CLI and the image tests need no Qt. The encoder writes 8-bit RGBA,
 // non-interlaced; the decoder reads that and every other non-interlaced PNG (grey of 1 to 16 bits, palette of 1
@@ -26,8 +26,4 @@ bool readPngFile(const std::string& path, TextureImage& image, std::string* erro
 // True when the bytes start with the PNG signature.
 bool looksLikePng(std::span<const std::uint8_t> data);
 
-// The whole file, or false when it cannot be read; shared by the image readers. Files over `maxBytes` fail.
-bool readBinaryFile(const std::string& path, std::vector<std::uint8_t>& bytes, std::string* error,
-                    std::size_t maxBytes = std::size_t(1) << 30);
-
-}  // namespace fdp::render
+}  // namespace fdp::image

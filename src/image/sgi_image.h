@@ -1,12 +1,12 @@
 #pragma once
 
-#include "renderer.h"
+#include "texture_image.h"
 
 #include <cstdint>
 #include <span>
 #include <string>
 
-namespace fdp::render {
+namespace fdp::image {
 
 // SGI image files (.rgb, .rgba, .bw, .sgi: the format the .fdp header and many VRML97 face models name their
 // textures in). Reads verbatim and RLE storage, 1 to 4 channels (grey, grey+alpha, RGB, RGBA; further channels
@@ -22,4 +22,4 @@ bool readSgiFile(const std::string& path, TextureImage& image, std::string* erro
 // True when the bytes start with the SGI magic number (474, big-endian).
 bool looksLikeSgi(std::span<const std::uint8_t> data);
 
-}  // namespace fdp::render
+}  // namespace fdp::image

@@ -1,6 +1,6 @@
 // The SGI texture decoder: verbatim and RLE, 8 and 16 bits, 1 to 4 channels, files ImageMagick writes, and the
 // refusals (table-driven) that keep hostile files from reading out of bounds.
-#include "render/sgi_image.h"
+#include "image/sgi_image.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace fdp::render {
+namespace fdp::image {
 namespace {
 
 const std::string kSeedDir = FDP_TEST_DATA_DIR "/../fuzz/seeds/sgi_image";
@@ -340,4 +340,4 @@ TEST(SgiImage, ReadFileReportsMissingFiles)
 }
 
 }  // namespace
-}  // namespace fdp::render
+}  // namespace fdp::image

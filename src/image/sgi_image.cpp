@@ -1,11 +1,11 @@
 #include "sgi_image.h"
 
-#include "png_io.h"
+#include "binary_file.h"
 
 #include <algorithm>
 #include <vector>
 
-namespace fdp::render {
+namespace fdp::image {
 
 namespace {
 
@@ -168,4 +168,4 @@ bool readSgiFile(const std::string& path, TextureImage& image, std::string* erro
     return true;
 }
 
-}  // namespace fdp::render
+}  // namespace fdp::image

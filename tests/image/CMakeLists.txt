@@ -1,0 +1,1 @@
+fdp_add_test_suite(image_tests fdp_image ZLIB::ZLIB)
