@@ -7,7 +7,7 @@ FDP_BUILD=${FDP_BUILD:-$FDP_ROOT/build}
 # Debian 12 packages. Why each is here is in README.md ("Dependencies").
 FDP_PACKAGES=(
   cmake ninja-build g++ pkg-config ccache
-  qt6-base-dev libqt6opengl6-dev qt6-svg-dev libglm-dev libosmesa6-dev zlib1g-dev python3-glad libassimp-dev
+  qt6-base-dev libqt6opengl6-dev qt6-svg-dev libglm-dev libosmesa6-dev zlib1g-dev libpng-dev python3-glad libassimp-dev
   libgtest-dev libbenchmark-dev libcoin-dev clang libclang-rt-14-dev libdlib-dev libdlib-data
   xvfb xauth desktop-file-utils
 )
