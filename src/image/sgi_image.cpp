@@ -65,73 +65,97 @@ bool decodeRleRow(std::span<const std::uint8_t> data, std::uint32_t start, std::
     return true;
 }
 
-}  // namespace
+// The header fields decodeSgi uses, with height and channels already 1 where the dimension leaves them out.
+struct SgiHeader {
+    int storage = 0;  // 0 verbatim, 1 RLE
+    int bpc = 1;      // bytes per channel
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    std::uint32_t channels = 0;
+    std::uint32_t used = 0;  // channels kept: at most 4
+    std::size_t planeRows() const { return std::size_t(height) * channels; }
+};
 
-bool looksLikeSgi(std::span<const std::uint8_t> data) { return data.size() >= 2 && be16(data.data()) == 474; }
-
-bool decodeSgi(std::span<const std::uint8_t> data, TextureImage& image, std::string* error)
+bool readHeader(std::span<const std::uint8_t> data, SgiHeader& header, std::string* error)
 {
     if (data.size() < kHeaderSize)
         return fail(error, "truncated header (" + std::to_string(data.size()) + " of 512 bytes)");
     const std::uint8_t* h = data.data();
     if (be16(h) != 474)
         return fail(error, "bad magic number (not an SGI file)");
-    const int storage = h[2];
-    const int bpc = h[3];
+    header.storage = h[2];
+    header.bpc = h[3];
     const unsigned dimension = be16(h + 4);
-    std::uint32_t width = be16(h + 6);
-    std::uint32_t height = be16(h + 8);
-    std::uint32_t channels = be16(h + 10);
+    header.width = be16(h + 6);
+    header.height = be16(h + 8);
+    header.channels = be16(h + 10);
     const std::uint32_t colormap = be32(h + 104);
-    if (storage != 0 && storage != 1)
-        return fail(error, "unknown storage type " + std::to_string(storage));
-    if (bpc != 1 && bpc != 2)
-        return fail(error, "unsupported " + std::to_string(bpc) + " bytes per channel");
+    if (header.storage != 0 && header.storage != 1)
+        return fail(error, "unknown storage type " + std::to_string(header.storage));
+    if (header.bpc != 1 && header.bpc != 2)
+        return fail(error, "unsupported " + std::to_string(header.bpc) + " bytes per channel");
     if (dimension < 1 || dimension > 3)
         return fail(error, "bad dimension " + std::to_string(dimension));
     if (dimension == 1)
-        height = channels = 1;
+        header.height = header.channels = 1;
     else if (dimension == 2)
-        channels = 1;
+        header.channels = 1;
     if (colormap != 0)
         return fail(error, "colour-mapped images are not supported");
-    if (width == 0 || height == 0 || channels == 0)
-        return fail(error, "empty image (" + std::to_string(width) + "x" + std::to_string(height) + "x" +
-                               std::to_string(channels) + ")");
-    if (width > kMaxSide || height > kMaxSide)
-        return fail(error, "image too large (" + std::to_string(width) + "x" + std::to_string(height) +
+    if (header.width == 0 || header.height == 0 || header.channels == 0)
+        return fail(error, "empty image (" + std::to_string(header.width) + "x" + std::to_string(header.height) + "x" +
+                               std::to_string(header.channels) + ")");
+    if (header.width > kMaxSide || header.height > kMaxSide)
+        return fail(error, "image too large (" + std::to_string(header.width) + "x" + std::to_string(header.height) +
                                ", at most 16384x16384)");
-    const std::uint32_t used = std::min<std::uint32_t>(channels, 4);
+    header.used = std::min<std::uint32_t>(header.channels, 4);
+    return true;
+}
 
-    // Check that the data can describe the image before allocating for it.
-    const std::size_t planeRows = std::size_t(height) * channels;
-    if (storage == 0) {
-        const std::size_t need = kHeaderSize + planeRows * width * std::size_t(bpc);
+// Whether the data can describe the image, checked before allocating for it.
+bool checkDataSize(std::span<const std::uint8_t> data, const SgiHeader& header, std::string* error)
+{
+    if (header.storage == 0) {
+        const std::size_t need = kHeaderSize + header.planeRows() * header.width * std::size_t(header.bpc);
         if (data.size() < need)
             return fail(error, "truncated pixel data (" + std::to_string(data.size()) + " of " + std::to_string(need) +
                                    " bytes)");
-    } else if (data.size() - kHeaderSize < planeRows * 8) {
+    } else if (data.size() - kHeaderSize < header.planeRows() * 8) {
         return fail(error, "truncated RLE offset table");
     }
+    return true;
+}
 
-    std::vector<std::uint8_t> planes(std::size_t(width) * height * used);
-    for (std::uint32_t z = 0; z < used; ++z) {
-        for (std::uint32_t y = 0; y < height; ++y) {
-            std::uint8_t* out = planes.data() + (std::size_t(z) * height + y) * width;
-            const std::size_t index = std::size_t(z) * height + y;
-            if (storage == 0) {
-                const std::uint8_t* src = data.data() + kHeaderSize + index * width * std::size_t(bpc);
+// The kept channels as planes of 8-bit rows, bottom row first as the file stores them.
+bool readPlanes(std::span<const std::uint8_t> data, const SgiHeader& header, std::vector<std::uint8_t>& planes,
+                std::string* error)
+{
+    const std::uint32_t width = header.width;
+    const std::size_t bpc = std::size_t(header.bpc);
+    planes.assign(std::size_t(width) * header.height * header.used, 0);
+    for (std::uint32_t z = 0; z < header.used; ++z) {
+        for (std::uint32_t y = 0; y < header.height; ++y) {
+            const std::size_t index = std::size_t(z) * header.height + y;
+            std::uint8_t* out = planes.data() + index * width;
+            if (header.storage == 0) {
+                const std::uint8_t* src = data.data() + kHeaderSize + index * width * bpc;
                 for (std::uint32_t x = 0; x < width; ++x)
-                    out[x] = src[std::size_t(x) * std::size_t(bpc)];
+                    out[x] = src[std::size_t(x) * bpc];
             } else {
                 const std::uint32_t start = be32(data.data() + kHeaderSize + index * 4);
-                const std::uint32_t length = be32(data.data() + kHeaderSize + planeRows * 4 + index * 4);
-                if (!decodeRleRow(data, start, length, bpc, width, out, error, y, z))
+                const std::uint32_t length = be32(data.data() + kHeaderSize + header.planeRows() * 4 + index * 4);
+                if (!decodeRleRow(data, start, length, header.bpc, width, out, error, y, z))
                     return false;
             }
         }
     }
+    return true;
+}
 
+// RGBA8 with rows from the top: grey (and alpha) spread to RGB, missing channels opaque.
+void interleavePlanes(const SgiHeader& header, const std::vector<std::uint8_t>& planes, TextureImage& image)
+{
+    const std::uint32_t width = header.width, height = header.height, used = header.used;
     image.width = int(width);
     image.height = int(height);
     image.rgba.assign(std::size_t(width) * height * 4, 255);
@@ -151,6 +175,21 @@ bool decodeSgi(std::span<const std::uint8_t> data, TextureImage& image, std::str
             }
         }
     }
+}
+
+}  // namespace
+
+bool looksLikeSgi(std::span<const std::uint8_t> data) { return data.size() >= 2 && be16(data.data()) == 474; }
+
+bool decodeSgi(std::span<const std::uint8_t> data, TextureImage& image, std::string* error)
+{
+    SgiHeader header;
+    if (!readHeader(data, header, error) || !checkDataSize(data, header, error))
+        return false;
+    std::vector<std::uint8_t> planes;
+    if (!readPlanes(data, header, planes, error))
+        return false;
+    interleavePlanes(header, planes, image);
     return true;
 }
 
