@@ -13,4 +13,4 @@ add_library(fdp_document STATIC
 )
 set_target_properties(fdp_document PROPERTIES AUTOMOC ON)
 target_include_directories(fdp_document PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(fdp_document PUBLIC fdp_vrml fdp_fdp fdp_render Qt6::Core Qt6::Gui PRIVATE fdp_import)
+target_link_libraries(fdp_document PUBLIC fdp_vrml fdp_fdp fdp_image Qt6::Core Qt6::Gui PRIVATE fdp_import)
