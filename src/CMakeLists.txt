@@ -1,4 +1,4 @@
-# Dependencies point one way: app -> views -> document -> render -> {fdp, vrml}; detect -> {assist, render}.
+# Dependencies point one way: README.md's Layers table says who may include whom; tests/architecture checks it.
 add_subdirectory(sys)
 add_subdirectory(vrml)
 add_subdirectory(image)

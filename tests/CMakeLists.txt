@@ -23,6 +23,7 @@ function(fdp_add_test_suite name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 endfunction()
 
+add_subdirectory(architecture)
 add_subdirectory(vrml)
 add_subdirectory(import)
 add_subdirectory(image)
