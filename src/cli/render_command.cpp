@@ -7,7 +7,7 @@
 #include "fdp/feature_points.h"
 
 #include "render/osmesa_context.h"
-#include "render/png_io.h"
+#include "image/png_io.h"
 #include "render/renderer.h"
 #include "import/model_import.h"
 #include "vrml/loader.h"
@@ -194,25 +194,25 @@ render::Camera framingCamera(const vrml::Scene& scene, const RenderRequest& r)
 
 // Draws one whole frame off-screen. Returns an empty image (with `error` set when a context or renderer could not
 // be made) when it was not rendered.
-render::TextureImage renderOffscreen(const vrml::Scene& scene, std::span<const render::TextureImage> textures,
+image::TextureImage renderOffscreen(const vrml::Scene& scene, std::span<const image::TextureImage> textures,
                                      const RenderRequest& r, std::span<const render::Marker> markers,
                                      std::string& error)
 {
-    render::TextureImage image;
+    image::TextureImage frame;
     auto context = render::OsMesaContext::create(r.width, r.height, &error);
     if (!context)
-        return image;
+        return frame;
     auto renderer = render::Renderer::create(render::OsMesaContext::procAddress(), &error);
     if (!renderer)
-        return image;
+        return frame;
     renderer->setScene(&scene, textures);
     const render::Viewport viewport{r.width, r.height, 1.0f};
     renderer->render(framingCamera(scene, r), viewport, r.settings, markers);
-    image.width = r.width;
-    image.height = r.height;
-    image.rgba = renderer->readPixels(viewport);
+    frame.width = r.width;
+    frame.height = r.height;
+    frame.rgba = renderer->readPixels(viewport);
     renderer->releaseGL();
-    return image;
+    return frame;
 }
 
 }  // namespace
@@ -237,7 +237,7 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
             << r.surface << "\n";
         return 2;
     }
-    const std::vector<render::TextureImage> textures = loadTextures(scene, "render", err);
+    const std::vector<image::TextureImage> textures = loadTextures(scene, "render", err);
     std::vector<render::Marker> markers;
     if (!r.fdpPath.empty()) {
         if (!readMarkers(r.fdpPath, scene, markers, err))
@@ -248,16 +248,16 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
         r.settings.isolatedSurface = r.surface;
 
     std::string error;
-    const render::TextureImage image = renderOffscreen(scene, textures, r, markers, error);
+    const image::TextureImage frame = renderOffscreen(scene, textures, r, markers, error);
     if (!error.empty()) {
         err << "fdptool render: " << error << '\n';
         return 1;
     }
-    if (image.rgba.empty()) {
+    if (frame.rgba.empty()) {
         err << "fdptool render: the image could not be rendered\n";
         return 1;
     }
-    if (!render::writePngFile(r.output, image, &error)) {
+    if (!image::writePngFile(r.output, frame, &error)) {
         err << "fdptool render: " << error << '\n';
         return 1;
     }
