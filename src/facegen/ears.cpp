@@ -113,23 +113,33 @@ EarFrame leftEarFrame(const SkinShape& shape)
     return f;
 }
 
-}  // namespace
+// The ear's grid: a multiple of 4 columns around; rings from the middle's pole (ring 0) out over the lateral face
+// to the rim (rings 1..lateralRings, s = 1), then back in over the medial face to a root ring buried in the head.
+struct EarGrid {
+    int columns = 0;
+    int lateralRings = 0;
+    int medialRings = 0;
 
-void addEars(const SkinShape& shape, std::size_t vertexBudgetPerEar, bool texCoords, SkinMesh& mesh,
-             std::vector<RawLandmark>& landmarks)
+    explicit EarGrid(std::size_t vertexBudget)
+        : columns(4 * std::max(4, int(std::lround(std::sqrt(double(vertexBudget) * 2.2) / 4.0)))),
+          lateralRings(std::max(4, int(std::lround(double(vertexBudget) / columns * 0.62)))),
+          medialRings(std::max(2, int(std::lround(double(vertexBudget) / columns)) - lateralRings))
+    {}
+    int rings() const { return lateralRings + medialRings; }
+    std::uint32_t ringVertex(int k, int i) const
+    {
+        return std::uint32_t(k == 0 ? 0 : 1 + (k - 1) * columns + ((i % columns) + columns) % columns);
+    }
+};
+
+// The left ear's vertices, with each one's height over the head's skin (for choosing landmark vertices).
+struct EarVertices {
+    std::vector<vec3> positions;
+    std::vector<float> heightOver;
+};
+
+EarVertices shapeLeftEar(const SkinShape& shape, const EarFrame& f, const EarGrid& grid, float size, vec2 centre)
 {
-    const Anatomy& anatomy = shape.anatomy();
-    const EarFrame f = leftEarFrame(shape);
-    const float size = 0.5f + 0.5f * anatomy.faceHeight;
-    const vec2 centre{0.8f * size, 0.0f};  // the egg's middle, from the frame's origin (the ear canal)
-
-    // Around: a multiple of 4 columns; rings: the lateral face from the middle out to the rim, then the back
-    // (medial) face from the rim in to a root ring buried in the head.
-    const int columns = 4 * std::max(4, int(std::lround(std::sqrt(double(vertexBudgetPerEar) * 2.2) / 4.0)));
-    const int lateralRings = std::max(4, int(std::lround(double(vertexBudgetPerEar) / columns * 0.62)));
-    const int medialRings = std::max(2, int(std::lround(double(vertexBudgetPerEar) / columns)) - lateralRings);
-    const int rings = lateralRings + medialRings;
-
     // The standoff: the free back of the ear stands away from the head (about 20 degrees, 1 cm at the helix).
     const auto standoff = [](float a) {
         const float x = a + 0.3f;
@@ -144,139 +154,172 @@ void addEars(const SkinShape& shape, std::size_t vertexBudgetPerEar, bool texCoo
         return f.origin + a * f.back + b * f.up + (skinHeight(a, b) + height) * f.normal;
     };
 
-    // ring 0 is the middle's pole; rings 1..lateralRings run out to the rim (s = 1); the rest come back in.
-    std::vector<vec3> left;
-    std::vector<float> heightOver;  // over the head's skin, for choosing landmark vertices
+    EarVertices ear;
     const float middle = standoff(centre.x) + lateralHeight({0.0f, 0.0f}, 0.0f, 0.0f);
-    left.push_back(place(centre.x, centre.y, middle));
-    heightOver.push_back(middle);
-    for (int k = 1; k <= rings; ++k) {
-        for (int i = 0; i < columns; ++i) {
-            const float degrees = 360.0f * float(i) / float(columns);
+    ear.positions.push_back(place(centre.x, centre.y, middle));
+    ear.heightOver.push_back(middle);
+    for (int k = 1; k <= grid.rings(); ++k) {
+        for (int i = 0; i < grid.columns; ++i) {
+            const float degrees = 360.0f * float(i) / float(grid.columns);
             const vec2 edge = size * outline(degrees);
             float s, height;
-            if (k <= lateralRings) {
-                s = float(k) / float(lateralRings);
+            if (k <= grid.lateralRings) {
+                s = float(k) / float(grid.lateralRings);
                 height = standoff(centre.x + s * edge.x) + lateralHeight(s * edge / size, s, degrees);
             } else {
                 // Round over the rim, then in toward the root under the ear.
-                const float u = float(k - lateralRings) / float(medialRings);
+                const float u = float(k - grid.lateralRings) / float(grid.medialRings);
                 const float top = standoff(centre.x + edge.x) + lateralHeight(edge / size, 1.0f, degrees) + 0.06f;
                 const float root = -0.55f;
                 s = 1.0f - 0.42f * std::pow(std::sin(0.5f * kPi * u), 2.0f);
                 height = (top - root) * std::pow(std::max(std::cos(0.5f * kPi * u), 0.0f), 1.3f) + root;
             }
             const vec2 ab = centre + s * edge;
-            left.push_back(place(ab.x, ab.y, height));
-            heightOver.push_back(height);
+            ear.positions.push_back(place(ab.x, ab.y, height));
+            ear.heightOver.push_back(height);
         }
     }
+    return ear;
+}
 
-    FaceSurface& skin = mesh.surface;
-    const auto ringVertex = [&](int k, int i) {
-        return std::uint32_t(k == 0 ? 0 : 1 + (k - 1) * columns + ((i % columns) + columns) % columns);
-    };
-    // Faces of the left ear over local indices, wound so the lateral face looks along +normal: the (a, b)
-    // frame is (back, up) seen from outside, which is clockwise when seen from the +normal side.
-    std::vector<std::vector<std::uint32_t>> localFaces;
-    for (int i = 0; i < columns; ++i)
-        localFaces.push_back({0, ringVertex(1, i + 1), ringVertex(1, i)});
-    for (int k = 1; k < rings; ++k)
-        for (int i = 0; i < columns; ++i)
-            localFaces.push_back(
-                {ringVertex(k, i), ringVertex(k, i + 1), ringVertex(k + 1, i + 1), ringVertex(k + 1, i)});
-    {
-        // Check the winding on the lateral face near the concha rather than trusting the frame's handedness.
-        const vec3 p0 = left[localFaces[columns][0]], p1 = left[localFaces[columns][1]],
-                   p2 = left[localFaces[columns][2]];
-        if (glm::dot(glm::cross(p1 - p0, p2 - p0), f.normal) < 0.0f)
-            for (std::vector<std::uint32_t>& face : localFaces)
-                std::reverse(face.begin(), face.end());
-    }
+// Faces of the left ear over local indices, wound so the lateral face looks along +normal: the (a, b) frame is
+// (back, up) seen from outside, which is clockwise when seen from the +normal side.
+std::vector<std::vector<std::uint32_t>> leftEarFaces(const EarGrid& grid, const std::vector<vec3>& left,
+                                                     const vec3& normal)
+{
+    std::vector<std::vector<std::uint32_t>> faces;
+    for (int i = 0; i < grid.columns; ++i)
+        faces.push_back({0, grid.ringVertex(1, i + 1), grid.ringVertex(1, i)});
+    for (int k = 1; k < grid.rings(); ++k)
+        for (int i = 0; i < grid.columns; ++i)
+            faces.push_back({grid.ringVertex(k, i), grid.ringVertex(k, i + 1), grid.ringVertex(k + 1, i + 1),
+                             grid.ringVertex(k + 1, i)});
+    // Check the winding on the lateral face near the concha rather than trusting the frame's handedness.
+    const std::size_t probe = std::size_t(grid.columns);
+    const vec3 p0 = left[faces[probe][0]], p1 = left[faces[probe][1]], p2 = left[faces[probe][2]];
+    if (glm::dot(glm::cross(p1 - p0, p2 - p0), normal) < 0.0f)
+        for (std::vector<std::uint32_t>& face : faces)
+            std::reverse(face.begin(), face.end());
+    return faces;
+}
 
-    const float neckPhi = anatomy.neckPhi;
+// Appends one ear (the left one, or its mirror image) to the skin; returns the index of its first vertex.
+std::uint32_t appendEar(const Anatomy& anatomy, const std::vector<vec3>& left,
+                        const std::vector<std::vector<std::uint32_t>>& localFaces, bool isLeft, bool texCoords,
+                        SkinMesh& mesh)
+{
     const auto cylinderUv = [&](const vec3& p) {
         const vec3 d = glm::normalize(p - anatomy.rayOrigin);
         return vec2((std::atan2(d.x, d.z) + kPi) / (2.0f * kPi),
-                    1.0f - std::acos(std::clamp(d.y, -1.0f, 1.0f)) / neckPhi);
+                    1.0f - std::acos(std::clamp(d.y, -1.0f, 1.0f)) / anatomy.neckPhi);
     };
+    FaceSurface& skin = mesh.surface;
+    const std::uint32_t base = std::uint32_t(skin.positions.size());
+    const std::uint32_t uvBase = std::uint32_t(skin.texCoords.size());
+    for (const vec3& p : left)
+        skin.positions.push_back(isLeft ? p : vec3(-p.x, p.y, p.z));
+    for (std::vector<std::uint32_t> face : localFaces) {
+        if (!isLeft)
+            std::reverse(face.begin(), face.end());
+        std::vector<std::uint32_t> uvFace = face;
+        for (std::uint32_t& v : face)
+            v += base;
+        for (std::uint32_t& v : uvFace)
+            v += uvBase;
+        skin.faces.push_back(std::move(face));
+        if (texCoords)
+            skin.texCoordFaces.push_back(std::move(uvFace));
+    }
+    if (texCoords)
+        for (std::uint32_t v = 0; v < left.size(); ++v)
+            skin.texCoords.push_back(cylinderUv(skin.positions[base + v]));
+    for (std::uint32_t v = 0; v < left.size(); ++v)
+        mesh.earVertices.push_back(base + v);
+    return base;
+}
+
+// The ear's landmarks as local vertex indices, each on a vertex that stands out of the head.
+struct EarLandmarkVertices {
+    std::size_t top = 0, back = 0, lobe = 0;
+    std::size_t lowerContact = 0, upperContact = 0;
+};
+
+EarLandmarkVertices findEarLandmarks(const EarVertices& ear, const EarGrid& grid)
+{
+    const std::vector<vec3>& left = ear.positions;
+    const auto exposed = [&](std::size_t v) { return ear.heightOver[v] > 0.02f; };
+    EarLandmarkVertices found;
+    std::size_t& top = found.top;
+    std::size_t& lobe = found.lobe;
+    for (std::size_t v = 0; v < left.size(); ++v) {
+        if (!exposed(v))
+            continue;
+        if (left[v].y > left[top].y)
+            top = v;
+        if (left[v].y < left[lobe].y)
+            lobe = v;
+    }
+    // Back of the ear: the hindmost point halfway between its top and the bottom of the lobe.
+    const float midY = 0.5f * (left[top].y + left[lobe].y);
+    found.back = top;
+    float backScore = INFINITY;
+    for (std::size_t v = 0; v < left.size(); ++v) {
+        const float score = left[v].z + 3.0f * std::abs(left[v].y - midY);
+        if (exposed(v) && score < backScore) {
+            backScore = score;
+            found.back = v;
+        }
+    }
+    // Contacts with the face: along each column of the attached front edge, the outermost lateral vertex still
+    // out of the skin; the lowest of them (the lobe's front) and the highest (the helix root).
+    std::size_t& lower = found.lowerContact;
+    std::size_t& upper = found.upperContact;
+    bool any = false;
+    for (int i = 0; i < grid.columns; ++i) {
+        const float degrees = 360.0f * float(i) / float(grid.columns);
+        if (attached(degrees) < 0.5f)
+            continue;
+        std::size_t contact = 0;
+        for (int k = grid.lateralRings / 3; k <= grid.lateralRings; ++k)
+            if (exposed(grid.ringVertex(k, i)))
+                contact = grid.ringVertex(k, i);
+        if (contact == 0)
+            continue;
+        if (!any || left[contact].y < left[lower].y)
+            lower = contact;
+        if (!any || left[contact].y > left[upper].y)
+            upper = contact;
+        any = true;
+    }
+    return found;
+}
+
+}  // namespace
+
+void addEars(const SkinShape& shape, std::size_t vertexBudgetPerEar, bool texCoords, SkinMesh& mesh,
+             std::vector<RawLandmark>& landmarks)
+{
+    const EarFrame f = leftEarFrame(shape);
+    const float size = 0.5f + 0.5f * shape.anatomy().faceHeight;
+    const vec2 centre{0.8f * size, 0.0f};  // the egg's middle, from the frame's origin (the ear canal)
+    const EarGrid grid(vertexBudgetPerEar);
+    const EarVertices ear = shapeLeftEar(shape, f, grid, size, centre);
+    const std::vector<std::vector<std::uint32_t>> localFaces = leftEarFaces(grid, ear.positions, f.normal);
+    const EarLandmarkVertices marks = findEarLandmarks(ear, grid);
 
     for (int side = 0; side < 2; ++side) {
         const bool isLeft = side == 0;
-        const std::uint32_t base = std::uint32_t(skin.positions.size());
-        const std::uint32_t uvBase = std::uint32_t(skin.texCoords.size());
-        for (const vec3& p : left)
-            skin.positions.push_back(isLeft ? p : vec3(-p.x, p.y, p.z));
-        for (std::vector<std::uint32_t> face : localFaces) {
-            if (!isLeft)
-                std::reverse(face.begin(), face.end());
-            std::vector<std::uint32_t> uvFace = face;
-            for (std::uint32_t& v : face)
-                v += base;
-            for (std::uint32_t& v : uvFace)
-                v += uvBase;
-            skin.faces.push_back(std::move(face));
-            if (texCoords)
-                skin.texCoordFaces.push_back(std::move(uvFace));
-        }
-        if (texCoords)
-            for (std::uint32_t v = 0; v < left.size(); ++v)
-                skin.texCoords.push_back(cylinderUv(skin.positions[base + v]));
-        for (std::uint32_t v = 0; v < left.size(); ++v)
-            mesh.earVertices.push_back(base + v);
-
-        // The landmarks, each on a vertex of the ear that stands out of the head.
-        const auto exposed = [&](std::size_t v) { return heightOver[v] > 0.02f; };
-        std::size_t top = 0, lobe = 0;
-        for (std::size_t v = 0; v < left.size(); ++v) {
-            if (!exposed(v))
-                continue;
-            if (left[v].y > left[top].y)
-                top = v;
-            if (left[v].y < left[lobe].y)
-                lobe = v;
-        }
-        // Back of the ear: the hindmost point halfway between its top and the bottom of the lobe.
-        const float midY = 0.5f * (left[top].y + left[lobe].y);
-        std::size_t back = top;
-        float backScore = INFINITY;
-        for (std::size_t v = 0; v < left.size(); ++v) {
-            const float score = left[v].z + 3.0f * std::abs(left[v].y - midY);
-            if (exposed(v) && score < backScore) {
-                backScore = score;
-                back = v;
-            }
-        }
-        // Contacts with the face: along each column of the attached front edge, the outermost lateral vertex
-        // still out of the skin; the lowest of them (the lobe's front) and the highest (the helix root).
-        std::size_t lower = 0, upper = 0;
-        bool any = false;
-        for (int i = 0; i < columns; ++i) {
-            const float degrees = 360.0f * float(i) / float(columns);
-            if (attached(degrees) < 0.5f)
-                continue;
-            std::size_t contact = 0;
-            for (int k = lateralRings / 3; k <= lateralRings; ++k)
-                if (exposed(ringVertex(k, i)))
-                    contact = ringVertex(k, i);
-            if (contact == 0)
-                continue;
-            if (!any || left[contact].y < left[lower].y)
-                lower = contact;
-            if (!any || left[contact].y > left[upper].y)
-                upper = contact;
-            any = true;
-        }
+        const std::uint32_t base = appendEar(shape.anatomy(), ear.positions, localFaces, isLeft, texCoords, mesh);
         const auto add = [&](const char* id, std::size_t v) {
-            RawLandmark l{id, skin.positions[base + v], kSkin};
+            RawLandmark l{id, mesh.surface.positions[base + v], kSkin};
             l.vertex = int(base + v);
             landmarks.push_back(l);
         };
-        add(isLeft ? "10.1" : "10.2", top);
-        add(isLeft ? "10.3" : "10.4", back);
-        add(isLeft ? "10.5" : "10.6", lobe);
-        add(isLeft ? "10.7" : "10.8", lower);
-        add(isLeft ? "10.9" : "10.10", upper);
+        add(isLeft ? "10.1" : "10.2", marks.top);
+        add(isLeft ? "10.3" : "10.4", marks.back);
+        add(isLeft ? "10.5" : "10.6", marks.lobe);
+        add(isLeft ? "10.7" : "10.8", marks.lowerContact);
+        add(isLeft ? "10.9" : "10.10", marks.upperContact);
     }
 }
 

@@ -64,6 +64,103 @@ std::pair<int, int> idKey(const std::string& id)
     return {group, index};
 }
 
+// The eyes, teeth, tongue and hair into `model`, then the skin (with its ears) with what is left of the budget;
+// returns the skin's mesh, its surface moved into `model`.
+detail::SkinMesh buildSurfaces(const detail::Anatomy& anatomy, const detail::SkinShape& shape,
+                               const FaceOptions& options, std::size_t target, FaceModel& model,
+                               std::vector<RawLandmark>& raw)
+{
+    model.surfaces.resize(detail::kSurfaceCount);
+    const auto share = [&](double fraction) { return std::size_t(double(target) * fraction); };
+    model.surfaces[detail::kLeftEye] = detail::buildEye(anatomy, true, share(0.035), options.texCoords, raw);
+    model.surfaces[detail::kRightEye] = detail::buildEye(anatomy, false, share(0.035), options.texCoords, raw);
+    if (options.texCoords)
+        for (int eye : {detail::kLeftEye, detail::kRightEye})
+            model.surfaces[std::size_t(eye)].textureUrl = options.eyeTextureUrl;
+    model.surfaces[detail::kUpperTeeth] = detail::buildTeeth(anatomy, true, share(0.03), options.texCoords, raw);
+    model.surfaces[detail::kLowerTeeth] = detail::buildTeeth(anatomy, false, share(0.03), options.texCoords, raw);
+    model.surfaces[detail::kTongue] = detail::buildTongue(anatomy, share(0.03), options.texCoords, raw);
+    model.surfaces[detail::kHair] = detail::buildHair(shape, share(0.07), options.texCoords, raw);
+    std::size_t used = 0;
+    for (const FaceSurface& s : model.surfaces)
+        used += s.positions.size();
+    detail::SkinMesh skin = detail::buildSkin(shape, target > used + 400 ? target - used : 400, options.texCoords, raw);
+    model.surfaces[detail::kSkin] = std::move(skin.surface);
+    return skin;
+}
+
+// Skin inside the eye openings lies under the eyeballs, where nobody can see or pick it: landmarks never take
+// those vertices, nor the other lip's copy of the mouth line, nor the ears (but for group 10). The flags of
+// each skin vertex.
+std::vector<std::uint8_t> skinVertexFlags(const std::vector<glm::vec3>& positions, const detail::Anatomy& anatomy,
+                                          const detail::SkinMesh& skin)
+{
+    std::vector<std::uint8_t> flags(positions.size(), 0);
+    const glm::vec3 eyes[2] = {anatomy.leftEye, {-anatomy.leftEye.x, anatomy.leftEye.y, anatomy.leftEye.z}};
+    for (std::size_t v = 0; v < positions.size(); ++v)
+        if (glm::distance(positions[v], eyes[0]) < anatomy.eyeRadius ||
+            glm::distance(positions[v], eyes[1]) < anatomy.eyeRadius)
+            flags[v] |= detail::kUnderEyeball;
+    for (std::uint32_t v : skin.upperLipCut)
+        flags[v] |= detail::kUpperLipCut;
+    for (std::uint32_t v : skin.lowerLipCut)
+        flags[v] |= detail::kLowerLipCut;
+    for (std::uint32_t v : skin.earVertices)
+        flags[v] |= detail::kEar;
+    return flags;
+}
+
+// Head centimetres to model units, posed about the top of the spine.
+struct HeadPlacement {
+    glm::mat3 pose{1.0f};
+    float unit = 1.0f;
+    glm::vec3 pivot{0.0f};
+
+    HeadPlacement(const FaceOptions& options, const detail::Anatomy& anatomy) : pivot(anatomy.spineTop)
+    {
+        const glm::vec3& rotation = options.rotationDegrees;
+        const bool finite = std::isfinite(rotation.x) && std::isfinite(rotation.y) && std::isfinite(rotation.z);
+        const glm::vec3 degrees = finite ? rotation : glm::vec3(0.0f);
+        pose = poseMatrix(degrees);
+        const float scale = options.scale > 0.0f && std::isfinite(options.scale) ? options.scale : 1.0f;
+        unit = 0.25f * scale / detail::kHeadHeightCm;
+    }
+    glm::vec3 operator()(const glm::vec3& p) const { return unit * (pose * (p - pivot) + pivot); }
+};
+
+// Every vertex placed, then rounded as the file will hold it, so that every position here (a landmark's vertex
+// included) is what a reader of writeVrml's output gets, bit for bit.
+void placeSurfaces(const HeadPlacement& place, bool normals, std::vector<FaceSurface>& surfaces)
+{
+    const auto asWritten = [](const glm::vec3& p) {
+        return glm::vec3(detail::asWritten(p.x), detail::asWritten(p.y), detail::asWritten(p.z));
+    };
+    for (FaceSurface& s : surfaces) {
+        for (glm::vec3& p : s.positions)
+            p = asWritten(place(p));
+        if (normals)
+            s.normals = vertexNormals(s);
+    }
+}
+
+// The landmarks placed like the vertices (not rounded), on their vertices, in id order.
+std::vector<Landmark> placedLandmarks(const HeadPlacement& place, const std::vector<RawLandmark>& raw,
+                                      const std::vector<int>& vertexOf)
+{
+    std::vector<Landmark> landmarks;
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+        Landmark l;
+        l.id = raw[i].id;
+        l.position = place(raw[i].position);
+        l.surface = raw[i].surface;
+        l.vertex = vertexOf[i];
+        landmarks.push_back(std::move(l));
+    }
+    std::stable_sort(landmarks.begin(), landmarks.end(),
+                     [](const Landmark& a, const Landmark& b) { return idKey(a.id) < idKey(b.id); });
+    return landmarks;
+}
+
 }  // namespace
 
 std::size_t FaceModel::vertexCount() const
@@ -100,76 +197,14 @@ FaceModel generateFace(const FaceOptions& options)
 
     FaceModel model;
     model.options = options;
-    model.surfaces.resize(detail::kSurfaceCount);
     std::vector<RawLandmark> raw;
-
-    // The small parts first, then the skin (with its ears) takes what is left of the budget.
-    const auto share = [&](double fraction) { return std::size_t(double(target) * fraction); };
-    model.surfaces[detail::kLeftEye] = detail::buildEye(anatomy, true, share(0.035), options.texCoords, raw);
-    model.surfaces[detail::kRightEye] = detail::buildEye(anatomy, false, share(0.035), options.texCoords, raw);
-    if (options.texCoords)
-        for (int eye : {detail::kLeftEye, detail::kRightEye})
-            model.surfaces[std::size_t(eye)].textureUrl = options.eyeTextureUrl;
-    model.surfaces[detail::kUpperTeeth] = detail::buildTeeth(anatomy, true, share(0.03), options.texCoords, raw);
-    model.surfaces[detail::kLowerTeeth] = detail::buildTeeth(anatomy, false, share(0.03), options.texCoords, raw);
-    model.surfaces[detail::kTongue] = detail::buildTongue(anatomy, share(0.03), options.texCoords, raw);
-    model.surfaces[detail::kHair] = detail::buildHair(shape, share(0.07), options.texCoords, raw);
-    std::size_t used = 0;
-    for (const FaceSurface& s : model.surfaces)
-        used += s.positions.size();
-    detail::SkinMesh skin = detail::buildSkin(shape, target > used + 400 ? target - used : 400, options.texCoords, raw);
-    model.surfaces[detail::kSkin] = std::move(skin.surface);
-
-    // Skin inside the eye openings lies under the eyeballs, where nobody can see or pick it: landmarks never
-    // take those vertices, nor the other lip's copy of the mouth line, nor the ears (but for group 10).
-    std::vector<std::uint8_t> skinFlags(model.surfaces[detail::kSkin].positions.size(), 0);
-    {
-        const glm::vec3 eyes[2] = {anatomy.leftEye, {-anatomy.leftEye.x, anatomy.leftEye.y, anatomy.leftEye.z}};
-        const std::vector<glm::vec3>& positions = model.surfaces[detail::kSkin].positions;
-        for (std::size_t v = 0; v < positions.size(); ++v)
-            if (glm::distance(positions[v], eyes[0]) < anatomy.eyeRadius ||
-                glm::distance(positions[v], eyes[1]) < anatomy.eyeRadius)
-                skinFlags[v] |= detail::kUnderEyeball;
-        for (std::uint32_t v : skin.upperLipCut)
-            skinFlags[v] |= detail::kUpperLipCut;
-        for (std::uint32_t v : skin.lowerLipCut)
-            skinFlags[v] |= detail::kLowerLipCut;
-        for (std::uint32_t v : skin.earVertices)
-            skinFlags[v] |= detail::kEar;
-    }
+    const detail::SkinMesh skin = buildSurfaces(anatomy, shape, options, target, model, raw);
+    const std::vector<std::uint8_t> skinFlags = skinVertexFlags(model.surfaces[detail::kSkin].positions, anatomy, skin);
     const std::vector<int> vertexOf = detail::assignLandmarkVertices(model.surfaces, raw, skinFlags);
 
-    // Head centimetres to model units, posed about the top of the spine, then rounded as the file will hold
-    // them, so that every position here (a landmark's vertex included) is what a reader of writeVrml's output
-    // gets, bit for bit.
-    const glm::vec3& rotation = options.rotationDegrees;
-    const bool finite = std::isfinite(rotation.x) && std::isfinite(rotation.y) && std::isfinite(rotation.z);
-    const glm::vec3 degrees = finite ? rotation : glm::vec3(0.0f);
-    const glm::mat3 pose = poseMatrix(degrees);
-    const float scale = options.scale > 0.0f && std::isfinite(options.scale) ? options.scale : 1.0f;
-    const float unit = 0.25f * scale / detail::kHeadHeightCm;
-    const glm::vec3 pivot = anatomy.spineTop;
-    const auto place = [&](const glm::vec3& p) { return unit * (pose * (p - pivot) + pivot); };
-    const auto asWritten = [](const glm::vec3& p) {
-        return glm::vec3(detail::asWritten(p.x), detail::asWritten(p.y), detail::asWritten(p.z));
-    };
-    for (FaceSurface& s : model.surfaces) {
-        for (glm::vec3& p : s.positions)
-            p = asWritten(place(p));
-        if (options.normals)
-            s.normals = vertexNormals(s);
-    }
-
-    for (std::size_t i = 0; i < raw.size(); ++i) {
-        Landmark l;
-        l.id = raw[i].id;
-        l.position = place(raw[i].position);
-        l.surface = raw[i].surface;
-        l.vertex = vertexOf[i];
-        model.landmarks.push_back(std::move(l));
-    }
-    std::stable_sort(model.landmarks.begin(), model.landmarks.end(),
-                     [](const Landmark& a, const Landmark& b) { return idKey(a.id) < idKey(b.id); });
+    const HeadPlacement place(options, anatomy);
+    placeSurfaces(place, options.normals, model.surfaces);
+    model.landmarks = placedLandmarks(place, raw, vertexOf);
     return model;
 }
 

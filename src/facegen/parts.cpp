@@ -65,6 +65,110 @@ std::pair<int, int> polarResolution(std::size_t budget, int minRings)
     return {rings, columns};
 }
 
+// One dental arch. The labial (outer) face follows x = ax sin(psi), z = z0 + bz cos(psi). The lower incisors sit
+// just behind the upper ones and reach a little above their edge (overbite), as in a closed bite.
+class ToothArch {
+public:
+    static constexpr float kPsiMax = 1.75f;
+
+    ToothArch(const Anatomy& a, bool upper)
+        : m_upper(upper), m_z0(a.incisorZ - 3.6f), m_bz((upper ? a.incisorZ : a.incisorZ - 0.68f) - m_z0),
+          m_ax(a.archHalfWidth / std::sin(kPsiMax)), m_edgeY(upper ? a.occlusalY : a.occlusalY + 0.18f)
+    {
+        measureArc();
+    }
+
+    // The cross-section: a rounded rectangle (a superellipse) in the plane of the outward arch normal n and y,
+    // from the labial face (n offset 0) inward by the tooth's thickness, and from the biting edge toward the gum
+    // by its height. tau 0 is the middle of the labial face, -1/4 the biting edge, +1/4 the gum side.
+    vec3 at(float psi, float tau) const
+    {
+        const auto [tooth, f] = toothAt(psi);
+        const float molar = std::clamp((float(tooth) - 2.0f) / 4.0f, 0.0f, 1.0f);
+        const float thick = 0.68f + 0.35f * molar;
+        const float height = (m_upper ? 1.05f : 0.95f) - 0.25f * molar;
+        const float bump = std::sin(kPi * f);                     // 0 between teeth, 1 mid-tooth
+        const float notch = 0.12f * std::pow(1.0f - bump, 3.0f);  // the biting edge dips between teeth
+        const vec3 labial{m_ax * std::sin(psi), 0.0f, m_z0 + m_bz * std::cos(psi)};
+        const vec3 n = glm::normalize(vec3(std::sin(psi) * m_bz, 0.0f, std::cos(psi) * m_ax));
+        const float t = 2.0f * kPi * tau;
+        const auto squircle = [](float c) { return std::copysign(std::sqrt(std::abs(c)), c); };
+        const float half = 0.5f * (thick + 0.1f * bump);  // each crown bulges a little
+        const float dn = -0.5f * thick + half * squircle(std::cos(t));
+        const float dv = notch + (0.5f * (height - notch)) * (1.0f + squircle(std::sin(t)));
+        const float y = m_upper ? m_edgeY + dv : m_edgeY - dv;
+        return labial + dn * n + vec3(0.0f, y, 0.0f);
+    }
+
+private:
+    // Tooth boundaries by arc length from the midline: incisors, canine, premolars, molars.
+    static constexpr float kWidths[] = {0.85f, 0.68f, 0.78f, 0.7f, 0.68f, 1.0f, 0.95f};
+    static constexpr int kSteps = 512;
+
+    void measureArc()
+    {
+        m_arcAt.assign(kSteps + 1, 0.0f);
+        for (int i = 1; i <= kSteps; ++i) {
+            const float p0 = kPsiMax * float(i - 1) / kSteps;
+            const float p1 = kPsiMax * float(i) / kSteps;
+            m_arcAt[std::size_t(i)] = m_arcAt[std::size_t(i - 1)] + std::hypot(m_ax * (std::sin(p1) - std::sin(p0)),
+                                                                               m_bz * (std::cos(p1) - std::cos(p0)));
+        }
+        float widthSum = 0.0f;
+        for (float w : kWidths)
+            widthSum += w;
+        m_stretch = m_arcAt.back() / widthSum;
+    }
+
+    // Which tooth (0 = central incisor) and where in it (0..1) the arch parameter psi falls.
+    std::pair<int, float> toothAt(float psi) const
+    {
+        const float x = std::min(std::abs(psi) / kPsiMax, 1.0f) * kSteps;
+        const std::size_t i = std::min(std::size_t(x), std::size_t(kSteps - 1));
+        float arc = m_arcAt[i] + (m_arcAt[i + 1] - m_arcAt[i]) * (x - float(i));
+        int k = 0;
+        while (k < 6 && arc > kWidths[k] * m_stretch) {
+            arc -= kWidths[k] * m_stretch;
+            ++k;
+        }
+        return std::pair<int, float>(k, std::clamp(arc / (kWidths[k] * m_stretch), 0.0f, 1.0f));
+    }
+
+    const bool m_upper;
+    const float m_z0;
+    const float m_bz;
+    const float m_ax;
+    const float m_edgeY;
+    std::vector<float> m_arcAt;
+    float m_stretch = 1.0f;
+};
+
+// The arch as a closed tube: `along` cross-sections of `ring` vertices from one end (psi = -kPsiMax) to the
+// other, capped at both ends.
+FaceSurface archSurface(const ToothArch& arch, int ring, int along)
+{
+    FaceSurface s;
+    for (int i = 0; i < along; ++i) {
+        const float psi = ToothArch::kPsiMax * (2.0f * float(i) / float(along - 1) - 1.0f);
+        for (int k = 0; k < ring; ++k)
+            s.positions.push_back(arch.at(psi, float(k) / float(ring)));
+    }
+    const auto v = [&](int i, int k) { return std::uint32_t(i * ring + (k % ring)); };
+    for (int i = 0; i + 1 < along; ++i)
+        for (int k = 0; k < ring; ++k)
+            s.faces.push_back({v(i, k), v(i + 1, k), v(i + 1, k + 1), v(i, k + 1)});
+    std::vector<std::uint32_t> capA, capB;
+    for (int k = 0; k < ring; ++k) {
+        capA.push_back(v(0, k));
+        capB.push_back(v(along - 1, ring - 1 - k));
+    }
+    s.faces.push_back(capA);
+    s.faces.push_back(capB);
+    s.closed = true;
+    windOutward(s);
+    return s;
+}
+
 }  // namespace
 
 FaceSurface buildEye(const Anatomy& a, bool left, std::size_t vertexBudget, bool texCoords,
@@ -94,96 +198,22 @@ FaceSurface buildEye(const Anatomy& a, bool left, std::size_t vertexBudget, bool
 FaceSurface buildTeeth(const Anatomy& a, bool upper, std::size_t vertexBudget, bool texCoords,
                        std::vector<RawLandmark>& landmarks)
 {
-    // The labial (outer) face of the arch follows x = ax sin(psi), z = z0 + bz cos(psi). The lower incisors sit
-    // just behind the upper ones and reach a little above their edge (overbite), as in a closed bite.
-    const float psiMax = 1.75f;
-    const float z0 = a.incisorZ - 3.6f;
-    const float front = upper ? a.incisorZ : a.incisorZ - 0.68f;
-    const float bz = front - z0;
-    const float ax = a.archHalfWidth / std::sin(psiMax);
-    const float edgeY = upper ? a.occlusalY : a.occlusalY + 0.18f;
-
-    // Tooth boundaries by arc length from the midline: incisors, canine, premolars, molars.
-    constexpr float kWidths[] = {0.85f, 0.68f, 0.78f, 0.7f, 0.68f, 1.0f, 0.95f};
-    constexpr int kSteps = 512;
-    std::vector<float> arcAt(kSteps + 1, 0.0f);
-    for (int i = 1; i <= kSteps; ++i) {
-        const float p0 = psiMax * float(i - 1) / kSteps;
-        const float p1 = psiMax * float(i) / kSteps;
-        arcAt[std::size_t(i)] = arcAt[std::size_t(i - 1)] +
-                                std::hypot(ax * (std::sin(p1) - std::sin(p0)), bz * (std::cos(p1) - std::cos(p0)));
-    }
-    float widthSum = 0.0f;
-    for (float w : kWidths)
-        widthSum += w;
-    const float stretch = arcAt.back() / widthSum;
-    // Which tooth (0 = central incisor) and where in it (0..1) the arch parameter psi falls.
-    const auto toothAt = [&](float psi) {
-        const float x = std::min(std::abs(psi) / psiMax, 1.0f) * kSteps;
-        const std::size_t i = std::min(std::size_t(x), std::size_t(kSteps - 1));
-        float arc = arcAt[i] + (arcAt[i + 1] - arcAt[i]) * (x - float(i));
-        int k = 0;
-        while (k < 6 && arc > kWidths[k] * stretch) {
-            arc -= kWidths[k] * stretch;
-            ++k;
-        }
-        return std::pair<int, float>(k, std::clamp(arc / (kWidths[k] * stretch), 0.0f, 1.0f));
-    };
-
-    // The cross-section: a rounded rectangle (a superellipse) in the plane of the outward arch normal n and y,
-    // from the labial face (n offset 0) inward by the tooth's thickness, and from the biting edge toward the gum
-    // by its height. tau 0 is the middle of the labial face, -1/4 the biting edge, +1/4 the gum side.
-    const auto at = [&](float psi, float tau) {
-        const auto [tooth, f] = toothAt(psi);
-        const float molar = std::clamp((float(tooth) - 2.0f) / 4.0f, 0.0f, 1.0f);
-        const float thick = 0.68f + 0.35f * molar;
-        const float height = (upper ? 1.05f : 0.95f) - 0.25f * molar;
-        const float bump = std::sin(kPi * f);                     // 0 between teeth, 1 mid-tooth
-        const float notch = 0.12f * std::pow(1.0f - bump, 3.0f);  // the biting edge dips between teeth
-        const vec3 labial{ax * std::sin(psi), 0.0f, z0 + bz * std::cos(psi)};
-        const vec3 n = glm::normalize(vec3(std::sin(psi) * bz, 0.0f, std::cos(psi) * ax));
-        const float t = 2.0f * kPi * tau;
-        const auto squircle = [](float c) { return std::copysign(std::sqrt(std::abs(c)), c); };
-        const float half = 0.5f * (thick + 0.1f * bump);  // each crown bulges a little
-        const float dn = -0.5f * thick + half * squircle(std::cos(t));
-        const float dv = notch + (0.5f * (height - notch)) * (1.0f + squircle(std::sin(t)));
-        const float y = upper ? edgeY + dv : edgeY - dv;
-        return labial + dn * n + vec3(0.0f, y, 0.0f);
-    };
-
+    const ToothArch arch(a, upper);
     // A multiple of 4 around, so that tau = -1/4 and +1/4 (the landmarks) fall on vertices.
     const int ring = 4 * std::clamp(int(std::lround(std::sqrt(double(vertexBudget) / 6.0) / 4.0)), 2, 10);
     int along = std::max(15, int(vertexBudget / std::size_t(ring)));
     along |= 1;  // odd: a sample on the midline
-    FaceSurface s;
+    FaceSurface s = archSurface(arch, ring, along);
     s.name = upper ? "UpperTeeth" : "LowerTeeth";
     s.diffuseColor = {0.95f, 0.93f, 0.85f};
-    for (int i = 0; i < along; ++i) {
-        const float psi = psiMax * (2.0f * float(i) / float(along - 1) - 1.0f);
-        for (int k = 0; k < ring; ++k)
-            s.positions.push_back(at(psi, float(k) / float(ring)));
-    }
-    const auto v = [&](int i, int k) { return std::uint32_t(i * ring + (k % ring)); };
-    for (int i = 0; i + 1 < along; ++i)
-        for (int k = 0; k < ring; ++k)
-            s.faces.push_back({v(i, k), v(i + 1, k), v(i + 1, k + 1), v(i, k + 1)});
-    std::vector<std::uint32_t> capA, capB;
-    for (int k = 0; k < ring; ++k) {
-        capA.push_back(v(0, k));
-        capB.push_back(v(along - 1, ring - 1 - k));
-    }
-    s.faces.push_back(capA);
-    s.faces.push_back(capB);
-    s.closed = true;
-    windOutward(s);
     if (texCoords) {
         // Planar from the front, like a dental texture.
         for (const vec3& p : s.positions)
             s.texCoords.push_back({0.5f + p.x / (4.0f * a.archHalfWidth), (p.y - a.occlusalY) / 2.4f + 0.5f});
     }
     const int surface = upper ? kUpperTeeth : kLowerTeeth;
-    landmarks.push_back({upper ? "9.8" : "9.9", at(0.0f, 0.25f), surface});
-    landmarks.push_back({upper ? "9.10" : "9.11", at(0.0f, -0.25f), surface});
+    landmarks.push_back({upper ? "9.8" : "9.9", arch.at(0.0f, 0.25f), surface});
+    landmarks.push_back({upper ? "9.10" : "9.11", arch.at(0.0f, -0.25f), surface});
     return s;
 }
 

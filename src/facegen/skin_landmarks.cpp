@@ -89,38 +89,74 @@ private:
     const SkinShape& m_s;
 };
 
-}  // namespace
+// Places the skin's landmarks region by region. `out` keeps the order the regions are placed in (the vertex
+// matching takes the points in that order), so keep it.
+class SkinLandmarkPlacer {
+public:
+    SkinLandmarkPlacer(const SkinShape& s, std::vector<RawLandmark>& out)
+        : m_s(s), m_loc(s), m_a(s.anatomy()), m_out(out), m_pm(s.mouthPhi()), m_eye(s.eyeCenter(0)), m_c(m_a.rayOrigin),
+          m_eyePhi(std::acos(glm::normalize(vec3(0.0f, m_eye.y, m_eye.z) - m_c).y)),
+          m_pupil(m_eye + vec3(0.0f, 0.0f, m_a.eyeRadius))
+    {}
 
-void addSkinLandmarks(const SkinShape& s, std::vector<RawLandmark>& out)
+    void addLips();
+    void addChin();
+    void addJawAngles();
+    void addNose();
+    void addEyelids();
+    void addBrows();
+    void addCheeks();
+    void addHairLineAndSkull();
+    void addSpineTop();
+
+private:
+    void add(const char* id, const vec3& p, int lipSide = 0) { m_out.push_back({id, p, kSkin, lipSide}); }
+    vec3 border(float sParam, bool upper) const
+    {
+        return m_loc.at(sParam * m_s.cornerTheta(), m_s.lipBorderPhi(sParam, upper));
+    }
+    void addVermilionBorder();
+    void addMouthCut();
+    vec3 nostrilWing(float y, float phi0) const;
+
+    const SkinShape& m_s;
+    const Locator m_loc;
+    const Anatomy& m_a;
+    std::vector<RawLandmark>& m_out;
+    const float m_pm;
+    const vec3 m_eye;
+    const vec3 m_c;
+    const float m_eyePhi;
+    const vec3 m_pupil;
+    // Placed by one region, used by a later one.
+    vec3 m_p82{0.0f}, m_p83{0.0f}, m_p912{0.0f}, m_p915{0.0f};
+};
+
+// The outer contour is the vermilion border, the inner one the mouth cut (each lip its own copy).
+void SkinLandmarkPlacer::addLips()
 {
-    const Locator loc(s);
-    const Anatomy& a = s.anatomy();
-    const auto add = [&](const char* id, const vec3& p, int lipSide = 0) { out.push_back({id, p, kSkin, lipSide}); };
-    const float pm = s.mouthPhi();
-    const vec3 eye = s.eyeCenter(0);
-    const vec3 c = a.rayOrigin;
-    const float eyePhi = std::acos(glm::normalize(vec3(0.0f, eye.y, eye.z) - c).y);
+    addVermilionBorder();
+    addMouthCut();
+}
 
-    // Lips. The outer contour is the vermilion border, the inner one the mouth cut (each lip its own copy).
-    const auto border = [&](float sParam, bool upper) {
-        return loc.at(sParam * s.cornerTheta(), s.lipBorderPhi(sParam, upper));
-    };
+void SkinLandmarkPlacer::addVermilionBorder()
+{
     const vec3 p81 = border(0.0f, true);
-    const vec3 p82 = border(0.0f, false);
-    const vec3 p83 = loc.at(s.cornerTheta(), pm);
-    const vec3 p84 = loc.at(-s.cornerTheta(), pm);
+    m_p82 = border(0.0f, false);
+    m_p83 = m_loc.at(m_s.cornerTheta(), m_pm);
+    const vec3 p84 = m_loc.at(-m_s.cornerTheta(), m_pm);
     add("8.1", p81);
-    add("8.2", p82);
-    add("8.3", p83);
+    add("8.2", m_p82);
+    add("8.3", m_p83);
     add("8.4", p84);
     const auto borderAtX = [&](float x, bool upper) {
         const float sx = bisect([&](float t) { return border(t, upper).x; }, x, -1.0f, 1.0f);
         return border(sx, upper);
     };
-    add("8.5", borderAtX(0.5f * (p83.x + p81.x), true));
+    add("8.5", borderAtX(0.5f * (m_p83.x + p81.x), true));
     add("8.6", borderAtX(0.5f * (p84.x + p81.x), true));
-    add("8.7", borderAtX(0.5f * (p83.x + p82.x), false));
-    add("8.8", borderAtX(0.5f * (p84.x + p82.x), false));
+    add("8.7", borderAtX(0.5f * (m_p83.x + m_p82.x), false));
+    add("8.8", borderAtX(0.5f * (p84.x + m_p82.x), false));
     // Cupid's bow: the highest points of the upper border on either side of the middle.
     for (float side : {1.0f, -1.0f}) {
         float best = 0.3f;
@@ -129,131 +165,147 @@ void addSkinLandmarks(const SkinShape& s, std::vector<RawLandmark>& out)
                 best = t;
         add(side > 0 ? "8.10" : "8.9", border(side * best, true));
     }
+}
 
-    const vec3 p22 = loc.at(0.0f, pm, 1);
-    const vec3 p23 = loc.at(0.0f, pm, -1);
-    const vec3 p24 = loc.at(s.innerTheta(), pm);
-    const vec3 p25 = loc.at(-s.innerTheta(), pm);
+void SkinLandmarkPlacer::addMouthCut()
+{
+    const vec3 p22 = m_loc.at(0.0f, m_pm, 1);
+    const vec3 p23 = m_loc.at(0.0f, m_pm, -1);
+    const vec3 p24 = m_loc.at(m_s.innerTheta(), m_pm);
+    const vec3 p25 = m_loc.at(-m_s.innerTheta(), m_pm);
     add("2.2", p22, 1);
     add("2.3", p23, -1);
     add("2.4", p24);
     add("2.5", p25);
     const auto cutAtX = [&](float x, int lipSide) {
-        const float th = bisect([&](float t) { return loc.at(t, pm, lipSide).x; }, x, -s.innerTheta(), s.innerTheta());
-        return loc.at(th, pm, lipSide);
+        const float th =
+            bisect([&](float t) { return m_loc.at(t, m_pm, lipSide).x; }, x, -m_s.innerTheta(), m_s.innerTheta());
+        return m_loc.at(th, m_pm, lipSide);
     };
     add("2.6", cutAtX(0.5f * (p22.x + p24.x), 1), 1);
     add("2.7", cutAtX(0.5f * (p22.x + p25.x), 1), 1);
     add("2.8", cutAtX(0.5f * (p23.x + p24.x), -1), -1);
     add("2.9", cutAtX(0.5f * (p23.x + p25.x), -1), -1);
+}
 
-    // Chin, on the midline below the lower lip: the chin boss is the most protruding point (forward and a little
-    // down, so a receding chin has one too); further down, where the profile stops descending, the bottom of the
-    // chin (seen from the front, the lowest point of the face's outline).
-    {
-        const float start = s.lipBorderPhi(0.0f, false) + 1.0f / glm::length(p82 - c);
-        const auto prof = loc.profile(0.0f, start, a.neckPhi - 0.05f);
-        const vec3 forward{0.0f, -0.34f, 0.94f};
-        std::size_t lowest = 0;
-        while (lowest + 1 < prof.size() && prof[lowest + 1].second.y < prof[lowest].second.y)
-            ++lowest;
-        std::size_t boss = 0;
-        for (std::size_t i = 0; i < lowest; ++i)
-            if (glm::dot(prof[i].second, forward) > glm::dot(prof[boss].second, forward))
-                boss = i;
-        const vec3 p210 = prof[boss].second;
-        const vec3 p21 = prof[lowest].second;
-        add("2.10", p210);
-        add("2.1", p21);
-        // Chin corners: between the lower lip's side midpoints and the lip corners, halfway down the chin.
-        const float cx = 0.5f * (0.5f * (p83.x + p82.x) + p83.x);
-        const float cy = 0.5f * (p210.y + p21.y);
-        // On the chin's front. A narrower chin has no front at (cx, cy): the skin point there is on its underside,
-        // 4 cm further back (variants 1, 3, 7, 8). Then the front point at cx level with the bottom of the chin's
-        // depth is taken.
-        const auto front = [&](float x) {
-            const vec3 p = loc.atXY(x, cy, {x, cy, p210.z});
-            return p.z >= p21.z - 0.1f * (p210.z - p21.z) ? p : loc.atXZ(x, p21.z, {x, cy, p21.z});
-        };
-        add("2.11", front(cx));
-        add("2.12", front(-cx));
-    }
-    // Jaw angles (gonion), on the sides below the ears.
+// On the midline below the lower lip: the chin boss is the most protruding point (forward and a little down, so
+// a receding chin has one too); further down, where the profile stops descending, the bottom of the chin (seen
+// from the front, the lowest point of the face's outline).
+void SkinLandmarkPlacer::addChin()
+{
+    const float start = m_s.lipBorderPhi(0.0f, false) + 1.0f / glm::length(m_p82 - m_c);
+    const auto prof = m_loc.profile(0.0f, start, m_a.neckPhi - 0.05f);
+    const vec3 forward{0.0f, -0.34f, 0.94f};
+    std::size_t lowest = 0;
+    while (lowest + 1 < prof.size() && prof[lowest + 1].second.y < prof[lowest].second.y)
+        ++lowest;
+    std::size_t boss = 0;
+    for (std::size_t i = 0; i < lowest; ++i)
+        if (glm::dot(prof[i].second, forward) > glm::dot(prof[boss].second, forward))
+            boss = i;
+    const vec3 p210 = prof[boss].second;
+    const vec3 p21 = prof[lowest].second;
+    add("2.10", p210);
+    add("2.1", p21);
+    // Chin corners: between the lower lip's side midpoints and the lip corners, halfway down the chin.
+    const float cx = 0.5f * (0.5f * (m_p83.x + m_p82.x) + m_p83.x);
+    const float cy = 0.5f * (p210.y + p21.y);
+    // On the chin's front. A narrower chin has no front at (cx, cy): the skin point there is on its underside,
+    // 4 cm further back (variants 1, 3, 7, 8). Then the front point at cx level with the bottom of the chin's
+    // depth is taken.
+    const auto front = [&](float x) {
+        const vec3 p = m_loc.atXY(x, cy, {x, cy, p210.z});
+        return p.z >= p21.z - 0.1f * (p210.z - p21.z) ? p : m_loc.atXZ(x, p21.z, {x, cy, p21.z});
+    };
+    add("2.11", front(cx));
+    add("2.12", front(-cx));
+}
+
+// The gonion, on the sides below the ears.
+void SkinLandmarkPlacer::addJawAngles()
+{
     for (float side : {1.0f, -1.0f}) {
-        const vec3 guess{side * 5.0f * a.jawWidth * a.faceWidth, a.mouthY - 1.6f * a.faceHeight, 0.0f};
-        add(side > 0 ? "2.13" : "2.14", loc.atYZ(guess.y, guess.z, guess));
+        const vec3 guess{side * 5.0f * m_a.jawWidth * m_a.faceWidth, m_a.mouthY - 1.6f * m_a.faceHeight, 0.0f};
+        add(side > 0 ? "2.13" : "2.14", m_loc.atYZ(guess.y, guess.z, guess));
     }
+}
 
-    // Nose: the tip is the most forward point of the midline between the eyes and the mouth; going down from
-    // it the profile turns back under the nose, and where it turns down again (the lip) is 9.15.
-    vec3 p93, p915;
-    {
-        const auto prof = loc.profile(0.0f, eyePhi, pm);
-        std::size_t tip = 0;
-        for (std::size_t i = 1; i < prof.size(); ++i)
-            if (prof[i].second.z > prof[tip].second.z)
-                tip = i;
-        p93 = prof[tip].second;
-        // The deepest point between the tip and the upper lip's border.
-        std::size_t sub = tip;
-        const float lipPhi = s.lipBorderPhi(0.0f, true);
-        for (std::size_t i = tip; i < prof.size() && prof[i].first < lipPhi; ++i)
-            if (prof[i].second.z < prof[sub].second.z)
-                sub = i;
-        p915 = prof[sub].second;
-    }
+// The tip is the most forward point of the midline between the eyes and the mouth; going down from it the
+// profile turns back under the nose, and where it turns down again (the lip) is 9.15.
+void SkinLandmarkPlacer::addNose()
+{
+    const auto prof = m_loc.profile(0.0f, m_eyePhi, m_pm);
+    std::size_t tip = 0;
+    for (std::size_t i = 1; i < prof.size(); ++i)
+        if (prof[i].second.z > prof[tip].second.z)
+            tip = i;
+    const vec3 p93 = prof[tip].second;
+    // The deepest point between the tip and the upper lip's border.
+    std::size_t sub = tip;
+    const float lipPhi = m_s.lipBorderPhi(0.0f, true);
+    for (std::size_t i = tip; i < prof.size() && prof[i].first < lipPhi; ++i)
+        if (prof[i].second.z < prof[sub].second.z)
+            sub = i;
+    m_p915 = prof[sub].second;
     add("9.3", p93);
-    add("9.15", p915);
-    const vec3 p97 = loc.atXY(0.55f * a.faceWidth, eye.y + 0.3f, {0.55f, eye.y + 0.3f, eye.z + 2.0f});
-    const vec3 p96 = loc.atXY(-p97.x, p97.y, {-p97.x, p97.y, p97.z});
+    add("9.15", m_p915);
+    const vec3 p97 = m_loc.atXY(0.55f * m_a.faceWidth, m_eye.y + 0.3f, {0.55f, m_eye.y + 0.3f, m_eye.z + 2.0f});
+    const vec3 p96 = m_loc.atXY(-p97.x, p97.y, {-p97.x, p97.y, p97.z});
     add("9.6", p96);
     add("9.7", p97);
-    const vec3 p912 = loc.atHeight(0.0f, 0.5f * (p97.y + p93.y), 0.5f * (eyePhi + pm));
-    add("9.12", p912);
-    add("9.13", loc.atXY(0.75f * a.faceWidth, p912.y, p912));
-    add("9.14", loc.atXY(-0.75f * a.faceWidth, p912.y, p912));
-    {
-        // The nostril wings: on the horizontal section through them, the first outward bulge from the middle.
-        const float y = p93.y - 0.9f * a.noseLength * a.faceHeight;
-        const float phi0 = std::acos(glm::normalize(vec3(0.0f, y, p93.z - 1.5f) - c).y);
-        // The wing's outer face: past the side of the tip's bulb (steep, then flat again), where the section's
-        // outline runs most nearly straight back.
-        vec3 best = loc.atHeight(0.0f, y, phi0);
-        float steepest = 0.0f;
-        int phase = 0;  // 0: on the bulb's front, 1: on its side, 2: past it
-        vec3 previous = best;
-        for (float t = 0.004f; t < 0.35f; t += 0.004f) {
-            const vec3 p = loc.atHeight(t, y, phi0);
-            const vec3 d = p - previous;
-            const float steep = -d.z / (std::abs(d.x) + 1e-6f);
-            if ((phase == 0 && steep > 1.5f) || (phase == 1 && steep < 1.0f))
-                ++phase;
-            if (phase == 2 && steep > steepest) {
-                steepest = steep;
-                best = p;
-            }
-            previous = p;
-        }
-        add("9.1", best);
-        add("9.2", loc.atXY(-best.x, best.y, {-best.x, best.y, best.z}));
-        // The bottom edges of the nose, where the wings meet the lip.
-        const vec3 base{best.x - 0.3f, best.y - 0.55f * a.faceHeight, best.z};
-        add("9.5", loc.atXY(base.x, base.y, base));
-        add("9.4", loc.atXY(-base.x, base.y, {-base.x, base.y, base.z}));
-    }
+    m_p912 = m_loc.atHeight(0.0f, 0.5f * (p97.y + p93.y), 0.5f * (m_eyePhi + m_pm));
+    add("9.12", m_p912);
+    add("9.13", m_loc.atXY(0.75f * m_a.faceWidth, m_p912.y, m_p912));
+    add("9.14", m_loc.atXY(-0.75f * m_a.faceWidth, m_p912.y, m_p912));
+    // The nostril wings: on the horizontal section through them, the first outward bulge from the middle.
+    const float y = p93.y - 0.9f * m_a.noseLength * m_a.faceHeight;
+    const float phi0 = std::acos(glm::normalize(vec3(0.0f, y, p93.z - 1.5f) - m_c).y);
+    const vec3 wing = nostrilWing(y, phi0);
+    add("9.1", wing);
+    add("9.2", m_loc.atXY(-wing.x, wing.y, {-wing.x, wing.y, wing.z}));
+    // The bottom edges of the nose, where the wings meet the lip.
+    const vec3 base{wing.x - 0.3f, wing.y - 0.55f * m_a.faceHeight, wing.z};
+    add("9.5", m_loc.atXY(base.x, base.y, base));
+    add("9.4", m_loc.atXY(-base.x, base.y, {-base.x, base.y, base.z}));
+}
 
-    // Eyelids and eye corners, from each eyeball's centre (eye-local angles, see SkinShape::eyePoint).
-    const SkinShape::Fissure& f = s.fissure();
-    const float m = s.marginOffset();
+// The wing's outer face on the section at height y: past the side of the tip's bulb (steep, then flat again),
+// where the section's outline runs most nearly straight back.
+vec3 SkinLandmarkPlacer::nostrilWing(float y, float phi0) const
+{
+    vec3 best = m_loc.atHeight(0.0f, y, phi0);
+    float steepest = 0.0f;
+    int phase = 0;  // 0: on the bulb's front, 1: on its side, 2: past it
+    vec3 previous = best;
+    for (float t = 0.004f; t < 0.35f; t += 0.004f) {
+        const vec3 p = m_loc.atHeight(t, y, phi0);
+        const vec3 d = p - previous;
+        const float steep = -d.z / (std::abs(d.x) + 1e-6f);
+        if ((phase == 0 && steep > 1.5f) || (phase == 1 && steep < 1.0f))
+            ++phase;
+        if (phase == 2 && steep > steepest) {
+            steepest = steep;
+            best = p;
+        }
+        previous = p;
+    }
+    return best;
+}
+
+// Eyelids and eye corners, from each eyeball's centre (eye-local angles, see SkinShape::eyePoint).
+void SkinLandmarkPlacer::addEyelids()
+{
+    const SkinShape::Fissure& f = m_s.fissure();
+    const float m = m_s.marginOffset();
     for (int e = 0; e < 2; ++e) {
         const bool left = e == 0;
-        const vec3 outer = s.eyePoint(e, f.alpha0 + f.halfWidth + m, f.tilt);
-        const vec3 inner = s.eyePoint(e, f.alpha0 - f.halfWidth - m, -f.tilt);
+        const vec3 outer = m_s.eyePoint(e, f.alpha0 + f.halfWidth + m, f.tilt);
+        const vec3 inner = m_s.eyePoint(e, f.alpha0 - f.halfWidth - m, -f.tilt);
         const float midX = 0.5f * (outer.x + inner.x);
         const auto onLid = [&](bool upper, float extra) {
             const auto lid = [&](float al) {
-                const float beta = upper ? s.upperLidBeta(al) + m + extra : s.lowerLidBeta(al) - m - extra;
-                return s.eyePoint(e, al, beta);
+                const float beta = upper ? m_s.upperLidBeta(al) + m + extra : m_s.lowerLidBeta(al) - m - extra;
+                return m_s.eyePoint(e, al, beta);
             };
             const float al = bisect([&](float t) { return lid(t).x; }, midX, f.alpha0 - 0.8f * f.halfWidth,
                                     f.alpha0 + 0.8f * f.halfWidth);
@@ -262,60 +314,83 @@ void addSkinLandmarks(const SkinShape& s, std::vector<RawLandmark>& out)
         add(left ? "3.7" : "3.12", outer);
         add(left ? "3.11" : "3.8", inner);
         // Each lid point takes a vertex of its own lid (above or below the eyeball's centre).
-        const float centreY = s.eyeCenter(e).y;
+        const float centreY = m_s.eyeCenter(e).y;
         add(left ? "3.1" : "3.2", onLid(true, 0.0f));
-        out.back().minY = centreY;
+        m_out.back().minY = centreY;
         add(left ? "3.3" : "3.4", onLid(false, 0.0f));
-        out.back().maxY = centreY;
+        m_out.back().maxY = centreY;
         add(left ? "3.13" : "3.14", onLid(true, 0.3f));
-        out.back().minY = centreY;
+        m_out.back().minY = centreY;
         add(left ? "3.9" : "3.10", onLid(false, 0.28f));
-        out.back().maxY = centreY;
+        m_out.back().maxY = centreY;
     }
+}
 
-    // Brows: inner end, top and outer end of the brow ridge over each eye.
+// Inner end, top and outer end of the brow ridge over each eye.
+void SkinLandmarkPlacer::addBrows()
+{
     for (float side : {1.0f, -1.0f}) {
-        const float ex = std::abs(eye.x);
-        const float fh = a.faceHeight;
-        const vec3 innerEnd{side * (ex - 1.3f), eye.y + 1.85f * fh, eye.z + 2.0f};
-        const vec3 top{side * (ex + 0.25f), eye.y + 2.45f * fh, eye.z + 2.0f};
-        const vec3 outerEnd{side * (ex + 2.1f), eye.y + 1.95f * fh, eye.z + 0.5f};
-        add(side > 0 ? "4.1" : "4.2", loc.atXY(innerEnd.x, innerEnd.y, innerEnd));
-        add(side > 0 ? "4.3" : "4.4", loc.atXY(top.x, top.y, top));
-        add(side > 0 ? "4.5" : "4.6", loc.atXY(outerEnd.x, outerEnd.y, outerEnd));
+        const float ex = std::abs(m_eye.x);
+        const float fh = m_a.faceHeight;
+        const vec3 innerEnd{side * (ex - 1.3f), m_eye.y + 1.85f * fh, m_eye.z + 2.0f};
+        const vec3 top{side * (ex + 0.25f), m_eye.y + 2.45f * fh, m_eye.z + 2.0f};
+        const vec3 outerEnd{side * (ex + 2.1f), m_eye.y + 1.95f * fh, m_eye.z + 0.5f};
+        add(side > 0 ? "4.1" : "4.2", m_loc.atXY(innerEnd.x, innerEnd.y, innerEnd));
+        add(side > 0 ? "4.3" : "4.4", m_loc.atXY(top.x, top.y, top));
+        add(side > 0 ? "4.5" : "4.6", m_loc.atXY(outerEnd.x, outerEnd.y, outerEnd));
     }
+}
 
-    // Cheeks: the centre at lip-corner height, the cheek bone between pupil and outer eye corner.
-    const vec3 pupil = eye + vec3(0.0f, 0.0f, a.eyeRadius);
+// The centre at lip-corner height, the cheek bone between pupil and outer eye corner.
+void SkinLandmarkPlacer::addCheeks()
+{
+    const SkinShape::Fissure& f = m_s.fissure();
     for (float side : {1.0f, -1.0f}) {
-        const vec3 centre{side * (std::abs(p83.x) + 1.5f * a.faceWidth), p83.y, p83.z - 1.0f};
-        add(side > 0 ? "5.1" : "5.2", loc.atXY(centre.x, centre.y, centre));
-        const vec3 outerCorner = s.eyePoint(side > 0 ? 0 : 1, f.alpha0 + f.halfWidth, f.tilt);
-        const vec3 bone{side * 0.5f * (std::abs(pupil.x) + std::abs(outerCorner.x)), 0.5f * (p915.y + p912.y),
-                        eye.z + 0.5f};
-        add(side > 0 ? "5.3" : "5.4", loc.atXY(bone.x, bone.y, bone));
+        const vec3 centre{side * (std::abs(m_p83.x) + 1.5f * m_a.faceWidth), m_p83.y, m_p83.z - 1.0f};
+        add(side > 0 ? "5.1" : "5.2", m_loc.atXY(centre.x, centre.y, centre));
+        const vec3 outerCorner = m_s.eyePoint(side > 0 ? 0 : 1, f.alpha0 + f.halfWidth, f.tilt);
+        const vec3 bone{side * 0.5f * (std::abs(m_pupil.x) + std::abs(outerCorner.x)), 0.5f * (m_p915.y + m_p912.y),
+                        m_eye.z + 0.5f};
+        add(side > 0 ? "5.3" : "5.4", m_loc.atXY(bone.x, bone.y, bone));
     }
+}
 
-    // Hair line (on a bald head: where a typical one would run) and skull.
-    const float fh = a.faceHeight;
-    add("11.1", loc.atHeight(0.0f, eye.y + 6.8f * fh, 0.6f));
+// The hair line (on a bald head: where a typical one would run) and the skull.
+void SkinLandmarkPlacer::addHairLineAndSkull()
+{
+    const float fh = m_a.faceHeight;
+    add("11.1", m_loc.atHeight(0.0f, m_eye.y + 6.8f * fh, 0.6f));
     for (float side : {1.0f, -1.0f}) {
-        const vec3 corner{side * 4.6f * a.faceWidth, eye.y + 5.6f * fh, 5.0f};
-        add(side > 0 ? "11.3" : "11.2", loc.atXY(corner.x, corner.y, corner));
+        const vec3 corner{side * 4.6f * m_a.faceWidth, m_eye.y + 5.6f * fh, 5.0f};
+        add(side > 0 ? "11.3" : "11.2", m_loc.atXY(corner.x, corner.y, corner));
     }
-    {
-        vec3 top = loc.at(0.0f, 0.0f);
-        for (float theta : {0.0f, kPi})
-            for (const auto& [phi, p] : loc.profile(theta, 0.0f, 0.6f, 600))
-                if (p.y > top.y)
-                    top = p;
-        add("11.4", top);
-    }
-    add("11.6", loc.atHeight(kPi, pupil.y, 1.5f, 0.6f));
+    vec3 top = m_loc.at(0.0f, 0.0f);
+    for (float theta : {0.0f, kPi})
+        for (const auto& [phi, p] : m_loc.profile(theta, 0.0f, 0.6f, 600))
+            if (p.y > top.y)
+                top = p;
+    add("11.4", top);
+    add("11.6", m_loc.atHeight(kPi, m_pupil.y, 1.5f, 0.6f));
+}
 
-    // 7.1, the top of the spine, lies inside the neck; a .fdp point needs a vertex, so it takes the skin straight
-    // behind it: the back of the neck on the midline, at the spine top's height.
-    add("7.1", loc.atHeight(kPi, a.spineTop.y, 2.2f, 0.5f));
+// 7.1, the top of the spine, lies inside the neck; a .fdp point needs a vertex, so it takes the skin straight
+// behind it: the back of the neck on the midline, at the spine top's height.
+void SkinLandmarkPlacer::addSpineTop() { add("7.1", m_loc.atHeight(kPi, m_a.spineTop.y, 2.2f, 0.5f)); }
+
+}  // namespace
+
+void addSkinLandmarks(const SkinShape& s, std::vector<RawLandmark>& out)
+{
+    SkinLandmarkPlacer placer(s, out);
+    placer.addLips();
+    placer.addChin();
+    placer.addJawAngles();
+    placer.addNose();
+    placer.addEyelids();
+    placer.addBrows();
+    placer.addCheeks();
+    placer.addHairLineAndSkull();
+    placer.addSpineTop();
 }
 
 }  // namespace fdp::facegen::detail

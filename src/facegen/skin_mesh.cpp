@@ -125,89 +125,116 @@ Grid makeGrid(const SkinShape& shape, std::size_t budget)
     return g;
 }
 
+// The skin's vertex numbering over the grid: vertex 0 is the crown pole, then rows 1..rows() of columns()
+// vertices each. The mouth row's vertices belong to the upper lip; the lower lip has copies of its own.
+struct SkinLayout {
+    std::size_t nu = 0;  // columns
+    std::size_t nv = 0;  // rows below the pole
+    std::size_t jm = 0;  // the mouth row
+
+    explicit SkinLayout(const Grid& g) : nu(g.theta.size()), nv(g.phi.size() - 1), jm(g.mouthRow) {}
+    std::uint32_t index(std::size_t i, std::size_t j) const
+    {
+        return std::uint32_t(j == 0 ? 0 : 1 + (j - 1) * nu + i % nu);
+    }
+};
+
+// The grid's vertices, then the lower lip's copy of the mouth line between the inner corners; returns, by
+// column, that copy's vertex (0 where the column has none).
+std::vector<std::uint32_t> placeSkinVertices(const SkinShape& shape, const Grid& g, const SkinLayout& l, SkinMesh& mesh)
+{
+    FaceSurface& s = mesh.surface;
+    s.positions.resize(1 + l.nu * l.nv);
+    s.positions[0] = shape.point(0.0f, 0.0f);
+    parallelRows(int(l.nv), [&](int r) {
+        const std::size_t j = std::size_t(r) + 1;
+        for (std::size_t i = 0; i < l.nu; ++i)
+            s.positions[l.index(i, j)] = shape.point(g.theta[i], g.phi[j], j == l.jm ? 1 : 0);
+    });
+    std::vector<std::uint32_t> lowerCopy(l.nu, 0);
+    for (std::size_t i = 0; i < l.nu; ++i) {
+        if (std::abs(g.theta[i]) < shape.innerTheta() - 1e-6f) {
+            lowerCopy[i] = std::uint32_t(s.positions.size());
+            s.positions.push_back(shape.point(g.theta[i], g.phi[l.jm], -1));
+            mesh.upperLipCut.push_back(l.index(i, l.jm));
+            mesh.lowerLipCut.push_back(lowerCopy[i]);
+        }
+    }
+    return lowerCopy;
+}
+
+// Triangles round the pole, then a band of quads between rows j and j + 1; the band below the mouth row uses
+// the lower lip's copy.
+void addSkinFaces(const SkinLayout& l, const std::vector<std::uint32_t>& lowerCopy, FaceSurface& s)
+{
+    auto below = [&](std::size_t i, std::size_t j) {
+        const std::size_t ii = i % l.nu;
+        return j == l.jm && lowerCopy[ii] != 0 ? lowerCopy[ii] : l.index(ii, j);
+    };
+    for (std::size_t i = 0; i < l.nu; ++i)
+        s.faces.push_back({0, l.index(i, 1), l.index(i + 1, 1)});
+    for (std::size_t j = 1; j < l.nv; ++j)
+        for (std::size_t i = 0; i < l.nu; ++i)
+            s.faces.push_back({below(i, j), l.index(i, j + 1), l.index(i + 1, j + 1), below(i + 1, j)});
+}
+
+// Cylindrical unwrap: u around (0 and 1 at the back), v down the profile. The back seam and the pole get
+// texture coordinates of their own.
+void addSkinTexCoords(const Anatomy& anatomy, const Grid& g, const SkinLayout& l,
+                      const std::vector<std::uint32_t>& lowerCopy, FaceSurface& s)
+{
+    const std::size_t nu = l.nu, nv = l.nv;
+    auto uv = [&](std::size_t i, std::size_t j) {
+        return glm::vec2((g.theta[i] + kPi) / (2.0f * kPi), 1.0f - g.phi[j] / anatomy.neckPhi);
+    };
+    s.texCoords.resize(s.positions.size());
+    s.texCoords[0] = {0.5f, 1.0f};
+    for (std::size_t j = 1; j <= nv; ++j)
+        for (std::size_t i = 0; i < nu; ++i)
+            s.texCoords[l.index(i, j)] = uv(i, j);
+    for (std::size_t i = 0; i < nu; ++i)
+        if (lowerCopy[i] != 0)
+            s.texCoords[lowerCopy[i]] = uv(i, l.jm);
+    const std::uint32_t seamBase = std::uint32_t(s.texCoords.size());
+    for (std::size_t j = 1; j <= nv; ++j)
+        s.texCoords.push_back({0.0f, 1.0f - g.phi[j] / anatomy.neckPhi});
+    const std::uint32_t poleBase = std::uint32_t(s.texCoords.size());
+    for (std::size_t i = 0; i < nu; ++i) {
+        const float u0 = i + 1 < nu ? uv(i, 1).x : 0.0f;
+        const float u1 = uv((i + 1) % nu, 1).x;
+        s.texCoords.push_back({0.5f * (u0 + u1), 1.0f});
+    }
+    // The last column sits at theta = pi with u = 1; in the wrap-around triangle and quads (column nu - 1 to
+    // column 0) it takes the seam copies with u = 0.
+    s.texCoordFaces = s.faces;
+    for (std::size_t i = 0; i < nu; ++i)
+        s.texCoordFaces[i][0] = poleBase + std::uint32_t(i);
+    s.texCoordFaces[nu - 1][1] = seamBase;
+    for (std::size_t j = 1; j < nv; ++j) {
+        std::vector<std::uint32_t>& t = s.texCoordFaces[nu + (j - 1) * nu + (nu - 1)];
+        t[0] = seamBase + std::uint32_t(j - 1);
+        t[1] = seamBase + std::uint32_t(j);
+    }
+}
+
 }  // namespace
 
 SkinMesh buildSkin(const SkinShape& shape, std::size_t vertexBudget, bool texCoords,
                    std::vector<RawLandmark>& landmarks)
 {
-    const Anatomy& anatomy = shape.anatomy();
     const std::size_t earBudget = std::max<std::size_t>(vertexBudget / 30, 90);
     const Grid g = makeGrid(shape, vertexBudget > 4 * earBudget ? vertexBudget - 2 * earBudget : vertexBudget / 2);
-    const std::size_t nu = g.theta.size();
-    const std::size_t nv = g.phi.size() - 1;  // rows below the pole
-    const std::size_t jm = g.mouthRow;
+    const SkinLayout layout(g);
 
     SkinMesh mesh;
     FaceSurface& s = mesh.surface;
     s.name = "Skin";
     s.diffuseColor = {0.87f, 0.68f, 0.57f};
     s.closed = false;  // open at the neck
-    s.positions.resize(1 + nu * nv);
-    s.positions[0] = shape.point(0.0f, 0.0f);
-    auto index = [&](std::size_t i, std::size_t j) { return std::uint32_t(j == 0 ? 0 : 1 + (j - 1) * nu + i % nu); };
-    parallelRows(int(nv), [&](int r) {
-        const std::size_t j = std::size_t(r) + 1;
-        for (std::size_t i = 0; i < nu; ++i)
-            s.positions[index(i, j)] = shape.point(g.theta[i], g.phi[j], j == jm ? 1 : 0);
-    });
-
-    // The lower lip's copy of the mouth line between the inner corners.
-    std::vector<std::uint32_t> lowerCopy(nu, 0);
-    for (std::size_t i = 0; i < nu; ++i) {
-        if (std::abs(g.theta[i]) < shape.innerTheta() - 1e-6f) {
-            lowerCopy[i] = std::uint32_t(s.positions.size());
-            s.positions.push_back(shape.point(g.theta[i], g.phi[jm], -1));
-            mesh.upperLipCut.push_back(index(i, jm));
-            mesh.lowerLipCut.push_back(lowerCopy[i]);
-        }
-    }
-    // Rows j and j + 1 make a band; the band below the mouth row uses the lower copy.
-    auto below = [&](std::size_t i, std::size_t j) {
-        const std::size_t ii = i % nu;
-        return j == jm && lowerCopy[ii] != 0 ? lowerCopy[ii] : index(ii, j);
-    };
-
-    for (std::size_t i = 0; i < nu; ++i)
-        s.faces.push_back({0, index(i, 1), index(i + 1, 1)});
-    for (std::size_t j = 1; j < nv; ++j)
-        for (std::size_t i = 0; i < nu; ++i)
-            s.faces.push_back({below(i, j), index(i, j + 1), index(i + 1, j + 1), below(i + 1, j)});
-
-    if (texCoords) {
-        // Cylindrical unwrap: u around (0 and 1 at the back), v down the profile. The back seam and the pole get
-        // texture coordinates of their own.
-        auto uv = [&](std::size_t i, std::size_t j) {
-            return glm::vec2((g.theta[i] + kPi) / (2.0f * kPi), 1.0f - g.phi[j] / anatomy.neckPhi);
-        };
-        s.texCoords.resize(s.positions.size());
-        s.texCoords[0] = {0.5f, 1.0f};
-        for (std::size_t j = 1; j <= nv; ++j)
-            for (std::size_t i = 0; i < nu; ++i)
-                s.texCoords[index(i, j)] = uv(i, j);
-        for (std::size_t i = 0; i < nu; ++i)
-            if (lowerCopy[i] != 0)
-                s.texCoords[lowerCopy[i]] = uv(i, jm);
-        const std::uint32_t seamBase = std::uint32_t(s.texCoords.size());
-        for (std::size_t j = 1; j <= nv; ++j)
-            s.texCoords.push_back({0.0f, 1.0f - g.phi[j] / anatomy.neckPhi});
-        const std::uint32_t poleBase = std::uint32_t(s.texCoords.size());
-        for (std::size_t i = 0; i < nu; ++i) {
-            const float u0 = i + 1 < nu ? uv(i, 1).x : 0.0f;
-            const float u1 = uv((i + 1) % nu, 1).x;
-            s.texCoords.push_back({0.5f * (u0 + u1), 1.0f});
-        }
-        // The last column sits at theta = pi with u = 1; in the wrap-around triangle and quads (column nu - 1
-        // to column 0) it takes the seam copies with u = 0.
-        s.texCoordFaces = s.faces;
-        for (std::size_t i = 0; i < nu; ++i)
-            s.texCoordFaces[i][0] = poleBase + std::uint32_t(i);
-        s.texCoordFaces[nu - 1][1] = seamBase;
-        for (std::size_t j = 1; j < nv; ++j) {
-            std::vector<std::uint32_t>& t = s.texCoordFaces[nu + (j - 1) * nu + (nu - 1)];
-            t[0] = seamBase + std::uint32_t(j - 1);
-            t[1] = seamBase + std::uint32_t(j);
-        }
-    }
+    const std::vector<std::uint32_t> lowerCopy = placeSkinVertices(shape, g, layout, mesh);
+    addSkinFaces(layout, lowerCopy, s);
+    if (texCoords)
+        addSkinTexCoords(shape.anatomy(), g, layout, lowerCopy, s);
 
     addEars(shape, earBudget, texCoords, mesh, landmarks);
     addSkinLandmarks(shape, landmarks);
