@@ -433,6 +433,90 @@ void snap(std::vector<Pending>& pending, const MeshIndex& target, std::unordered
               [](const Suggestion& a, const Suggestion& b) { return a.id < b.id; });
 }
 
+using PointMap = std::function<glm::dvec3(const glm::dvec3&)>;
+
+// Every surface that holds guide points, in the order of their first point.
+std::vector<int> guideSurfacesOf(const std::vector<GuidePoint>& points)
+{
+    std::vector<int> surfaces;
+    for (const GuidePoint& g : points)
+        if (g.surface >= 0 && std::find(surfaces.begin(), surfaces.end(), g.surface) == surfaces.end())
+            surfaces.push_back(g.surface);
+    return surfaces;
+}
+
+// The warp that takes the aligned accepted points (weight 1) exactly onto theirs; sets result.warpPairs. After a
+// registration the warp only mends what is left at the exact anchors, near them: the registration is right away
+// from them (a thin-plate spline carried three given points' leftovers over the whole head).
+Warp correctionWarp(const AnchorSet& anchors, const PointMap& aligned, const SuggestOptions& options,
+                    Suggestions& result)
+{
+    std::vector<glm::dvec3> alignedFrom, to;
+    for (const WeightedPair& p : anchors.pairs)
+        if (p.weight >= 1.0) {
+            alignedFrom.push_back(aligned(p.from));
+            to.push_back(p.to);
+        }
+    WarpOptions warpOptions = options.warp;
+    if (result.registered && options.correctionWidth > 0.0f)
+        warpOptions.localWidth = double(options.correctionWidth * result.faceSize);
+    Warp warp(alignedFrom, to, warpOptions);
+    result.warpPairs = int(alignedFrom.size());
+    return warp;
+}
+
+// The coverage of each connected part of the guide that a point lies on, computed once per part.
+class PartCoverages {
+public:
+    PartCoverages(const MeshIndex& guide, const std::vector<std::vector<int>>& components,
+                  const std::vector<int>& guideSurfaces, const MeshIndex& target,
+                  const SurfaceRegistration& registration, const PointMap& aligned, float faceSize)
+        : m_guide(guide), m_components(components), m_guideSurfaces(guideSurfaces), m_target(target),
+          m_registration(registration), m_aligned(aligned), m_faceSize(faceSize)
+    {}
+
+    // 1 for a point only at a position.
+    float of(const GuidePoint& g)
+    {
+        if (g.surface < 0)
+            return 1.0f;
+        const std::pair<int, int> part{g.surface, m_components[std::size_t(g.surface)][std::size_t(g.vertex)]};
+        auto it = m_coverages.find(part);
+        if (it == m_coverages.end())
+            it = m_coverages
+                     .emplace(part, coverage(m_guide, m_components[std::size_t(part.first)], part.first, part.second,
+                                             m_target, m_registration, m_aligned, m_faceSize))
+                     .first;
+        float covered = it->second;
+        // Few of the part's vertices found the target's surface: it may be missing there, or only shaped
+        // otherwise (another ear, a tongue fitted loosely). The target's side decides.
+        if (covered < kAbsentCoverage) {
+            if (!m_presence)
+                m_presence.emplace(m_guide, m_components, m_guideSurfaces, m_target, m_aligned,
+                                   kClaimReach * m_faceSize);
+            if (m_presence->ratio(part.first, part.second) >= kAbsentClaim)
+                covered = 1.0f;
+        }
+        return covered;
+    }
+
+private:
+    const MeshIndex& m_guide;
+    const std::vector<std::vector<int>>& m_components;
+    const std::vector<int>& m_guideSurfaces;
+    const MeshIndex& m_target;
+    const SurfaceRegistration& m_registration;
+    const PointMap& m_aligned;
+    const float m_faceSize;
+    std::map<std::pair<int, int>, float> m_coverages;  // per (guide surface, connected part)
+    std::optional<PartPresence> m_presence;            // made when a part's coverage is in doubt
+};
+
+bool contains(const std::vector<FeaturePointId>& ids, FeaturePointId id)
+{
+    return std::find(ids.begin(), ids.end(), id) != ids.end();
+}
+
 }  // namespace
 
 Suggestions SuggestionEngine::suggest(const FdpFile& accepted, std::span<const WeightedAnchor> weighted,
@@ -450,10 +534,7 @@ Suggestions SuggestionEngine::suggest(const FdpFile& accepted, std::span<const W
 
     // Every surface that holds guide points takes part, so one whose points are all accepted still claims its
     // target surface.
-    std::vector<int> guideSurfaces;
-    for (const GuidePoint& g : s.guidePoints)
-        if (g.surface >= 0 && std::find(guideSurfaces.begin(), guideSurfaces.end(), g.surface) == guideSurfaces.end())
-            guideSurfaces.push_back(g.surface);
+    const std::vector<int> guideSurfaces = guideSurfacesOf(s.guidePoints);
     SurfaceRegistration registration;
     if (options.registerSurfaces) {
         RegistrationOptions ro = options.registration;
@@ -462,58 +543,23 @@ Suggestions SuggestionEngine::suggest(const FdpFile& accepted, std::span<const W
                                         anchors.pairs, ro);
         result.registered = registration.ok();
     }
-    const auto aligned = [&](const glm::dvec3& p) {
+    const PointMap aligned = [&](const glm::dvec3& p) {
         return result.registered ? registration.apply(p) : result.alignment.apply(p);
     };
-    std::vector<glm::dvec3> alignedFrom, to;
-    for (const WeightedPair& p : anchors.pairs)
-        if (p.weight >= 1.0) {
-            alignedFrom.push_back(aligned(p.from));
-            to.push_back(p.to);
-        }
-    // After a registration the warp only mends what is left at the exact anchors, near them: the registration
-    // is right away from them (a thin-plate spline carried three given points' leftovers over the whole head).
-    WarpOptions warpOptions = options.warp;
-    if (result.registered && options.correctionWidth > 0.0f)
-        warpOptions.localWidth = double(options.correctionWidth * result.faceSize);
-    const Warp warp(alignedFrom, to, warpOptions);
-    result.warpPairs = int(alignedFrom.size());
+    const Warp warp = correctionWarp(anchors, aligned, options, result);
     const auto map = [&](const glm::dvec3& p) { return warp.apply(aligned(p)); };
     result.surfaces = matchSurfaces(s.guideIndex, s.targetIndex, map, guideSurfaces);
 
     std::vector<Pending> pending;
-    std::map<std::pair<int, int>, float> coverages;  // per (guide surface, connected part)
-    std::optional<PartPresence> presence;            // made when a part's coverage is in doubt
+    PartCoverages coverages(s.guideIndex, s.components, guideSurfaces, s.targetIndex, registration, aligned,
+                            result.faceSize);
     for (const GuidePoint& g : s.guidePoints) {
-        if (std::find(anchors.acceptedIds.begin(), anchors.acceptedIds.end(), g.id) != anchors.acceptedIds.end())
-            continue;
-        if (!options.only.empty() && std::find(options.only.begin(), options.only.end(), g.id) == options.only.end())
+        if (contains(anchors.acceptedIds, g.id) || (!options.only.empty() && !contains(options.only, g.id)))
             continue;
         Pending p{&g, aligned(g.position), {}, -1, 0.0f, 0.0f, -1.0f, -1.0f};
         p.predicted = warp.apply(p.aligned);
-        if (result.registered) {
-            float covered = 1.0f;
-            if (g.surface >= 0) {
-                const std::pair<int, int> part{g.surface, s.components[std::size_t(g.surface)][std::size_t(g.vertex)]};
-                auto it = coverages.find(part);
-                if (it == coverages.end())
-                    it = coverages.emplace(part, coverage(s.guideIndex, s.components[std::size_t(part.first)],
-                                                          part.first, part.second, s.targetIndex, registration, aligned,
-                                                          result.faceSize)).first;
-                covered = it->second;
-                // Few of the part's vertices found the target's surface: it may be missing there, or only
-                // shaped otherwise (another ear, a tongue fitted loosely). The target's side decides.
-                if (covered < kAbsentCoverage) {
-                    if (!presence)
-                        presence.emplace(s.guideIndex, s.components, guideSurfaces, s.targetIndex, aligned,
-                                         kClaimReach * result.faceSize);
-                    if (presence->ratio(part.first, part.second) >= kAbsentClaim)
-                        covered = 1.0f;
-                }
-            }
-            if (isAbsent(p, s.targetIndex, options, covered, result))
-                continue;
-        }
+        if (result.registered && isAbsent(p, s.targetIndex, options, coverages.of(g), result))
+            continue;
         prepare(p, s.targetIndex, anchors, result, registration);
         pending.push_back(p);
     }

@@ -116,87 +116,131 @@ void printSummary(const detect::Placement& placement, const detect::FaceSearch& 
         << " undefined\nwrote " << output << '\n';
 }
 
-}  // namespace
+struct DetectArguments {
+    std::string model, guidePath, partialPath, output, imagePath, predictorPath;
+};
 
-int runDetect(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
+// The command line, the standard guide face when none is given; nullopt after printing what is wrong (or the
+// help), with `exitCode` set.
+std::optional<DetectArguments> readDetectArguments(std::span<const std::string_view> args, std::ostream& out,
+                                                   std::ostream& err, int& exitCode)
 {
-    std::string guidePath, partialPath, output, imagePath, predictorPath;
-    const auto wrong = [&](const std::string& message) {
-        err << "fdptool detect: " << message << "\n" << kDetectUsage;
-        return 2;
-    };
-    int exitCode = 0;
     const std::optional<Arguments> read =
         readArguments(args, {{}, {"-o", "--output", "--guide", "--fdp", "--image", "--predictor"}, 1, "give one model"},
                       {"detect", kDetectUsage}, out, err, exitCode);
     if (!read)
-        return exitCode;
-    const std::string model = read->input(0);
+        return std::nullopt;
+    DetectArguments a;
+    a.model = read->input(0);
     for (const auto& [option, value] : read->values)
-        (option == "--guide"       ? guidePath
-         : option == "--fdp"       ? partialPath
-         : option == "--image"     ? imagePath
-         : option == "--predictor" ? predictorPath
-                                   : output) = value;
-    if (model.empty())
-        return wrong("give a model");
-    if (output.empty())
-        return wrong("no output file given (-o OUT.fdp)");
-    if (guidePath.empty())
-        guidePath = standardGuideFace();
+        (option == "--guide"       ? a.guidePath
+         : option == "--fdp"       ? a.partialPath
+         : option == "--image"     ? a.imagePath
+         : option == "--predictor" ? a.predictorPath
+                                   : a.output) = value;
+    const char* wrong = a.model.empty()    ? "give a model"
+                        : a.output.empty() ? "no output file given (-o OUT.fdp)"
+                                           : nullptr;
+    if (wrong) {
+        err << "fdptool detect: " << wrong << "\n" << kDetectUsage;
+        exitCode = 2;
+        return std::nullopt;
+    }
+    if (a.guidePath.empty())
+        a.guidePath = standardGuideFace();
+    return a;
+}
 
-    std::string error;
-    if (detect::findPredictor(predictorPath, &error).empty()) {
-        err << "fdptool detect: " << error << '\n';
-        return 2;
-    }
-    const std::optional<vrml::Scene> target = loadModel(model, err);
-    if (!target)
-        return 2;
-    const ModelGeometry geometry = geometryOf(*target);
-    if (target->bounds(false).empty) {
-        err << "fdptool detect: " << model << " has no vertices; nothing written\n";
-        return 1;
-    }
-    const std::optional<GuideInput> guideInput = loadGuide(guidePath, "detect", err);
-    if (!guideInput)
-        return 2;
+// The geometry views of `target` and `guide.scene` are made where they are used, once these no longer move.
+struct DetectInputs {
+    vrml::Scene target;
+    GuideInput guide;
     FdpFile partial;
-    if (!partialPath.empty()) {
-        std::optional<FdpFile> points = readPoints(partialPath, "detect", "nothing written", err);
+    std::unique_ptr<detect::LandmarkModel> landmarks;
+};
+
+// The model, the guide face, the partial file and dlib's predictor; nullopt after saying why, with `exitCode`
+// set (1 for a model without vertices, else 2).
+std::optional<DetectInputs> loadDetectInputs(const DetectArguments& a, std::ostream& err, int& exitCode)
+{
+    exitCode = 2;
+    std::string error;
+    if (detect::findPredictor(a.predictorPath, &error).empty()) {
+        err << "fdptool detect: " << error << '\n';
+        return std::nullopt;
+    }
+    std::optional<vrml::Scene> target = loadModel(a.model, err);
+    if (!target)
+        return std::nullopt;
+    if (target->bounds(false).empty) {
+        err << "fdptool detect: " << a.model << " has no vertices; nothing written\n";
+        exitCode = 1;
+        return std::nullopt;
+    }
+    std::optional<GuideInput> guide = loadGuide(a.guidePath, "detect", err);
+    if (!guide)
+        return std::nullopt;
+    FdpFile partial;
+    if (!a.partialPath.empty()) {
+        std::optional<FdpFile> points = readPoints(a.partialPath, "detect", "nothing written", err);
         if (!points)
-            return 2;
+            return std::nullopt;
         partial = std::move(*points);
     }
-    const std::unique_ptr<detect::LandmarkModel> landmarks = loadLandmarks(predictorPath, err);
+    std::unique_ptr<detect::LandmarkModel> landmarks = loadLandmarks(a.predictorPath, err);
     if (!landmarks)
-        return 2;
+        return std::nullopt;
+    return DetectInputs{std::move(*target), std::move(*guide), std::move(partial), std::move(landmarks)};
+}
 
-    const std::vector<render::TextureImage> textures = loadTextures(*target, "detect", err);
+// The face search on the model; when it finds none, says so (and what to do instead). Writes the debug image
+// when one is asked for (a failure to write it is only a warning).
+detect::FaceSearch findFace(const DetectInputs& in, const DetectArguments& a, std::ostream& err)
+{
+    const std::vector<render::TextureImage> textures = loadTextures(in.target, "detect", err);
     detect::SearchOptions options;
-    options.tilt = detect::frameTilt(guideInput->points);
-    const detect::FaceSearch search = detect::searchFace(*target, textures, *landmarks, options, &error);
+    options.tilt = detect::frameTilt(in.guide.points);
+    std::string error;
+    detect::FaceSearch search = detect::searchFace(in.target, textures, *in.landmarks, options, &error);
     if (!search.found) {
-        err << "fdptool detect: no face found in " << model << " (tried " << search.tried << ")"
+        err << "fdptool detect: no face found in " << a.model << " (tried " << search.tried << ")"
             << (error.empty() ? "" : ": " + error)
             << ". Place three points (3.5, 3.6 and 2.1, say) in the editor or a .fdp file and use 'fdptool "
                "suggest --fdp PARTIAL.fdp'; nothing written\n";
-        return 1;
+        return search;
     }
-    if (!imagePath.empty()) {
+    if (!a.imagePath.empty()) {
         render::TextureImage image{search.imageSize, search.imageSize, detect::drawLandmarks(search)};
-        if (!render::writePngFile(imagePath, image, &error))
+        if (!render::writePngFile(a.imagePath, image, &error))
             err << "fdptool detect: warning: " << error << '\n';
     }
+    return search;
+}
 
-    const assist::GuideFace guide{geometryOf(guideInput->scene), guideInput->points};
+}  // namespace
+
+int runDetect(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
+{
+    int exitCode = 0;
+    const std::optional<DetectArguments> a = readDetectArguments(args, out, err, exitCode);
+    if (!a)
+        return exitCode;
+    const std::optional<DetectInputs> in = loadDetectInputs(*a, err, exitCode);
+    if (!in)
+        return exitCode;
+    const detect::FaceSearch search = findFace(*in, *a, err);
+    if (!search.found)
+        return 1;
+
+    const ModelGeometry geometry = geometryOf(in->target);
+    const assist::GuideFace guide{geometryOf(in->guide.scene), in->guide.points};
     const assist::SuggestionEngine engine(guide, geometry);
-    const detect::Placement placement = detect::placePoints(engine, search, partial);
+    const detect::Placement placement = detect::placePoints(engine, search, in->partial);
     printPoints(placement, out);
 
-    if (!writeResult(placement, partial, model, geometry, output, err))
+    if (!writeResult(placement, in->partial, a->model, geometry, a->output, err))
         return 2;
-    printSummary(placement, search, partial, output, out);
+    printSummary(placement, search, in->partial, a->output, out);
     return 0;
 }
 
