@@ -198,7 +198,7 @@ void SuggestionController::offerCandidate()
     const assist::Suggestion* s = m_suggestions.find(current);
     if (!s)
         return;
-    m_document->setCandidate({s->vertex.surface, s->vertex.vertex});
+    m_document->setCandidate(s->vertex);
     m_candidateFromSuggestion = true;
 }
 
@@ -224,7 +224,7 @@ void SuggestionController::accept(const std::vector<const assist::Suggestion*>& 
     const assist::Suggestion* firstDoubtful = nullptr;
     m_document->undoStack()->beginMacro(text);
     for (const assist::Suggestion* s : chosen) {
-        m_document->definePoint(s->id, {s->vertex.surface, s->vertex.vertex});
+        m_document->definePoint(s->id, s->vertex);
         if (s->lowConfidence && !firstDoubtful)
             firstDoubtful = s;
     }
@@ -296,17 +296,17 @@ void SuggestionController::mirrorCurrent()
     }
     const assist::MirrorPlane plane = assist::estimateMirrorPlane(engine->engine->target(), acceptedPoints(*m_document),
                                                                   engine->guide.points, m_suggestions.alignment);
-    std::vector<assist::VertexRef> used;
+    std::vector<VertexRef> used;
     for (const FeaturePoint& p : m_document->points().points)
         if (p.id() != to)
             used.push_back({p.surface, p.vertex});
-    const std::optional<assist::VertexRef> mirrored =
+    const std::optional<VertexRef> mirrored =
         assist::mirrorPoint(engine->engine->target(), plane, {source->surface, source->vertex}, used);
     if (!mirrored) {
         emit message(tr("No vertex to mirror %1 onto.").arg(QString::fromStdString(formatFeaturePointId(from))));
         return;
     }
-    m_document->definePoint(to, {mirrored->surface, mirrored->vertex});
+    m_document->definePoint(to, *mirrored);
 }
 
 void SuggestionController::mirrorSide()

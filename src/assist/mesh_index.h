@@ -7,6 +7,7 @@
 #include "assist/point_tree.h"
 #include "fdp/model_geometry.h"
 #include "fdp/vertex_grid.h"
+#include "fdp/vertex_ref.h"
 
 #include <glm/vec3.hpp>
 
@@ -15,9 +16,6 @@
 #include <vector>
 
 namespace fdp::assist {
-
-// A vertex of a model: (surface, vertex), as a .fdp file stores it.
-using VertexRef = ModelVertex;
 
 class MeshIndex {
 public:

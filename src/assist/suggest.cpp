@@ -45,8 +45,6 @@ bool finite(const glm::dvec3& p) { return std::isfinite(p.x) && std::isfinite(p.
 
 float falloff(float value, float half) { return 1.0f / (1.0f + (value / half) * (value / half)); }
 
-std::int64_t key(const VertexRef& v) { return (std::int64_t(v.surface) << 32) | std::uint32_t(v.vertex); }
-
 struct GuidePoint {
     FeaturePointId id;
     glm::dvec3 position{0.0};
@@ -187,7 +185,7 @@ namespace {
 struct AnchorSet {
     std::vector<WeightedPair> pairs;
     std::vector<FeaturePointId> acceptedIds;
-    std::unordered_set<std::int64_t> used;  // target vertices held by accepted points
+    std::unordered_set<VertexRef> used;  // target vertices held by accepted points
 };
 
 const GuidePoint* findGuide(const std::vector<GuidePoint>& points, FeaturePointId id)
@@ -204,7 +202,7 @@ AnchorSet anchorsOf(const MeshIndex& target, const std::vector<GuidePoint>& guid
     for (const FeaturePoint& p : accepted.points) {
         a.acceptedIds.push_back(p.id());
         if (target.contains({p.surface, p.vertex}))
-            a.used.insert(key({p.surface, p.vertex}));
+            a.used.insert({p.surface, p.vertex});
         const GuidePoint* g = findGuide(guide, p.id());
         const glm::dvec3 to = positionOn(target, p);
         if (g && finite(to))
@@ -339,7 +337,7 @@ void prepare(Pending& p, const MeshIndex& target, const AnchorSet& anchors, cons
     const auto& used = anchors.used;
     if (p.surface >= 0)
         target.nearestOn(
-            p.surface, glm::vec3(p.predicted), [&used, &p](int v) { return !used.contains(key({p.surface, v})); },
+            p.surface, glm::vec3(p.predicted), [&used, &p](int v) { return !used.contains({p.surface, v}); },
             &p.firstDistance);
     else
         target.nearest(glm::vec3(p.predicted), &p.firstDistance);
@@ -387,7 +385,7 @@ void rate(Suggestion& out, const Pending& p, float excessSnap, float alignFactor
 }
 
 // Snaps each point to the nearest free vertex of its surface, the surest first, and rates it.
-void snap(std::vector<Pending>& pending, const MeshIndex& target, std::unordered_set<std::int64_t>& used,
+void snap(std::vector<Pending>& pending, const MeshIndex& target, std::unordered_set<VertexRef>& used,
           const SuggestOptions& options, double shapeResidual, Suggestions& result)
 {
     // The surest snaps choose first, so two points that want one vertex leave it to the closer one.
@@ -405,18 +403,18 @@ void snap(std::vector<Pending>& pending, const MeshIndex& target, std::unordered
         VertexRef v;
         if (p.surface >= 0) {
             v = target.nearestOn(
-                p.surface, q, [&](int vertex) { return !used.contains(key({p.surface, vertex})); }, &distance);
+                p.surface, q, [&](int vertex) { return !used.contains({p.surface, vertex}); }, &distance);
             if (v.surface < 0) {
                 v = target.nearestOn(p.surface, q, {}, &distance);
                 out.vertexShared = true;
             }
         } else {
             v = target.nearest(q, &distance);
-            out.vertexShared = used.contains(key(v));
+            out.vertexShared = used.contains(v);
         }
         if (v.surface < 0)
             continue;
-        used.insert(key(v));
+        used.insert(v);
         out.vertex = v;
         out.position = target.position(v);
         out.warpShift = float(glm::length(p.predicted - p.aligned)) / size;

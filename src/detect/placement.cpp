@@ -17,14 +17,14 @@ float scoreFactor(double score) { return float(std::clamp(0.55 + 0.35 * score, 0
 
 // The eyeball vertex the ray through the eye's centre meets first: the pupil, behind the lids that the depth
 // buffer saw.
-assist::VertexRef pupilVertex(const assist::MeshIndex& target, int surface, const render::Ray& ray)
+VertexRef pupilVertex(const assist::MeshIndex& target, int surface, const render::Ray& ray)
 {
     const ModelGeometry& model = target.model();
     if (surface < 0 || std::size_t(surface) >= model.size())
         return {};
     const auto positions = model[std::size_t(surface)].positions;
     const float reach = 1.5f * std::max(target.spacing(surface), 1e-6f);
-    assist::VertexRef best{-1, -1}, closest{-1, -1};
+    VertexRef best{-1, -1}, closest{-1, -1};
     float bestT = INFINITY, closestD = INFINITY;
     for (std::size_t v = 0; v < positions.size(); ++v) {
         const glm::vec3 d = positions[v] - ray.origin;
@@ -112,10 +112,10 @@ std::vector<assist::WeightedAnchor> weightedAnchors(const assist::SuggestionEngi
                                 : -1;
         glm::vec3 at = a.hit->position;
         if (a.hit->pupil && surface >= 0)
-            if (const assist::VertexRef v = pupilVertex(target, surface, a.hit->ray); v.surface >= 0)
+            if (const VertexRef v = pupilVertex(target, surface, a.hit->ray); v.surface >= 0)
                 at = target.position(v);
         if (surface >= 0 && !a.hit->pupil)
-            if (const assist::VertexRef v = target.nearestOn(surface, at); v.surface >= 0)
+            if (const VertexRef v = target.nearestOn(surface, at); v.surface >= 0)
                 at = target.position(v);
         const double weight = options.landmarkWeight * tagWeight(a.hit->tag) * scoreFactor(search.face.score) *
                               (a.hit->offSilhouette ? 0.7 : 1.0);

@@ -3,6 +3,7 @@
 #include "fdp/fdp_file.h"
 #include "fdp/profile.h"
 #include "fdp/rematch.h"
+#include "fdp/vertex_ref.h"
 #include "loaded_model.h"
 
 #include <QObject>
@@ -18,15 +19,6 @@ class QUndoStack;
 namespace fdp {
 
 class LipSession;
-
-// A vertex of the model: `surface.vertex` as in a .fdp file.
-struct VertexRef {
-    int surface = -1;
-    int vertex = -1;
-
-    bool valid() const { return surface >= 0 && vertex >= 0; }
-    bool operator==(const VertexRef&) const = default;
-};
 
 // How a feature point stands, most urgent first.
 enum class PointState {

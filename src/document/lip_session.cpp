@@ -163,7 +163,7 @@ int LipSession::undecidedCount() const
     return n;
 }
 
-std::vector<int> LipSession::regionIndicesOf(const std::vector<std::pair<int, int>>& vertices) const
+std::vector<int> LipSession::regionIndicesOf(const std::vector<VertexRef>& vertices) const
 {
     std::vector<int> indices;
     if (!m_classification)

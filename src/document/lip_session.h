@@ -1,6 +1,7 @@
 #pragma once
 
 #include "fdp/lip_classification.h"
+#include "fdp/vertex_ref.h"
 
 #include <QObject>
 #include <QString>
@@ -40,7 +41,7 @@ public:
     int doubtfulCount() const;
     int undecidedCount() const;
     // Region indices (into classification()->vertices) of model vertices; vertices outside the region are skipped.
-    std::vector<int> regionIndicesOf(const std::vector<std::pair<int, int>>& vertices) const;
+    std::vector<int> regionIndicesOf(const std::vector<VertexRef>& vertices) const;
 
     // The selection (region indices, ascending). Not an edit.
     const std::vector<int>& selection() const { return m_selection; }

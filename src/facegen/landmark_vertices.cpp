@@ -1,5 +1,7 @@
 #include "parts.h"
 
+#include "fdp/vertex_ref.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -25,7 +27,7 @@ struct Candidate {
 
 // The few nearest allowed free vertices of landmark `r`, nearest first; `strictSide` false drops the side rule.
 std::vector<Candidate> nearestAllowed(const FaceSurface& s, const RawLandmark& r,
-                                      const std::vector<std::uint8_t>& flags, const std::set<std::pair<int, int>>& used,
+                                      const std::vector<std::uint8_t>& flags, const std::set<VertexRef>& used,
                                       bool strictSide)
 {
     const bool onSkin = r.surface == kSkin;
@@ -65,7 +67,7 @@ std::vector<int> assignLandmarkVertices(std::vector<FaceSurface>& surfaces, cons
                                         const std::vector<std::uint8_t>& skinFlags)
 {
     std::vector<int> vertexOf(landmarks.size(), -1);
-    std::set<std::pair<int, int>> used;  // (surface, vertex)
+    std::set<VertexRef> used;
     for (std::size_t i = 0; i < landmarks.size(); ++i)
         if (landmarks[i].vertex >= 0) {
             vertexOf[i] = landmarks[i].vertex;

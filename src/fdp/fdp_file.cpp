@@ -1,5 +1,7 @@
 #include "fdp_file.h"
 
+#include "fdp/vertex_ref.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
@@ -90,12 +92,7 @@ std::optional<int> parseCount(std::string_view s)
 
 // "<surface>.<vertex>", two integers: "0.5" is vertex 5 and "0.50" vertex 50. A negative surface is visage's
 // "no vertex" mark.
-struct SurfaceVertex {
-    int surface = 0;
-    int vertex = 0;
-};
-
-std::optional<SurfaceVertex> parseSurfaceVertex(std::string_view s)
+std::optional<VertexRef> parseSurfaceVertex(std::string_view s)
 {
     bool negative = false;
     if (!s.empty() && s.front() == '-') {
@@ -109,7 +106,7 @@ std::optional<SurfaceVertex> parseSurfaceVertex(std::string_view s)
     const std::string_view vertex = s.substr(dot + 1);
     if (!allDigits(surface) || !allDigits(vertex))
         return std::nullopt;
-    SurfaceVertex sv;
+    VertexRef sv{0, 0};  // what an out-of-range number leaves
     std::from_chars(surface.data(), surface.data() + surface.size(), sv.surface);
     std::from_chars(vertex.data(), vertex.data() + vertex.size(), sv.vertex);
     if (negative)

@@ -1,5 +1,7 @@
 #include "lip_classification.h"
 
+#include "fdp/vertex_ref.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -55,11 +57,6 @@ constexpr std::array<FeaturePointId, 16> kOnTheLips = {{{2, 2},
 // Corner to corner, left (2.4) to right (2.5).
 constexpr std::array<FeaturePointId, 5> kUpperContour = {{{2, 4}, {2, 6}, {2, 2}, {2, 7}, {2, 5}}};
 constexpr std::array<FeaturePointId, 5> kLowerContour = {{{2, 4}, {2, 8}, {2, 3}, {2, 9}, {2, 5}}};
-
-struct VertexRef {
-    int surface = -1;
-    int vertex = -1;
-};
 
 struct PlacedPoint {
     VertexRef ref;
@@ -346,8 +343,8 @@ float LipFrame::depth(const glm::vec3& p) const { return glm::dot(p - origin, z)
 int LipClassification::indexOf(int surface, int vertex) const
 {
     const auto it = std::lower_bound(
-        vertices.begin(), vertices.end(), std::pair(surface, vertex),
-        [](const LipVertexClass& c, const std::pair<int, int>& key) { return std::pair(c.surface, c.vertex) < key; });
+        vertices.begin(), vertices.end(), VertexRef{surface, vertex},
+        [](const LipVertexClass& c, const VertexRef& key) { return VertexRef{c.surface, c.vertex} < key; });
     return it != vertices.end() && it->surface == surface && it->vertex == vertex ? int(it - vertices.begin()) : -1;
 }
 

@@ -1,6 +1,7 @@
 #include "fdp/point_formats.h"
 
 #include "fdp/json_text.h"
+#include "fdp/vertex_ref.h"
 
 #include <algorithm>
 #include <charconv>
@@ -764,7 +765,7 @@ SnapResult snapToModel(std::span<const ImportedPoint> points, const ModelGeometr
 {
     SnapResult result;
     result.file.surfaces = surfaceRecords(model);
-    std::set<std::pair<int, int>> used;
+    std::set<VertexRef> used;
     for (const ImportedPoint& in : points) {
         const std::string id = formatFeaturePointId(in.id);
         FeaturePoint out{in.id.group, in.id.index, in.position, -1, -1};

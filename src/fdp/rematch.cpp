@@ -34,7 +34,7 @@ struct Item {
     MatchOutcome outcome = MatchOutcome::NeedsRepositioning;
     int newSurface = -1, newVertex = -1;
     Position newPosition;
-    std::vector<ModelVertex> candidates;
+    std::vector<VertexRef> candidates;
 };
 
 glm::vec3 toVec(const Position& p) { return {p.x, p.y, p.z}; }
@@ -130,7 +130,7 @@ private:
         if (!item.inPlaceAmongTwins)
             return;
         const auto it = m_shift.find(item.oldSurface);
-        const ModelVertex shifted{item.oldSurface, item.oldVertex + (it == m_shift.end() ? 0 : it->second)};
+        const VertexRef shifted{item.oldSurface, item.oldVertex + (it == m_shift.end() ? 0 : it->second)};
         if (it != m_shift.end() && it->second != 0 &&
             std::find(item.candidates.begin(), item.candidates.end(), shifted) != item.candidates.end()) {
             decide(item, MatchOutcome::Reindexed, shifted.surface, shifted.vertex,
@@ -181,15 +181,15 @@ private:
             return;
         const auto it = m_shift.find(item.oldSurface);
         const long expected = long(item.oldVertex) + (it == m_shift.end() ? 0 : it->second);
-        const auto rank = [&](const ModelVertex& c) {
+        const auto rank = [&](const VertexRef& c) {
             return std::make_tuple(!onRecordedSurface(item, c.surface),
-                                   m_claimed[item.claims].count({c.surface, c.vertex}) != 0,
+                                   m_claimed[item.claims].count(c) != 0,
                                    item.positionOnly ? 0 : std::abs(c.surface - item.oldSurface),
                                    item.positionOnly ? 0 : std::labs(long(c.vertex) - expected), c.surface, c.vertex);
         };
-        const ModelVertex best =
+        const VertexRef best =
             *std::min_element(item.candidates.begin(), item.candidates.end(),
-                              [&](const ModelVertex& a, const ModelVertex& b) { return rank(a) < rank(b); });
+                              [&](const VertexRef& a, const VertexRef& b) { return rank(a) < rank(b); });
         decide(item, MatchOutcome::Reindexed, best.surface, best.vertex,
                toPosition(*vertexAt(best.surface, best.vertex)));
         if (item.oldSurface >= 0)
@@ -233,7 +233,7 @@ private:
     VertexGrid m_grid;
     std::map<int, int> m_kept, m_reindexed;  // per old surface, items with a position
     std::map<int, int> m_shift;
-    std::set<std::pair<int, int>> m_claimed[3];
+    std::set<VertexRef> m_claimed[3];
 };
 
 Item itemOf(const FeaturePoint& p)

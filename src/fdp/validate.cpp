@@ -2,6 +2,7 @@
 
 #include "face_frame.h"
 #include "surface_kind.h"
+#include "vertex_ref.h"
 
 #include <glm/geometric.hpp>
 
@@ -134,9 +135,9 @@ private:
 
     void checkSharedVertices()
     {
-        std::map<std::pair<int, int>, FeaturePointId> first;
+        std::map<VertexRef, FeaturePointId> first;
         for (const auto& [id, p] : m_placed) {  // catalogue order: the later point is the one reported
-            const auto [it, inserted] = first.emplace(std::make_pair(p->surface, p->vertex), id);
+            const auto [it, inserted] = first.emplace(VertexRef{p->surface, p->vertex}, id);
             if (!inserted)
                 add(Severity::Error, id, "shared-vertex",
                     named(id) + " is on vertex " + std::to_string(p->surface) + "." + std::to_string(p->vertex) +

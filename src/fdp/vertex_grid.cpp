@@ -79,9 +79,9 @@ bool VertexGrid::cellOf(const glm::vec3& p, std::int64_t out[3]) const
     return true;
 }
 
-std::vector<ModelVertex> VertexGrid::near(const glm::vec3& p) const
+std::vector<VertexRef> VertexGrid::near(const glm::vec3& p) const
 {
-    std::vector<ModelVertex> found;
+    std::vector<VertexRef> found;
     std::int64_t c[3];
     if (m_entries.empty() || !finite(p) || !cellOf(p, c))
         return found;
@@ -99,7 +99,7 @@ std::vector<ModelVertex> VertexGrid::near(const glm::vec3& p) const
                         found.push_back(it->ref);
                 }
             }
-    std::sort(found.begin(), found.end(), [](const ModelVertex& a, const ModelVertex& b) {
+    std::sort(found.begin(), found.end(), [](const VertexRef& a, const VertexRef& b) {
         return std::tie(a.surface, a.vertex) < std::tie(b.surface, b.vertex);
     });
     return found;

@@ -4,18 +4,12 @@
 // scanning the whole model. Built once (a sort of N entries), each query looks at 27 cells.
 
 #include "fdp/model_geometry.h"
+#include "fdp/vertex_ref.h"
 
 #include <cstdint>
 #include <vector>
 
 namespace fdp {
-
-struct ModelVertex {
-    int surface = -1;
-    int vertex = -1;
-
-    bool operator==(const ModelVertex&) const = default;
-};
 
 class VertexGrid {
 public:
@@ -24,12 +18,12 @@ public:
 
     // Every vertex within `radius` (the constructor's) of `p`, ordered by surface then vertex. Empty for a
     // non-finite `p`.
-    std::vector<ModelVertex> near(const glm::vec3& p) const;
+    std::vector<VertexRef> near(const glm::vec3& p) const;
 
 private:
     struct Entry {
         std::int32_t cx, cy, cz;
-        ModelVertex ref;
+        VertexRef ref;
     };
     bool cellOf(const glm::vec3& p, std::int64_t out[3]) const;
 

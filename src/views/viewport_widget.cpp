@@ -376,9 +376,9 @@ void ViewportWidget::setSelectionTool(bool on)
     }
 }
 
-std::vector<std::pair<int, int>> ViewportWidget::verticesInside(const QPolygonF& polygon)
+std::vector<VertexRef> ViewportWidget::verticesInside(const QPolygonF& polygon)
 {
-    std::vector<std::pair<int, int>> inside;
+    std::vector<VertexRef> inside;
     const vrml::Scene* scene = m_document->scene();
     if (!scene || !m_renderer || polygon.size() < 3)
         return inside;

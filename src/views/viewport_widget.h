@@ -5,6 +5,8 @@
 #include "render/render_settings.h"
 #include "render/renderer.h"
 
+#include "fdp/vertex_ref.h"
+
 #include <QElapsedTimer>
 #include <QOpenGLWidget>
 #include <QPolygonF>
@@ -74,7 +76,7 @@ public:
     bool selectionTool() const { return m_selectionTool; }
     // The pickable vertices whose projection lies inside `polygon` (logical pixels): in solid and textured
     // modes only those not hidden behind the surface, as for picking. Ordered by surface, then vertex.
-    std::vector<std::pair<int, int>> verticesInside(const QPolygonF& polygon);
+    std::vector<VertexRef> verticesInside(const QPolygonF& polygon);
     // Markers to draw over the model (feature points); the hover marker is added by the view itself.
     void setMarkers(std::vector<render::Marker> markers);
 

@@ -67,7 +67,7 @@ TEST(Suggest, NeverReusesAVertex)
 {
     const FdpFile accepted = turnedTarget().only(kSix);
     const Suggestions s = suggest(guideFace(), turnedTarget().geometry, accepted);
-    std::set<std::pair<int, int>> used;
+    std::set<VertexRef> used;
     for (const FeaturePoint& p : accepted.points)
         used.insert({p.surface, p.vertex});
     for (const Suggestion& p : s.points) {

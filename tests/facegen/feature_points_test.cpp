@@ -3,6 +3,7 @@
 #include "facegen/face_fdp.h"
 #include "facegen/face_generator.h"
 #include "fdp/fdp_file.h"
+#include "fdp/vertex_ref.h"
 #include "vrml/loader.h"
 
 #include <gtest/gtest.h>
@@ -76,7 +77,7 @@ TEST(FacePoints, EveryPointHasItsOwnVertexOnTheRightSideAndInOrder)
         SCOPED_TRACE(describe(c));
         const FaceModel m = generateFace(optionsOf(c));
         ASSERT_EQ(m.landmarks.size(), 84u);
-        std::set<std::pair<int, int>> taken;
+        std::set<VertexRef> taken;
         for (const Landmark& l : m.landmarks)
             EXPECT_TRUE(taken.insert({l.surface, l.vertex}).second) << l.id << " shares its vertex";
 
