@@ -1,5 +1,7 @@
 #include "fdp_file.h"
 
+#include "fdp/vertex_ref.h"
+
 #include <algorithm>
 
 namespace fdp {

@@ -66,7 +66,7 @@ std::optional<int> parseCount(std::string_view s)
     return n;
 }
 
-std::optional<SurfaceVertex> parseSurfaceVertex(std::string_view s)
+std::optional<VertexRef> parseSurfaceVertex(std::string_view s)
 {
     bool negative = false;
     if (!s.empty() && s.front() == '-') {
@@ -80,7 +80,7 @@ std::optional<SurfaceVertex> parseSurfaceVertex(std::string_view s)
     const std::string_view vertex = s.substr(dot + 1);
     if (!allDigits(surface) || !allDigits(vertex))
         return std::nullopt;
-    SurfaceVertex sv;
+    VertexRef sv{0, 0};  // what an out-of-range number leaves
     std::from_chars(surface.data(), surface.data() + surface.size(), sv.surface);
     std::from_chars(vertex.data(), vertex.data() + vertex.size(), sv.vertex);
     if (negative)

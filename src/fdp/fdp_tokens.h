@@ -4,6 +4,7 @@
 // "<surface>.<vertex>" pair, coordinates and the "# surface" record comment. Internal to src/fdp.
 
 #include "fdp_file.h"
+#include "vertex_ref.h"
 
 #include <optional>
 #include <string>
@@ -32,14 +33,8 @@ std::string hexByte(char c);
 std::optional<int> parseCount(std::string_view s);
 
 // "<surface>.<vertex>", two integers: "0.5" is vertex 5 and "0.50" vertex 50. A negative surface is visage's
-// "no vertex" mark.
-struct SurfaceVertex {
-    int surface = 0;
-    int vertex = 0;
-};
-
-// nullopt when `s` is not two digit runs around a '.', with an optional leading '-'.
-std::optional<SurfaceVertex> parseSurfaceVertex(std::string_view s);
+// "no vertex" mark. nullopt when `s` is not two digit runs around a '.', with an optional leading '-'.
+std::optional<VertexRef> parseSurfaceVertex(std::string_view s);
 
 enum class NumberStatus { Ok, NotANumber, OutOfRange, NotFinite };
 
