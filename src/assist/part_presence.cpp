@@ -2,6 +2,8 @@
 
 #include "assist/point_tree.h"
 
+#include <glm/geometric.hpp>
+
 #include <algorithm>
 
 namespace fdp::assist {
@@ -54,6 +56,24 @@ float PartPresence::ratio(int surface, int part) const
     const auto c = m_claims.find({surface, part});
     const float claimed = c == m_claims.end() ? 0.0f : float(c->second) / float(m_claimTotal);
     return claimed / (float(g->second) / float(m_guideTotal));
+}
+
+float shareOffTarget(const MeshIndex& guide, const VertexRef& at, const MeshIndex& target,
+                     const std::function<glm::dvec3(const glm::dvec3&)>& map, float reach, float within)
+{
+    const std::span<const glm::vec3> positions = guide.model()[std::size_t(at.surface)].positions;
+    const glm::vec3 centre = guide.position(at);
+    int off = 0, count = 0;
+    for (const glm::vec3& g : positions) {
+        if (!(glm::length(g - centre) <= reach))
+            continue;
+        ++count;
+        const glm::vec3 q(map(glm::dvec3(g)));
+        const VertexRef t = target.nearest(q);
+        if (t.surface < 0 || target.surfaceDistance(t.surface, t.vertex, q) > within)
+            ++off;
+    }
+    return count > 0 ? float(off) / float(count) : 0.0f;
 }
 
 }  // namespace fdp::assist

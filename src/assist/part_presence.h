@@ -36,4 +36,10 @@ private:
     int m_guideTotal = 0, m_claimTotal = 0;
 };
 
+// The share of the guide's surface around its vertex `at` (within `reach` of it, guide units) that `map` puts
+// farther than `within` (target units) from any target surface: about half for a point on a face mask's cut edge
+// where the guide goes on, near 0 where the target has the guide's surface (the mouth's rim included).
+float shareOffTarget(const MeshIndex& guide, const VertexRef& at, const MeshIndex& target,
+                     const std::function<glm::dvec3(const glm::dvec3&)>& map, float reach, float within);
+
 }  // namespace fdp::assist

@@ -300,26 +300,6 @@ float coverage(const MeshIndex& guide, const std::vector<int>& parts, int surfac
     return count > 0 ? float(covered) / float(count) : 1.0f;
 }
 
-// The share of the guide's surface around its vertex `at` (within kEdgeReach face sizes) that the registration
-// put off the target (farther than kCoveredWithin from any target surface).
-float shareOffTarget(const MeshIndex& guide, const VertexRef& at, const MeshIndex& target,
-                     const std::function<glm::dvec3(const glm::dvec3&)>& map, float size)
-{
-    const std::span<const glm::vec3> positions = guide.model()[std::size_t(at.surface)].positions;
-    const glm::vec3 centre = guide.position(at);
-    int off = 0, count = 0;
-    for (const glm::vec3& g : positions) {
-        if (!(glm::length(g - centre) <= kEdgeReach * size))
-            continue;
-        ++count;
-        const glm::vec3 q(map(glm::dvec3(g)));
-        const VertexRef t = target.nearest(q);
-        if (t.surface < 0 || target.surfaceDistance(t.surface, t.vertex, q) > kCoveredWithin * size)
-            ++off;
-    }
-    return count > 0 ? float(off) / float(count) : 0.0f;
-}
-
 // True (and the point listed in result.absent) when no target surface lies near the registered point, or the
 // part of the guide it lies on found no counterpart (`covered` below kAbsentCoverage), or it lies on an open
 // edge of the target where the guide's surface goes on (a face mask cut through the point's place; the mouth's
@@ -346,7 +326,8 @@ bool isAbsent(const Pending& p, const MeshIndex& guide, const MeshIndex& target,
     const float size = result.faceSize > 0.0f ? result.faceSize : 1.0f;
     if (distance / size <= options.absentBeyond) {
         if (!target.onBorder(v) || p.guide->surface < 0 || guide.onBorder({p.guide->surface, p.guide->vertex}) ||
-            shareOffTarget(guide, {p.guide->surface, p.guide->vertex}, target, map, size) < kCutAwayShare)
+            shareOffTarget(guide, {p.guide->surface, p.guide->vertex}, target, map, kEdgeReach * size,
+                           kCoveredWithin * size) < kCutAwayShare)
             return false;
         result.absent.push_back({p.guide->id, q, distance / size, "on the model's open edge, the guide goes on past it"});
         return true;

@@ -66,9 +66,10 @@ bool normalsAgree(const glm::dvec3& a, const glm::dvec3& b, double orientation, 
 // Both ways: every guide sample to the closest point of the target (of its matched surface when `matched` is
 // given, else of any surface), every target sample to the nearest mapped guide sample (of the guide surface
 // matched to its surface, when given). Pairs whose normals disagree are left out, and so are pairs from inside
-// one surface to the other's open border (Amberg, Romdhani and Vetter's rule): where the guide goes on and the
-// target stops (a face mask's cut edge), or the other way round (a longer neck), the border is not where the
-// one continuing belongs, and the smoothness carries it on instead.
+// the guide's surface to the target's open border (Amberg, Romdhani and Vetter's rule): where the guide goes on
+// and the target stops (a face mask's cut edge), the edge is not where the guide belongs, and the smoothness
+// carries it on instead. (The same rule the other way round, target samples against the guide's border, made
+// Suggest fail with roughly clicked anchors on the demo face: UserGuideTour.)
 std::vector<Pair> pairUp(const MeshIndex& target, const std::vector<Sample>& guide, const Mapped& mapped,
                          const std::vector<Sample>& targetSamples, const std::vector<int>* matched,
                          double orientation, double cosine)
@@ -110,8 +111,7 @@ std::vector<Pair> pairUp(const MeshIndex& target, const std::vector<Sample>& gui
         });
         if (!hit.found() || !normalsAgree(mapped.normals[std::size_t(hit.index)], t.normal, orientation, cosine))
             continue;
-        if (t.border != guide[std::size_t(hit.index)].border)
-            continue;
+
         pairs.push_back({hit.index, t.position, double(hit.distance), false});
     }
     return pairs;
