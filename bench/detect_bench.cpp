@@ -240,9 +240,8 @@ const vrml::Scene& timedFace(bool zUp)
     std::unique_ptr<vrml::Scene>& scene = scenes[zUp];
     if (!scene) {
         FdpFile truth;
-        const std::string path =
-            writeCase({zUp ? "timed-z-up" : "timed-front", 7, 100'000, zUp ? glm::vec3(-90, 0, 0) : glm::vec3(0.0f)},
-                      truth);
+        const std::string path = writeCase(
+            {zUp ? "timed-z-up" : "timed-front", 7, 100'000, zUp ? glm::vec3(-90, 0, 0) : glm::vec3(0.0f)}, truth);
         scene = std::make_unique<vrml::Scene>(std::move(*import::loadModel(path).scene));
     }
     return *scene;

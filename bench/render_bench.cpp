@@ -223,8 +223,8 @@ void BM_CameraStops(benchmark::State& state)
             const auto start = std::chrono::steady_clock::now();
             view.settings.pulsePhase = float(++phase % 30) / 30.0f;
             frame();
-            longest = std::max(longest, std::chrono::duration<double, std::milli>(
-                                            std::chrono::steady_clock::now() - start).count());
+            longest = std::max(
+                longest, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
             ++frames;
         } while (renderer->refining());
     }

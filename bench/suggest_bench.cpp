@@ -63,7 +63,11 @@ struct Target {
     std::unique_ptr<Face> face;
     std::unique_ptr<assist::SuggestionEngine> engine;
 };
-Target& current() { static Target t; return t; }
+Target& current()
+{
+    static Target t;
+    return t;
+}
 
 const Face& target(std::size_t vertices = 100'000)
 {

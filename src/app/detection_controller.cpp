@@ -51,7 +51,6 @@ namespace {
 constexpr int kStatusTime = 15000;  // ms: a summary that names points takes a while to read
 constexpr int kPictureRole = Qt::UserRole + 17;
 
-
 // The placement as suggestions for what the artist has not given: the SuggestionController shows and accepts
 // them as it does the guide face's.
 assist::Suggestions toSuggestions(const detect::Placement& placement)

@@ -19,10 +19,13 @@ namespace {
 void exitAfterFirstFrame(fdp::MainWindow& window, bool withModel)
 {
     const auto armed = [viewport = window.viewport()] {
-        QObject::connect(viewport, &QOpenGLWidget::frameSwapped, qApp, [] {
-            std::cout << "first frame" << std::endl;
-            QCoreApplication::quit();
-        }, Qt::SingleShotConnection);
+        QObject::connect(
+            viewport, &QOpenGLWidget::frameSwapped, qApp,
+            [] {
+                std::cout << "first frame" << std::endl;
+                QCoreApplication::quit();
+            },
+            Qt::SingleShotConnection);
     };
     if (withModel)
         QObject::connect(window.document(), &fdp::Document::sceneReplaced, qApp, armed, Qt::SingleShotConnection);
@@ -49,11 +52,14 @@ int main(int argc, char** argv)
     fdp::applyDarkTheme(app);
 
     QCommandLineParser parser;
-    parser.setApplicationDescription("Marks MPEG-4 facial feature points on face models (VRML97, OBJ, glTF, FBX, ...).");
+    parser.setApplicationDescription(
+        "Marks MPEG-4 facial feature points on face models (VRML97, OBJ, glTF, FBX, ...).");
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addPositionalArgument("model", "A face model (.wrl, .wrl.gz, .obj, .gltf, ...), or only a .fdp file: the model "
-                                          "it names, or of its name, beside it.", "[MODEL");
+    parser.addPositionalArgument("model",
+                                 "A face model (.wrl, .wrl.gz, .obj, .gltf, ...), or only a .fdp file: the model "
+                                 "it names, or of its name, beside it.",
+                                 "[MODEL");
     parser.addPositionalArgument("points", "Feature points to open with it (default: the .fdp beside it).",
                                  "[POINTS.fdp]]");
     parser.process(app);

@@ -114,10 +114,10 @@ private:
     LipPanel* m_lipPanel = nullptr;
     QDockWidget* m_guideDock = nullptr;
     QDockWidget* m_lipDock = nullptr;
-    bool m_layoutRestored = false;       // the window state of the last session was restored
+    bool m_layoutRestored = false;  // the window state of the last session was restored
     QMetaObject::Connection m_guideRelease;
     bool m_messagesShownBefore = false;
-    QString m_pendingPoints;            // to open when the model being loaded arrives
+    QString m_pendingPoints;  // to open when the model being loaded arrives
     Autosave* m_autosave;
     RecoveryController* m_recovery = nullptr;
     RecentFilesMenu* m_recentFiles = nullptr;

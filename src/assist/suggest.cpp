@@ -244,9 +244,8 @@ bool align(const SuggestionEngine& engine, const std::vector<glm::vec3>& guideSa
         if (options.refineIterations > 0) {
             // The accepted points say little about the parts far from them (ears, skull): the shapes do.
             const double share = options.acceptedShare * weightSum / double(pairs.size());
-            const ShapeAlignment refined = refineAlignment(engine.guide(), engine.target(), guideSamples,
-                                                           targetSamples, *fitted, options.refineIterations,
-                                                           {from, to, share});
+            const ShapeAlignment refined = refineAlignment(engine.guide(), engine.target(), guideSamples, targetSamples,
+                                                           *fitted, options.refineIterations, {from, to, share});
             if (refined.ok)
                 result.alignment = refined.transform;
         }
@@ -264,9 +263,9 @@ bool align(const SuggestionEngine& engine, const std::vector<glm::vec3>& guideSa
 struct Pending {
     const GuidePoint* guide;
     glm::dvec3 aligned, predicted;
-    int surface;          // on the target; -1: any
+    int surface;  // on the target; -1: any
     float match;
-    float firstDistance;  // to the nearest vertex not held by an accepted point
+    float firstDistance;             // to the nearest vertex not held by an accepted point
     float anchorDistance, residual;  // Suggestion's, in face sizes
 };
 
@@ -309,7 +308,8 @@ bool isAbsent(const Pending& p, const MeshIndex& guide, const MeshIndex& target,
               Suggestions& result)
 {
     if (covered < kAbsentCoverage) {
-        result.absent.push_back({p.guide->id, glm::vec3(p.predicted), -1.0f, "its part of the guide has no counterpart"});
+        result.absent.push_back(
+            {p.guide->id, glm::vec3(p.predicted), -1.0f, "its part of the guide has no counterpart"});
         return true;
     }
     // Where the registration put it, before the warp: a misplaced anchor bends the warp, not the target.
@@ -329,7 +329,8 @@ bool isAbsent(const Pending& p, const MeshIndex& guide, const MeshIndex& target,
             shareOffTarget(guide, {p.guide->surface, p.guide->vertex}, target, map, kEdgeReach * size,
                            kCoveredWithin * size) < kCutAwayShare)
             return false;
-        result.absent.push_back({p.guide->id, q, distance / size, "on the model's open edge, the guide goes on past it"});
+        result.absent.push_back(
+            {p.guide->id, q, distance / size, "on the model's open edge, the guide goes on past it"});
         return true;
     }
     result.absent.push_back({p.guide->id, q, distance / size, "no target surface near its place"});
@@ -350,7 +351,10 @@ void prepare(Pending& p, const MeshIndex& target, const AnchorSet& anchors, cons
     const auto& used = anchors.used;
     if (p.surface >= 0)
         target.nearestOn(
-            p.surface, glm::vec3(p.predicted), [&used, &p](int v) { return !used.contains({p.surface, v}); },
+            p.surface, glm::vec3(p.predicted),
+            [&used, &p](int v) {
+                return !used.contains({p.surface, v});
+            },
             &p.firstDistance);
     else
         target.nearest(glm::vec3(p.predicted), &p.firstDistance);
@@ -416,7 +420,11 @@ void snap(std::vector<Pending>& pending, const MeshIndex& target, std::unordered
         VertexRef v;
         if (p.surface >= 0) {
             v = target.nearestOn(
-                p.surface, q, [&](int vertex) { return !used.contains({p.surface, vertex}); }, &distance);
+                p.surface, q,
+                [&](int vertex) {
+                    return !used.contains({p.surface, vertex});
+                },
+                &distance);
             if (v.surface < 0) {
                 v = target.nearestOn(p.surface, q, {}, &distance);
                 out.vertexShared = true;
@@ -550,8 +558,8 @@ Suggestions SuggestionEngine::suggest(const FdpFile& accepted, std::span<const W
     if (options.registerSurfaces) {
         RegistrationOptions ro = options.registration;
         ro.guideSurfaces = guideSurfaces;
-        registration = registerSurfaces(s.guideIndex, s.targetIndex, result.alignment, result.faceSize,
-                                        anchors.pairs, ro);
+        registration =
+            registerSurfaces(s.guideIndex, s.targetIndex, result.alignment, result.faceSize, anchors.pairs, ro);
         result.registered = registration.ok();
     }
     const PointMap aligned = [&](const glm::dvec3& p) {

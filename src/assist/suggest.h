@@ -116,13 +116,13 @@ enum class AlignmentSource {
 // A point whose place does not exist on the target; it has no Suggestion.
 struct AbsentPoint {
     FeaturePointId id;
-    glm::vec3 predicted{0.0f};  // where the registered guide point landed (before the anchors' warp)
+    glm::vec3 predicted{0.0f};     // where the registered guide point landed (before the anchors' warp)
     float surfaceDistance = 0.0f;  // from there to the nearest target surface, in face sizes
     const char* reason = "";       // for the UI: "no target surface near its place"
 };
 
 struct Suggestions {
-    std::vector<Suggestion> points;  // catalogue order
+    std::vector<Suggestion> points;   // catalogue order
     std::vector<AbsentPoint> absent;  // catalogue order; never in `points`
     AlignmentSource alignedFrom = AlignmentSource::Failed;
     Similarity alignment;                // guide -> target, before the warp

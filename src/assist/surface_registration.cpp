@@ -23,7 +23,7 @@ struct Sample {
     glm::dvec3 position{0.0};  // in its own model's coordinates
     glm::dvec3 normal{0.0};    // 0 when the model has no triangles
     int surface = -1;
-    bool border = false;       // on an open border of its surface (MeshIndex::onBorder)
+    bool border = false;  // on an open border of its surface (MeshIndex::onBorder)
 };
 
 // About `count` vertices spread over the model's `surfaces` (all when empty), every k-th one.
@@ -71,8 +71,8 @@ bool normalsAgree(const glm::dvec3& a, const glm::dvec3& b, double orientation, 
 // carries it on instead. (The same rule the other way round, target samples against the guide's border, made
 // Suggest fail with roughly clicked anchors on the demo face: UserGuideTour.)
 std::vector<Pair> pairUp(const MeshIndex& target, const std::vector<Sample>& guide, const Mapped& mapped,
-                         const std::vector<Sample>& targetSamples, const std::vector<int>* matched,
-                         double orientation, double cosine)
+                         const std::vector<Sample>& targetSamples, const std::vector<int>* matched, double orientation,
+                         double cosine)
 {
     std::vector<Pair> pairs;
     pairs.reserve(guide.size() + targetSamples.size());
@@ -106,9 +106,8 @@ std::vector<Pair> pairUp(const MeshIndex& target, const std::vector<Sample>& gui
                 continue;
             wanted = int(it - matched->begin());
         }
-        const PointTree::Hit hit = tree.nearest(glm::vec3(t.position), [&](int i) {
-            return wanted < 0 || guide[std::size_t(i)].surface == wanted;
-        });
+        const PointTree::Hit hit = tree.nearest(
+            glm::vec3(t.position), [&](int i) { return wanted < 0 || guide[std::size_t(i)].surface == wanted; });
         if (!hit.found() || !normalsAgree(mapped.normals[std::size_t(hit.index)], t.normal, orientation, cosine))
             continue;
 
@@ -463,8 +462,8 @@ SurfaceRegistration registerSurfaces(const MeshIndex& guide, const MeshIndex& ta
     for (const SurfaceMatch& m : matches)
         r.m_matched.push_back(m.target);
 
-    LevelData data{target, guideSamples, targetSamples, r.m_matched, held, mapAffine(guideSamples, affine), {},
-                   faceSize, orientation};
+    LevelData data{target, guideSamples, targetSamples, r.m_matched, held, mapAffine(guideSamples, affine),
+                   {},     faceSize,     orientation};
     for (const WeightedPair& a : held)
         data.anchorBase.push_back(affine.apply(a.from));
     for (const RegistrationOptions::Level& level : options.levels) {
@@ -475,8 +474,8 @@ SurfaceRegistration registerSurfaces(const MeshIndex& guide, const MeshIndex& ta
             p += field.apply(p);
         r.m_fields.push_back(std::move(field));
     }
-    const std::vector<Pair> last = pairUp(target, guideSamples, data.base, targetSamples, &r.m_matched, orientation,
-                                          options.normalCosine);
+    const std::vector<Pair> last =
+        pairUp(target, guideSamples, data.base, targetSamples, &r.m_matched, orientation, options.normalCosine);
     double sum = 0.0;
     for (const Pair& p : last) {
         if (!p.fromGuide)

@@ -42,8 +42,8 @@ struct RegistrationOptions {
     double affineStiffness = 0.02;
     // The anchors' share of the total weight in the affine and in the non-rigid stage (at weight 1 each). In the
     // second, anchors of weight 1 count only heldAnchorFactor (0: not at all; 0.1 measured no better): one is
-    // met exactly by the warp that SuggestionEngine lays over the registration, and a misplaced one must show there as a warp shift rather
-    // than bend the registered surfaces onto itself.
+    // met exactly by the warp that SuggestionEngine lays over the registration, and a misplaced one must show there as
+    // a warp shift rather than bend the registered surfaces onto itself.
     double anchorShare = 0.5;
     double nonRigidAnchorShare = 0.2;
     double heldAnchorFactor = 0.0;  // what an anchor of weight 1 counts in the non-rigid stage (see above)

@@ -13,10 +13,7 @@ bool among(const std::vector<std::string_view>& names, std::string_view a)
 
 }  // namespace
 
-bool Arguments::flag(std::string_view name) const
-{
-    return std::find(flags.begin(), flags.end(), name) != flags.end();
-}
+bool Arguments::flag(std::string_view name) const { return std::find(flags.begin(), flags.end(), name) != flags.end(); }
 
 const std::string* Arguments::value(std::initializer_list<std::string_view> names) const
 {
@@ -33,8 +30,7 @@ std::string Arguments::valueOr(std::initializer_list<std::string_view> names) co
 }
 
 std::optional<Arguments> readArguments(std::span<const std::string_view> args, const ArgumentSpec& spec,
-                                       const CommandText& command, std::ostream& out, std::ostream& err,
-                                       int& exitCode)
+                                       const CommandText& command, std::ostream& out, std::ostream& err, int& exitCode)
 {
     const auto mistake = [&](const std::string& message) {
         err << "fdptool " << command.name << ": " << message << "\n" << command.usage;

@@ -14,11 +14,11 @@
 namespace fdp::cli {
 
 struct ArgumentSpec {
-    std::vector<std::string_view> flags;    // options without a value
-    std::vector<std::string_view> valued;   // options followed by a value
+    std::vector<std::string_view> flags;   // options without a value
+    std::vector<std::string_view> valued;  // options followed by a value
     std::size_t maxInputs = 1;
-    std::string_view extra;                 // the message for one input too many, after the input
-    bool dashIsInput = true;                // a lone '-' is an input (standard input or output), not an option
+    std::string_view extra;   // the message for one input too many, after the input
+    bool dashIsInput = true;  // a lone '-' is an input (standard input or output), not an option
 };
 
 struct Arguments {
@@ -44,7 +44,6 @@ struct CommandText {
 // The arguments; or nullopt when the command is to exit at once with `exitCode`: 0 after printing the usage to
 // `out` for --help, 2 after printing "fdptool NAME: MISTAKE" and the usage to `err`.
 std::optional<Arguments> readArguments(std::span<const std::string_view> args, const ArgumentSpec& spec,
-                                       const CommandText& command, std::ostream& out, std::ostream& err,
-                                       int& exitCode);
+                                       const CommandText& command, std::ostream& out, std::ostream& err, int& exitCode);
 
 }  // namespace fdp::cli

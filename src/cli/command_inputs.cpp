@@ -110,7 +110,6 @@ std::vector<image::TextureImage> loadTextures(const vrml::Scene& scene, std::str
     return textures;
 }
 
-
 std::optional<GuideInput> loadGuide(const std::string& path, std::string_view command, std::ostream& err)
 {
     std::optional<vrml::Scene> scene = loadModel(path, err);

@@ -35,8 +35,8 @@ int runConvert(std::span<const std::string_view> args, std::ostream& out, std::o
         return 2;
     };
     int exitCode = 0;
-    const std::optional<Arguments> read = readArguments(
-        args, {{"--gzip"}, {"-o"}, 1, "give one input model", false}, {"convert", kConvertUsage}, out, err, exitCode);
+    const std::optional<Arguments> read = readArguments(args, {{"--gzip"}, {"-o"}, 1, "give one input model", false},
+                                                        {"convert", kConvertUsage}, out, err, exitCode);
     if (!read)
         return exitCode;
     const std::string input = read->input(0), output = read->valueOr({"-o"});

@@ -89,9 +89,8 @@ bool writeResult(const detect::Placement& placement, const FdpFile& partial, con
     result.upperLip = partial.upperLip;
     result.lowerLip = partial.lowerLip;
     result.surfaces = surfaceRecords(geometry);
-    result.headerRest = partial.headerRest.empty()
-                            ? std::filesystem::path(model).filename().string() + " 0 0 0 0 0 0"
-                            : partial.headerRest;
+    result.headerRest = partial.headerRest.empty() ? std::filesystem::path(model).filename().string() + " 0 0 0 0 0 0"
+                                                   : partial.headerRest;
     std::string error;
     if (writeFdpFile(result, output, &error))
         return true;

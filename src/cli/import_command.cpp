@@ -40,9 +40,9 @@ int runImport(std::span<const std::string_view> args, std::ostream& out, std::os
         return 2;
     };
     int exitCode = 0;
-    const std::optional<Arguments> read = readArguments(
-        args, {{}, {"--format", "-o"}, 2, "give one model and one input file"}, {"import", kImportUsage}, out, err,
-        exitCode);
+    const std::optional<Arguments> read =
+        readArguments(args, {{}, {"--format", "-o"}, 2, "give one model and one input file"}, {"import", kImportUsage},
+                      out, err, exitCode);
     if (!read)
         return exitCode;
     const std::vector<std::string>& inputs = read->inputs;

@@ -195,8 +195,7 @@ render::Camera framingCamera(const vrml::Scene& scene, const RenderRequest& r)
 // Draws one whole frame off-screen. Returns an empty image (with `error` set when a context or renderer could not
 // be made) when it was not rendered.
 image::TextureImage renderOffscreen(const vrml::Scene& scene, std::span<const image::TextureImage> textures,
-                                     const RenderRequest& r, std::span<const render::Marker> markers,
-                                     std::string& error)
+                                    const RenderRequest& r, std::span<const render::Marker> markers, std::string& error)
 {
     image::TextureImage frame;
     auto context = render::OsMesaContext::create(r.width, r.height, &error);

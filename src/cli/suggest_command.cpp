@@ -66,9 +66,9 @@ int runSuggest(std::span<const std::string_view> args, std::ostream& out, std::o
         return 2;
     };
     int exitCode = 0;
-    const std::optional<Arguments> read = readArguments(
-        args, {{}, {"-o", "--output", "--guide", "--fdp"}, 1, "give one model"}, {"suggest", kSuggestUsage}, out, err,
-        exitCode);
+    const std::optional<Arguments> read =
+        readArguments(args, {{}, {"-o", "--output", "--guide", "--fdp"}, 1, "give one model"},
+                      {"suggest", kSuggestUsage}, out, err, exitCode);
     if (!read)
         return exitCode;
     const std::string model = read->input(0);
@@ -127,8 +127,7 @@ int runSuggest(std::span<const std::string_view> args, std::ostream& out, std::o
     }
     out << "suggested " << suggestions.points.size() << " points (" << suggestions.lowConfidenceCount()
         << " of low confidence) from " << partial.points.size() << " accepted, "
-        << alignmentText(suggestions.alignedFrom) << "\nguide face " << guidePath << "\nwrote " << output
-        << '\n';
+        << alignmentText(suggestions.alignedFrom) << "\nguide face " << guidePath << "\nwrote " << output << '\n';
     return 0;
 }
 

@@ -164,9 +164,8 @@ public:
     Search(const vrml::Scene& scene, std::span<const image::TextureImage> textures, const LandmarkModel& model,
            const SearchOptions& options, std::string* error)
         : m_scene(scene), m_textures(textures), m_model(model), m_options(options), m_error(error),
-          m_bounds(scene.bounds(true)),
-          m_textured(std::any_of(scene.surfaces.begin(), scene.surfaces.end(),
-                                 [](const vrml::Surface& s) { return s.hasTexture; })),
+          m_bounds(scene.bounds(true)), m_textured(std::any_of(scene.surfaces.begin(), scene.surfaces.end(),
+                                                               [](const vrml::Surface& s) { return s.hasTexture; })),
           m_steps(int(searchOrientations().size()) + options.closeUpRounds * (m_textured ? 2 : 1))
     {
         m_out.tried = describeTried(0, false);
@@ -285,8 +284,7 @@ private:
         m_out.left = frame->left;
         for (const LandmarkPoint& p : landmarkPoints()) {
             const glm::vec2 pixel = meanOf(m_out.face, p.landmarks);
-            const std::optional<glm::vec3> at =
-                m_close->surfacePoint(pixel, p.tag == LandmarkTag::Silhouette ? 10 : 3);
+            const std::optional<glm::vec3> at = m_close->surfacePoint(pixel, p.tag == LandmarkTag::Silhouette ? 10 : 3);
             if (!at)
                 continue;
             m_out.hits.push_back({p.id, *at, m_close->ray(pixel), p.tag, p.pupil, !m_close->surfacePoint(pixel, 0)});
@@ -343,8 +341,8 @@ std::vector<std::uint8_t> drawLandmarks(const FaceSearch& search)
     for (const LandmarkPoint& p : landmarkPoints())
         for (int i : p.landmarks)
             colours[std::size_t(i)] = p.tag == LandmarkTag::Definition ? std::array<std::uint8_t, 3>{60, 220, 90}
-                                      : p.tag == LandmarkTag::Near ? std::array<std::uint8_t, 3>{250, 210, 40}
-                                                                   : std::array<std::uint8_t, 3>{255, 140, 40};
+                                      : p.tag == LandmarkTag::Near     ? std::array<std::uint8_t, 3>{250, 210, 40}
+                                                                       : std::array<std::uint8_t, 3>{255, 140, 40};
     const int r = std::max(2, size / 250);
     for (std::size_t i = 0; i < 68; ++i) {
         const int cx = int(f.points[i].x), cy = int(f.points[i].y);

@@ -28,10 +28,10 @@ struct Scene;
 namespace fdp::detect {
 
 struct SearchOptions {
-    int searchSize = 400;    // pixels of the views that look for the face
-    int closeUpSize = 800;   // pixels of the close-ups
-    int closeUpRounds = 2;   // close-ups, each framed on the previous one's face
-    double threshold = -0.6; // the detector's score to count as a face
+    int searchSize = 400;     // pixels of the views that look for the face
+    int closeUpSize = 800;    // pixels of the close-ups
+    int closeUpRounds = 2;    // close-ups, each framed on the previous one's face
+    double threshold = -0.6;  // the detector's score to count as a face
     // A face this clear in a search view ends the search (the first views are those of common exports).
     double clearScore = 0.6;
     // The close-up's framing: this times the eyes-to-chin distance fills a third of its height.
@@ -56,7 +56,7 @@ struct LandmarkHit {
 struct FaceSearch {
     bool found = false;
     bool cancelled = false;
-    std::string tried;      // what was tried, for the message when nothing was found
+    std::string tried;  // what was tried, for the message when nothing was found
     int viewsDrawn = 0;
     // The close-up kept: its camera, shading, picture and detection.
     render::Camera camera;

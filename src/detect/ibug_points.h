@@ -21,7 +21,7 @@ struct LandmarkPoint {
     FeaturePointId id;
     std::vector<int> landmarks;  // the point is at the mean of these (0-based iBUG indices)
     LandmarkTag tag = LandmarkTag::Definition;
-    bool pupil = false;          // the eye's centre, taken onto the eyeball behind the lids
+    bool pupil = false;  // the eye's centre, taken onto the eyeball behind the lids
 };
 
 // Every point the markup gives, in catalogue order.

@@ -105,9 +105,8 @@ std::vector<FaceLandmarks> LandmarkModel::find(const GreyImage& image, double th
             f.points[i] = {float(shape.part(i).x()) + 0.5f, float(shape.part(i).y()) + 0.5f};
         faces.push_back(f);
     }
-    std::sort(faces.begin(), faces.end(), [](const FaceLandmarks& a, const FaceLandmarks& b) {
-        return a.score > b.score;
-    });
+    std::sort(faces.begin(), faces.end(),
+              [](const FaceLandmarks& a, const FaceLandmarks& b) { return a.score > b.score; });
     return faces;
 }
 

@@ -29,8 +29,9 @@ namespace fdp::detect {
 class OffscreenView {
 public:
     // `scene` and `textures` must outlive the view. Null with `error` set when no GL context can be made.
-    static std::unique_ptr<OffscreenView> create(const vrml::Scene& scene, std::span<const image::TextureImage> textures,
-                                                 int size, std::string* error);
+    static std::unique_ptr<OffscreenView> create(const vrml::Scene& scene,
+                                                 std::span<const image::TextureImage> textures, int size,
+                                                 std::string* error);
     ~OffscreenView();
 
     // Draws the model from `camera` in `mode` (a square image of the view's size) and keeps the frame.

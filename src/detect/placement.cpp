@@ -60,7 +60,8 @@ FdpFile Placement::toFdpFile() const
 
 const PlacedPoint* Placement::find(FeaturePointId id) const
 {
-    const auto it = std::find_if(points.begin(), points.end(), [&](const PlacedPoint& p) { return p.point.id() == id; });
+    const auto it =
+        std::find_if(points.begin(), points.end(), [&](const PlacedPoint& p) { return p.point.id() == id; });
     return it == points.end() ? nullptr : &*it;
 }
 
@@ -103,8 +104,8 @@ std::vector<assist::WeightedAnchor> weightedAnchors(const assist::SuggestionEngi
     }
     std::vector<assist::SurfaceMatch> surfaces;
     if (const std::optional<assist::Similarity> s = assist::fitSimilarity(from, to))
-        surfaces =
-            assist::matchSurfaces(engine.guide(), target, [&](const glm::dvec3& p) { return s->apply(p); }, wanted);
+        surfaces = assist::matchSurfaces(
+            engine.guide(), target, [&](const glm::dvec3& p) { return s->apply(p); }, wanted);
     std::vector<assist::WeightedAnchor> weighted;
     for (const Anchor& a : anchors) {
         const int surface = a.guideSurface >= 0 && std::size_t(a.guideSurface) < surfaces.size()
@@ -144,8 +145,8 @@ Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& 
     for (const assist::Suggestion& s : out.suggestions.points) {
         PlacedPoint p;
         p.point = s.toFeaturePoint();
-        const auto hit = std::find_if(search.hits.begin(), search.hits.end(),
-                                      [&](const LandmarkHit& h) { return h.id == s.id; });
+        const auto hit =
+            std::find_if(search.hits.begin(), search.hits.end(), [&](const LandmarkHit& h) { return h.id == s.id; });
         const bool steered = hit != search.hits.end() && tagWeight(hit->tag) >= options.anchorWeight;
         p.source = steered ? PointSource::Landmark : PointSource::Guide;
         p.confidence = s.confidence;

@@ -26,7 +26,7 @@ struct PlacedPoint {
     PointSource source = PointSource::Guide;
     float confidence = 0.0f;  // 0..1
     bool lowConfidence = true;
-    std::string reason;       // why the confidence is what it is, for the artist ("landmark on the silhouette")
+    std::string reason;  // why the confidence is what it is, for the artist ("landmark on the silhouette")
 };
 
 struct AbsentPoint {

@@ -19,14 +19,9 @@ FeaturePointId firstStandardPoint() { return standardFeaturePoints().front().id;
 }  // namespace
 
 Document::Document(QObject* parent)
-    : QObject(parent),
-      m_undo(new QUndoStack(this)),
-      m_lips(new LipSession(this)),
-      m_current(firstStandardPoint()),
-      m_order(standardOrder()),
-      m_profile(PointProfile::allStandard())
-{
-}
+    : QObject(parent), m_undo(new QUndoStack(this)), m_lips(new LipSession(this)), m_current(firstStandardPoint()),
+      m_order(standardOrder()), m_profile(PointProfile::allStandard())
+{}
 
 Document::~Document() = default;
 
@@ -118,8 +113,8 @@ QString Document::defaultPointsPath(const QString& modelPath)
 namespace {
 
 // Suffixes of the models fdpedit opens, most specific first.
-constexpr const char* kModelSuffixes[] = {".wrl.gz", ".wrz", ".wrl", ".vrml.gz", ".vrml", ".obj", ".gltf",
-                                          ".glb",    ".fbx", ".dae", ".ply",      ".stl"};
+constexpr const char* kModelSuffixes[] = {".wrl.gz", ".wrz", ".wrl", ".vrml.gz", ".vrml", ".obj",
+                                          ".gltf",   ".glb", ".fbx", ".dae",     ".ply",  ".stl"};
 
 QString existingModel(const QDir& dir, const QString& name)
 {

@@ -60,7 +60,7 @@ struct FaceSurface {
     std::vector<std::vector<std::uint32_t>> texCoordFaces;
     glm::vec3 diffuseColor{0.8f};
     std::string textureUrl;  // an ImageTexture url, empty for none
-    bool closed = false;  // every edge shared by two faces (written as solid TRUE)
+    bool closed = false;     // every edge shared by two faces (written as solid TRUE)
 };
 
 // An MPEG-4 feature point as the generator placed it: all 84 (groups 2 to 11), each on a vertex of its own,

@@ -26,7 +26,8 @@ float fibres(float angle)
     float amplitude = 0.5f;
     for (int octave = 0; octave < 4; ++octave) {
         const float frequency = float(23 << octave);
-        v += amplitude * std::sin(angle * frequency + float(octave) * 1.7f + std::sin(angle * float(5 + octave)) * 2.0f);
+        v +=
+            amplitude * std::sin(angle * frequency + float(octave) * 1.7f + std::sin(angle * float(5 + octave)) * 2.0f);
         amplitude *= 0.5f;
     }
     return 0.5f + 0.5f * v;  // about 0..1

@@ -342,9 +342,10 @@ float LipFrame::depth(const glm::vec3& p) const { return glm::dot(p - origin, z)
 
 int LipClassification::indexOf(int surface, int vertex) const
 {
-    const auto it = std::lower_bound(
-        vertices.begin(), vertices.end(), VertexRef{surface, vertex},
-        [](const LipVertexClass& c, const VertexRef& key) { return VertexRef{c.surface, c.vertex} < key; });
+    const auto it = std::lower_bound(vertices.begin(), vertices.end(), VertexRef{surface, vertex},
+                                     [](const LipVertexClass& c, const VertexRef& key) {
+                                         return VertexRef{c.surface, c.vertex} < key;
+                                     });
     return it != vertices.end() && it->surface == surface && it->vertex == vertex ? int(it - vertices.begin()) : -1;
 }
 

@@ -182,8 +182,7 @@ private:
         const auto it = m_shift.find(item.oldSurface);
         const long expected = long(item.oldVertex) + (it == m_shift.end() ? 0 : it->second);
         const auto rank = [&](const VertexRef& c) {
-            return std::make_tuple(!onRecordedSurface(item, c.surface),
-                                   m_claimed[item.claims].count(c) != 0,
+            return std::make_tuple(!onRecordedSurface(item, c.surface), m_claimed[item.claims].count(c) != 0,
                                    item.positionOnly ? 0 : std::abs(c.surface - item.oldSurface),
                                    item.positionOnly ? 0 : std::labs(long(c.vertex) - expected), c.surface, c.vertex);
         };

@@ -391,8 +391,8 @@ GpuMesh uploadDecoration(const GladGLContext& gl, const vrml::Decoration& d)
 void destroy(const GladGLContext& gl, GpuMesh& mesh)
 {
     // glDelete* ignores the name 0, so objects never created need no check.
-    const GLuint buffers[] = {mesh.triangleVbo, mesh.triangleIbo, mesh.coarseIbo, mesh.positionVbo, mesh.colorVbo,
-                              mesh.edgeIbo};
+    const GLuint buffers[] = {mesh.triangleVbo, mesh.triangleIbo, mesh.coarseIbo,
+                              mesh.positionVbo, mesh.colorVbo,    mesh.edgeIbo};
     gl.DeleteBuffers(GLsizei(std::size(buffers)), buffers);
     const GLuint arrays[] = {mesh.triangleVao, mesh.coarseVao, mesh.pointVao, mesh.edgeVao};
     gl.DeleteVertexArrays(GLsizei(std::size(arrays)), arrays);

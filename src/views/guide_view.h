@@ -87,7 +87,7 @@ private:
     bool m_ready = false;
     bool m_held = false;
     bool m_loadWaiting = false;  // setGuideFace came while held
-    bool m_aimed = false;  // the camera was aimed at a point once (the first shot jumps)
+    bool m_aimed = false;        // the camera was aimed at a point once (the first shot jumps)
     std::optional<FeaturePointId> m_point;
     std::optional<GuideShot> m_shot;
     CameraPose m_from;

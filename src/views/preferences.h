@@ -17,7 +17,7 @@ struct Preferences {
     QColor lipUpperColor{64, 153, 255};
     QColor lipLowerColor{255, 115, 51};
     QColor lipDoubtfulColor{255, 38, 191};
-    double markerSize = 9.0;   // device-independent pixels
+    double markerSize = 9.0;  // device-independent pixels
     // Markers nearer or farther than those in the middle of the view are drawn larger or smaller, down to and up to
     // these percentages of markerSize (render::MarkerStyle::depthScaling).
     bool markerDepthScaling = true;

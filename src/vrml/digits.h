@@ -39,7 +39,7 @@ inline int leadingDigits8(const char* s, std::uint64_t& value)
     return n;
 }
 
-constexpr std::uint64_t kPow10[] = {1ULL,         10ULL,         100ULL,         1000ULL,        10000ULL,
-                                    100000ULL,    1000000ULL,    10000000ULL,    100000000ULL};
+constexpr std::uint64_t kPow10[] = {1ULL,      10ULL,      100ULL,      1000ULL,     10000ULL,
+                                    100000ULL, 1000000ULL, 10000000ULL, 100000000ULL};
 
 }  // namespace fdp::vrml::digits

@@ -25,11 +25,11 @@ public:
 // A piece of the stream, read into a buffer that keeps `front` bytes free before the data, so that the tail of
 // the previous window can be put in front of it without moving the piece.
 struct Piece {
-    std::vector<char> buffer;   // front + piece size
-    std::size_t size = 0;       // bytes read, from buffer.data() + front on
-    bool end = false;           // the stream ends after these bytes (or failed: then `error` says why)
+    std::vector<char> buffer;  // front + piece size
+    std::size_t size = 0;      // bytes read, from buffer.data() + front on
+    bool end = false;          // the stream ends after these bytes (or failed: then `error` says why)
     std::string error;
-    std::uint64_t position = 0; // ByteStream::position() after this piece was read
+    std::uint64_t position = 0;  // ByteStream::position() after this piece was read
 
     const char* data(std::size_t front) const { return buffer.data() + front; }
 };

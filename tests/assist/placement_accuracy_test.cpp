@@ -89,11 +89,11 @@ protected:
                 face.push_back(e);
                 // FDP_ASSIST_DEBUG=1 lists the points off by more than 3%.
                 if (std::getenv("FDP_ASSIST_DEBUG") && e > 3.0)
-                    std::printf("  %s %.1f%% conf %.2f warp %.3f snap %.3f surf %d/%.2f anchor %.2f residual %.3f "
-                                "doubt %d\n",
-                                formatFeaturePointId(p.id).c_str(), e, p.confidence, p.warpShift, p.snapDistance,
-                                p.vertex.surface, p.surfaceMatch, p.anchorDistance, p.surfaceResidual,
-                                int(p.doubt));
+                    std::printf(
+                        "  %s %.1f%% conf %.2f warp %.3f snap %.3f surf %d/%.2f anchor %.2f residual %.3f "
+                        "doubt %d\n",
+                        formatFeaturePointId(p.id).c_str(), e, p.confidence, p.warpShift, p.snapDistance,
+                        p.vertex.surface, p.surfaceMatch, p.anchorDistance, p.surfaceResidual, int(p.doubt));
                 if (e > worstError) {
                     worstError = e;
                     worst = formatFeaturePointId(p.id);

@@ -123,8 +123,8 @@ TEST(Registration, PosesAndProportionsWithNoneThreeOrSixAnchors)
         std::sort(errors.begin(), errors.end());
         const double median = errors[errors.size() / 2];
         p90[a] = errors[std::size_t(0.9 * double(errors.size()))];
-        std::printf("[poses x proportions, %zu anchors] %zu points: median %.2f%%, p90 %.2f%%\n",
-                    anchorSets[a].size(), errors.size(), median, p90[a]);
+        std::printf("[poses x proportions, %zu anchors] %zu points: median %.2f%%, p90 %.2f%%\n", anchorSets[a].size(),
+                    errors.size(), median, p90[a]);
         EXPECT_LT(median, 2.0);
         EXPECT_LT(p90[a], 5.0);
     }

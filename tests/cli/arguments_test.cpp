@@ -37,13 +37,11 @@ TEST_P(ArgumentsTest, MistakesAreRefusedInTheSameWords)
 
     const ToolRun noValue = runFdptool(command + " " + c.inputs + " " + c.valued);
     EXPECT_EQ(noValue.exitCode, 2);
-    EXPECT_NE(noValue.out.find(prefix + "option '" + c.valued + "' needs a value\n"), std::string::npos)
-        << noValue.out;
+    EXPECT_NE(noValue.out.find(prefix + "option '" + c.valued + "' needs a value\n"), std::string::npos) << noValue.out;
 
     const ToolRun extra = runFdptool(command + " " + c.inputs + " one-more.wrl");
     EXPECT_EQ(extra.exitCode, 2);
-    EXPECT_NE(extra.out.find(prefix + "'one-more.wrl' is extra: " + c.extra + "\n"), std::string::npos)
-        << extra.out;
+    EXPECT_NE(extra.out.find(prefix + "'one-more.wrl' is extra: " + c.extra + "\n"), std::string::npos) << extra.out;
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -48,8 +48,8 @@ protected:
     // A generated face in `pose` ("X,Y,Z" degrees) and its answer.
     static FdpFile makeFace(const std::string& name, int variant, const std::string& pose)
     {
-        const ToolRun made = runFdptool("make-face -o " + quoted(dir / (name + ".wrl")) + " --vertices 6000 --variant " +
-                                        std::to_string(variant) + " --rotate " + pose);
+        const ToolRun made = runFdptool("make-face -o " + quoted(dir / (name + ".wrl")) +
+                                        " --vertices 6000 --variant " + std::to_string(variant) + " --rotate " + pose);
         EXPECT_EQ(made.exitCode, 0) << made.out;
         return readFdpFile((dir / (name + ".fdp")).string()).file;
     }
@@ -92,7 +92,8 @@ TEST_P(FdptoolDetectPose, FindsTheFaceAndKeepsLeftAndRight)
 {
     const std::string name = GetParam().name;
     const FdpFile truth = makeFace(name, 3, GetParam().rotation);
-    const ToolRun r = runFdptool("detect " + quoted(dir / (name + ".wrl")) + " -o " + quoted(dir / (name + "-out.fdp")));
+    const ToolRun r =
+        runFdptool("detect " + quoted(dir / (name + ".wrl")) + " -o " + quoted(dir / (name + "-out.fdp")));
     ASSERT_EQ(r.exitCode, 0) << r.out;
     EXPECT_NE(r.out.find("face found (detector score "), std::string::npos) << r.out;
     const ReadResult out = readFdpFile((dir / (name + "-out.fdp")).string());

@@ -56,7 +56,7 @@ TEST(FdptoolRematch, AddedVerticesReindexEveryPointAndExitZero)
     ASSERT_NE(written.file.find({8, 3}), nullptr);
     EXPECT_EQ(written.file.find({8, 3})->vertex, 11);
     EXPECT_EQ(written.file.find({3, 5})->vertex, 2);
-    EXPECT_EQ(written.file.surfaces.size(), 6u);  // the current model's layout is recorded
+    EXPECT_EQ(written.file.surfaces.size(), 6u);          // the current model's layout is recorded
     EXPECT_EQ(written.file.surfaces[0].vertexCount, 27);  // 2 + 22 points + 3 added
     EXPECT_EQ(written.file.headerRest, "face-points 0 0 0 0 0 0");
 

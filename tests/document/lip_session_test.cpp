@@ -167,8 +167,9 @@ TEST_F(LipSessionTest, ALiveReloadKeepsLipModeOnTheNewLipsAndUndoGivesTheOldList
     QFile original(dir->filePath("face.wrl"));
     ASSERT_TRUE(original.open(QIODevice::ReadOnly));
     QByteArray text = original.readAll();
-    text.insert(text.indexOf("\n") + 1, "Shape { geometry IndexedFaceSet { coord Coordinate { point [ 0 1 0, 1 1 0, "
-                                        "0 2 0 ] } coordIndex [ 0 1 2 -1 ] } }\n");
+    text.insert(text.indexOf("\n") + 1,
+                "Shape { geometry IndexedFaceSet { coord Coordinate { point [ 0 1 0, 1 1 0, "
+                "0 2 0 ] } coordIndex [ 0 1 2 -1 ] } }\n");
     QTemporaryDir other;
     QFile reexported(other.filePath("face.wrl"));
     ASSERT_TRUE(reexported.open(QIODevice::WriteOnly));

@@ -147,7 +147,7 @@ TEST_F(DocumentReload, HiddenSurfacesAreKeptByName)
     QSignalSpy replaced(&document, &Document::sceneReplaced);
     bool reloadingDuringSignal = false;
     QObject::connect(&document, &Document::sceneReplaced, &document,
-            [&] { reloadingDuringSignal = document.isReloading(); });
+                     [&] { reloadingDuringSignal = document.isReloading(); });
     document.reloadModel(load(path));
     ASSERT_EQ(document.model()->scene.surfaces[0].name, "Tongue");
     EXPECT_TRUE(document.isSurfaceHidden(0));
@@ -286,13 +286,15 @@ TEST_F(Reloader, OpeningAnotherModelRetargetsTheWatch)
 
 TEST_F(Reloader, InlineFilesAreWatchedToo)
 {
-    writeFile(dir.filePath("tongue.wrl"), "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { coord Coordinate { "
-                                          "point [ 0 0 -1, 1 0 -1, 0 1 -1 ] } coordIndex [ 0 1 2 -1 ] } }\n");
+    writeFile(dir.filePath("tongue.wrl"),
+              "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { coord Coordinate { "
+              "point [ 0 0 -1, 1 0 -1, 0 1 -1 ] } coordIndex [ 0 1 2 -1 ] } }\n");
     writeFile(path, gridVrml().substr(0, gridVrml().find("DEF Tongue")) + "Inline { url \"tongue.wrl\" }\n");
     document.setModel(load(path));
     ASSERT_EQ(document.surfaceCount(), 2);
-    writeFile(dir.filePath("tongue.wrl"), "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { coord Coordinate { "
-                                          "point [ 0 0 -1, 1 0 -1, 0 1 -1, 1 1 -1 ] } coordIndex [ 0 1 2 -1 ] } }\n");
+    writeFile(dir.filePath("tongue.wrl"),
+              "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { coord Coordinate { "
+              "point [ 0 0 -1, 1 0 -1, 0 1 -1, 1 1 -1 ] } coordIndex [ 0 1 2 -1 ] } }\n");
     ASSERT_TRUE(reloaded.wait(5000));
     EXPECT_EQ(document.model()->scene.surfaces[1].positions.size(), 4u);
 }

@@ -110,10 +110,10 @@ TEST(MakehumanTruth, LeftPointsLieOnThePlusXSideAndPairsAreMirrorImages)
         const FeaturePointInfo& info = *findFeaturePoint(p.id());
         const std::string id = formatFeaturePointId(p.id());
         switch (info.side) {
-        case FaceSide::Left: EXPECT_GT(p.position.x, midline + 0.002) << id; break;
-        case FaceSide::Right: EXPECT_LT(p.position.x, midline - 0.002) << id; break;
-        case FaceSide::Midline: EXPECT_NEAR(p.position.x, midline, 0.002) << id; break;  // teeth: up to 1.8 mm
-        case FaceSide::Unknown: ADD_FAILURE() << id << " is not a standard point"; break;
+            case FaceSide::Left: EXPECT_GT(p.position.x, midline + 0.002) << id; break;
+            case FaceSide::Right: EXPECT_LT(p.position.x, midline - 0.002) << id; break;
+            case FaceSide::Midline: EXPECT_NEAR(p.position.x, midline, 0.002) << id; break;  // teeth: up to 1.8 mm
+            case FaceSide::Unknown: ADD_FAILURE() << id << " is not a standard point"; break;
         }
         if (info.side != FaceSide::Left)
             continue;

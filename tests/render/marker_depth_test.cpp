@@ -211,7 +211,6 @@ protected:
     RenderSettings m_settings;
 };
 
-
 TEST_F(MarkerDepthImageTest, NearAndFarMarkersOfOneStyleAreDrawnAtDifferentSizes)
 {
     const std::vector<Marker> markers = nearAndFar();

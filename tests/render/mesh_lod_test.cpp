@@ -177,9 +177,9 @@ TEST(MeshLod, LeavesASurfaceAloneWhenCoarseningWouldGainLittle)
 TEST(MeshLod, SurvivesDamagedRenderMeshes)
 {
     vrml::Surface s = sphere(60, 120);
-    s.render.positionOf[5] = 1u << 30;                // a render vertex with no position
-    s.render.triangles[7].v[1] = 1u << 30;            // a corner past the render vertices
-    s.render.triangles[9] = {{3, 3, 3}};              // degenerate
+    s.render.positionOf[5] = 1u << 30;      // a render vertex with no position
+    s.render.triangles[7].v[1] = 1u << 30;  // a corner past the render vertices
+    s.render.triangles[9] = {{3, 3, 3}};    // degenerate
     const CoarseTriangles coarse = clusterSurface(s, 1'000, false);
     for (const std::uint32_t v : coarse.indices) {
         ASSERT_LT(v, s.render.positionOf.size());

@@ -158,7 +158,6 @@ protected:
     Camera m_camera;
 };
 
-
 RenderSettings withMode(RenderMode mode)
 {
     RenderSettings s;

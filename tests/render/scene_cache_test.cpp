@@ -95,7 +95,7 @@ TEST_F(SceneCacheTest, AFrameThatOnlyChangesTheMarkersReusesTheLayerAndLooksTheS
 
 TEST_F(SceneCacheTest, ReusedDepthStillHidesMarkersBehindTheMesh)
 {
-    settings.mode = RenderMode::Textured;  // materials' colours: the red square reads as red
+    settings.mode = RenderMode::Textured;                        // materials' colours: the red square reads as red
     markers = {{{0.0f, 0.0f, -0.2f}, MarkerKind::Defined, ""}};  // behind the red square
     const std::vector<std::uint8_t> first = frame();
     const std::vector<std::uint8_t> second = frame();
@@ -103,8 +103,8 @@ TEST_F(SceneCacheTest, ReusedDepthStillHidesMarkersBehindTheMesh)
     EXPECT_TRUE(first == second);
     const std::size_t middle = (std::size_t(kSize / 2) * kSize + kSize / 2) * 4;
     EXPECT_GT(int(second[middle]), 150) << "the middle shows the red square, not the hidden green marker";
-    EXPECT_LT(int(second[middle + 1]), 80) << int(second[middle]) << " " << int(second[middle + 1]) << " "
-                                            << int(second[middle + 2]);
+    EXPECT_LT(int(second[middle + 1]), 80)
+        << int(second[middle]) << " " << int(second[middle + 1]) << " " << int(second[middle + 2]);
 }
 
 TEST_F(SceneCacheTest, EverythingThatChangesTheMeshesDrawsThemAgain)

@@ -86,8 +86,9 @@ TEST(VertexLayout, RgbTextureReplacesTheColorNode)
 {
     // Left half blue, right half green (8 texels, so linear filtering keeps a quarter of the square pure on each
     // side): green on the right only if the texture coordinates are read from their place.
-    const std::string texture = kMaterial + " texture PixelTexture { image 8 1 3 0x0000FF 0x0000FF 0x0000FF "
-                                            "0x0000FF 0x00FF00 0x00FF00 0x00FF00 0x00FF00 }";
+    const std::string texture = kMaterial +
+                                " texture PixelTexture { image 8 1 3 0x0000FF 0x0000FF 0x0000FF "
+                                "0x0000FF 0x00FF00 0x00FF00 0x00FF00 0x00FF00 }";
     const std::string text = square(texture, kRed + kTexCoords);
     std::string error;
     auto context = OsMesaContext::create(kSize, kSize, &error);

@@ -176,8 +176,7 @@ TEST_F(LiveReload, HalfWrittenKeepsTheOldModelThenTheWholeFileIsRead)
     ASSERT_TRUE(failed.wait(10000));
     EXPECT_EQ(document->surfaceCount(), 7) << "the model read before stays on screen";
     EXPECT_EQ(document->point(k8_3)->surface, 0);
-    EXPECT_EQ(messages().filter("changed on disk but cannot be read").size(), 1)
-        << messages().join("\n").toStdString();
+    EXPECT_EQ(messages().filter("changed on disk but cannot be read").size(), 1) << messages().join("\n").toStdString();
     EXPECT_TRUE(window->statusBar()->currentMessage().contains("cannot be read yet"));
 
     write(path, whole);

@@ -359,10 +359,12 @@ TEST(Loader, BadFacesAreSkippedWithWarningsAndTheRestLoads)
 TEST(Loader, AttributeIndicesOutOfRangeAreReportedOnce)
 {
     const auto warnings = [](const std::string& attributes, const std::string& coordIndex = "0 1 2 -1 0 2 3 -1") {
-        const LoadResult r = loadText("#VRML V2.0 utf8\nShape { geometry IndexedFaceSet {\n"
-                                      "coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0, 0 1 0 ] }\n"
-                                      "coordIndex [ " + coordIndex + " ]\n" + attributes + " } }",
-                                      "bad.wrl");
+        const LoadResult r = loadText(
+            "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet {\n"
+            "coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0, 0 1 0 ] }\n"
+            "coordIndex [ " +
+                coordIndex + " ]\n" + attributes + " } }",
+            "bad.wrl");
         EXPECT_TRUE(r.ok()) << messages(r);
         std::string text;
         for (const Diagnostic& d : r.diagnostics)
@@ -392,7 +394,8 @@ TEST(Loader, AttributeIndicesOutOfRangeAreReportedOnce)
     EXPECT_EQ(warnings(normals + "normalIndex [ 0 1 2 -1 0 2 1 -1 ] "
                                  "texCoord TextureCoordinate { point [ 0 0, 1 0, 1 1, 0 1 ] } "
                                  "color Color { color [ 1 0 0, 0 1 0 ] } colorPerVertex FALSE"),
-              "") << "all in range";
+              "")
+        << "all in range";
 }
 
 TEST(Loader, UseBombIsRefusedQuickly)

@@ -24,8 +24,7 @@ public:
     ScriptedStream(std::string text, std::size_t maxRead, std::size_t failAt = std::string::npos,
                    std::string failure = {})
         : m_text(std::move(text)), m_maxRead(maxRead), m_failAt(failAt), m_failure(std::move(failure))
-    {
-    }
+    {}
     long read(char* dst, std::size_t size, std::string& error) override
     {
         if (m_at >= m_failAt) {
@@ -87,8 +86,7 @@ TEST_P(ReadAheadTest, PiecesHoldTheStreamInOrderThenEnd)
 
 TEST_P(ReadAheadTest, AFailedReadEndsTheStreamWithItsReason)
 {
-    ReadAhead ahead(std::make_unique<ScriptedStream>(someText(1000), 5, 300, "the disk went away"), 64, 0,
-                    GetParam());
+    ReadAhead ahead(std::make_unique<ScriptedStream>(someText(1000), 5, 300, "the disk went away"), 64, 0, GetParam());
     std::size_t bytes = 0;
     Piece piece;
     do {
@@ -126,8 +124,8 @@ TEST_P(InputWindowTest, WindowsAlwaysHoldTheStreamsBytes)
 {
     const auto [pieceSize, front, maxRead, threaded] = GetParam();
     const std::string text = someText(5000) + std::string("\n0123456789") + someText(777);
-    auto input = Input::fromStream(std::make_unique<ScriptedStream>(text, maxRead), text.size(), pieceSize, front,
-                                   threaded);
+    auto input =
+        Input::fromStream(std::make_unique<ScriptedStream>(text, maxRead), text.size(), pieceSize, front, threaded);
     std::minstd_rand random(11);
     int refills = 0;
     while (!input->atEof()) {
@@ -164,10 +162,11 @@ INSTANTIATE_TEST_SUITE_P(Reading, InputWindowTest,
 // A model with every kind of token, comments and a multi-line string, and a mistake near its end.
 std::string modelText()
 {
-    std::string text = "#VRML V2.0 utf8\n# exported\nWorldInfo { title \"a title\\nover \\\"two\\\" lines\" }\n"
-                       "DEF Skin Transform { translation 0 0.5 -1e-2 children [\n"
-                       "  Shape { appearance Appearance { material Material { diffuseColor 0.8 0.6 0.5 } }\n"
-                       "    geometry IndexedFaceSet { coord Coordinate { point [\n";
+    std::string text =
+        "#VRML V2.0 utf8\n# exported\nWorldInfo { title \"a title\\nover \\\"two\\\" lines\" }\n"
+        "DEF Skin Transform { translation 0 0.5 -1e-2 children [\n"
+        "  Shape { appearance Appearance { material Material { diffuseColor 0.8 0.6 0.5 } }\n"
+        "    geometry IndexedFaceSet { coord Coordinate { point [\n";
     for (int i = 0; i < 400; ++i)
         text += "      " + std::to_string(i * 0.01) + " " + std::to_string(-i) + "," + std::to_string(i % 7) +
                 (i % 50 == 0 ? " # a comment inside the array\n" : "\n");
@@ -211,8 +210,8 @@ TEST(InputPieces, AModelParsesTheSameInAnyPiecesAsInOneWindow)
         const std::string expected = parseAndFlatten(*whole, expectedDiagnostics);
         for (const auto& [piece, front] : {std::pair{1, 0}, std::pair{7, 3}, std::pair{64, 64}, std::pair{4096, 0}}) {
             Diagnostics diagnostics;
-            auto input = Input::fromStream(std::make_unique<ScriptedStream>(text, 5), text.size(),
-                                           std::size_t(piece), std::size_t(front), true);
+            auto input = Input::fromStream(std::make_unique<ScriptedStream>(text, 5), text.size(), std::size_t(piece),
+                                           std::size_t(front), true);
             EXPECT_EQ(parseAndFlatten(*input, diagnostics), expected) << "pieces of " << piece;
             EXPECT_EQ(formatted(diagnostics), formatted(expectedDiagnostics)) << "pieces of " << piece;
         }
@@ -222,8 +221,8 @@ TEST(InputPieces, AModelParsesTheSameInAnyPiecesAsInOneWindow)
 TEST(InputPieces, AReadErrorIsReportedWithItsReasonAndPlace)
 {
     const std::string text = modelText();
-    auto input = Input::fromStream(std::make_unique<ScriptedStream>(text, 100, 2000, "the disk went away"),
-                                   text.size(), 256, 256, true);
+    auto input = Input::fromStream(std::make_unique<ScriptedStream>(text, 100, 2000, "the disk went away"), text.size(),
+                                   256, 256, true);
     Diagnostics diagnostics;
     EXPECT_EQ(parseAndFlatten(*input, diagnostics), "(no scene)");
     const std::string message = formatted(diagnostics);
