@@ -1,6 +1,7 @@
 // The .fdp writer: format, round trips (text and bit-exact floats) and the atomic save.
-
 #include "fdp/fdp_file.h"
+
+#include "../sys/temp_folder.h"
 
 #include <gtest/gtest.h>
 
@@ -36,34 +37,7 @@ std::string readText(const fs::path& path)
 
 void writeText(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
-// A fresh folder under the system temporary folder, removed at the end of the test.
-class TempFolder {
-public:
-    TempFolder()
-    {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        m_path = fs::temp_directory_path() / ("fdp-test-" + std::to_string(::getpid()) + "-" + info->name());
-        fs::remove_all(m_path);
-        fs::create_directories(m_path);
-    }
-    ~TempFolder()
-    {
-        std::error_code ec;
-        fs::permissions(m_path, fs::perms::owner_all, fs::perm_options::add, ec);
-        fs::remove_all(m_path, ec);
-    }
-    const fs::path& path() const { return m_path; }
-    std::vector<std::string> names() const
-    {
-        std::vector<std::string> out;
-        for (const auto& entry : fs::directory_iterator(m_path))
-            out.push_back(entry.path().filename().string());
-        return out;
-    }
-
-private:
-    fs::path m_path;
-};
+using testing_support::TempFolder;
 
 FdpFile sampleFile()
 {
