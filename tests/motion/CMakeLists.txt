@@ -1,0 +1,1 @@
+fdp_add_test_suite(motion_tests fdp_motion fdp_facegen fdp_vrml fdp_fdp)
