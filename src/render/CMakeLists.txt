@@ -24,6 +24,7 @@ add_library(fdp_render STATIC
   scene_pass.cpp
   shaders.cpp
   gpu_mesh.cpp
+  surface_pose.cpp
   mesh_lod.cpp
   marker_pass.cpp
   marker_depth.cpp

@@ -285,27 +285,72 @@ void uploadCoarseTriangles(const GladGLContext& gl, GpuMesh& mesh, const vrml::S
     gl.BindVertexArray(0);
 }
 
+namespace {
+
+// Writes render vertex i of `surface` in `layout`, its position taken from `positions` (the surface's own, or posed
+// ones of the same count) and its normal from `normals` (one per render vertex, or empty for none).
+struct SurfaceVertexWriter {
+    const vrml::Surface& surface;
+    VertexLayout layout;
+    std::span<const glm::vec3> positions;
+    std::span<const glm::vec3> normals;
+
+    void operator()(std::size_t i, char* v) const
+    {
+        const vrml::RenderMesh& r = surface.render;
+        const std::uint32_t p = r.positionOf[i];
+        const glm::vec3 pos = p < positions.size() ? positions[p] : glm::vec3(0.0f);
+        std::memcpy(v, &pos, sizeof pos);
+        const glm::vec3 normal = i < normals.size() ? normals[i] : glm::vec3(0.0f);
+        std::memcpy(v + sizeof pos, &normal, sizeof normal);
+        if (layout.texCoord)
+            std::memcpy(v + layout.texCoordOffset(), &r.texCoords[i], sizeof(glm::vec2));
+        if (layout.color)
+            std::memcpy(v + layout.colorOffset(), &r.colors[i], sizeof(glm::vec4));
+    }
+};
+
+std::span<const glm::vec3> ownNormals(const vrml::Surface& surface)
+{
+    const vrml::RenderMesh& r = surface.render;
+    return r.normals.size() == r.positionOf.size() ? std::span<const glm::vec3>(r.normals)
+                                                   : std::span<const glm::vec3>();
+}
+
+}  // namespace
+
+void rewriteSurfaceVertices(const GladGLContext& gl, GpuMesh& mesh, const vrml::Surface& surface,
+                            std::span<const glm::vec3> positions, std::span<const glm::vec3> renderNormals)
+{
+    const std::size_t n = surface.render.positionOf.size();
+    if (!mesh.triangleVbo || positions.size() != surface.positions.size())
+        return;
+    const VertexLayout layout = layoutOf(surface);
+    const SurfaceVertexWriter write{surface, layout, positions,
+                                    renderNormals.size() == n ? renderNormals : ownNormals(surface)};
+    const std::size_t stride = layout.stride();
+    gl.BindBuffer(GL_ARRAY_BUFFER, mesh.triangleVbo);
+    bufferFilledBy(gl, GL_ARRAY_BUFFER, n * stride, [&](char* out) {
+        for (std::size_t i = 0; i < n; ++i)
+            write(i, out + i * stride);
+    });
+    if (mesh.positionVbo) {
+        gl.BindBuffer(GL_ARRAY_BUFFER, mesh.positionVbo);
+        gl.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(positions.size() * sizeof(glm::vec3)), positions.data());
+    }
+    gl.BindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
 GpuMesh uploadSurface(const GladGLContext& gl, const vrml::Surface& surface, const TextureImage& image)
 {
     GpuMesh mesh;
     const vrml::RenderMesh& r = surface.render;
     const std::size_t n = r.positionOf.size();
     const bool hasUv = r.texCoords.size() == n;
-    const bool hasNormals = r.normals.size() == n;
     const VertexLayout layout = layoutOf(surface);
     mesh.hasColors = layout.color;
     const std::size_t positions = surface.positions.size();
-    const auto writeVertex = [&](std::size_t i, char* v) {
-        const std::uint32_t p = r.positionOf[i];
-        const glm::vec3 pos = p < positions ? surface.positions[p] : glm::vec3(0.0f);
-        std::memcpy(v, &pos, sizeof pos);
-        const glm::vec3 normal = hasNormals ? r.normals[i] : glm::vec3(0.0f);
-        std::memcpy(v + sizeof pos, &normal, sizeof normal);
-        if (layout.texCoord)
-            std::memcpy(v + layout.texCoordOffset(), &r.texCoords[i], sizeof(glm::vec2));
-        if (layout.color)
-            std::memcpy(v + layout.colorOffset(), &r.colors[i], sizeof(glm::vec4));
-    };
+    const SurfaceVertexWriter writeVertex{surface, layout, surface.positions, ownNormals(surface)};
     std::vector<std::uint32_t> kept;
     uploadTriangles(gl, mesh, layout, n, writeVertex, validTriangles(surface.renderTriangles(), n, kept));
     const bool hadColors = mesh.hasColors;

@@ -6,6 +6,8 @@
 
 #include <glm/vec3.hpp>
 
+#include <span>
+
 namespace fdp::vrml {
 struct Surface;
 struct Decoration;
@@ -47,5 +49,11 @@ void uploadCoarseTriangles(const GladGLContext& gl, GpuMesh& mesh, const vrml::S
 // Uploads a decoration: Triangles like a surface (edges from its triangles), Lines as edges, Points as points.
 GpuMesh uploadDecoration(const GladGLContext& gl, const vrml::Decoration& decoration);
 void destroy(const GladGLContext& gl, GpuMesh& mesh);
+// Rewrites an uploaded surface's vertices with `positions` (one per surface vertex) and `renderNormals` (one per
+// render vertex; empty: the surface's own normals), keeping its texture coordinates, colours and indices: the
+// triangles' buffer (which the coarse triangles share) and the edges' and points' positions. For posing
+// (surface_pose.h); `positions` must have the surface's vertex count.
+void rewriteSurfaceVertices(const GladGLContext& gl, GpuMesh& mesh, const vrml::Surface& surface,
+                            std::span<const glm::vec3> positions, std::span<const glm::vec3> renderNormals);
 
 }  // namespace fdp::render

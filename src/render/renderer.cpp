@@ -9,6 +9,7 @@
 #include "render_target.h"
 #include "scene_layer_cache.h"
 #include "scene_pass.h"
+#include "surface_pose.h"
 
 #include "vrml/scene.h"
 
@@ -49,6 +50,7 @@ struct Renderer::Impl {
     const vrml::Scene* scene = nullptr;
     std::vector<GpuMesh> surfaces;
     std::vector<GpuMesh> decorations;
+    SurfacePoses poses;
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};
     bool hasBounds = false;
 
@@ -74,6 +76,13 @@ struct Renderer::Impl {
     bool ensureFastTarget() { return fast.ensureSizedAs(gl, draw, 0); }
     void copyFrame(const RenderTarget& from, const RenderTarget& to);
     void clearScene();
+    // The meshes' vertices changed (a new scene, a pose): no kept layer shows them any more.
+    void geometryChanged()
+    {
+        ++sceneGeneration;
+        cache.invalidate();
+        refinement.reset();
+    }
 
     // The frame's steps, in order.
     void planFrame(Frame& frame, const Camera& camera, const Viewport& viewport, const RenderSettings& settings);
@@ -154,9 +163,8 @@ void Renderer::Impl::clearScene()
     scene = nullptr;
     hasBounds = false;
     sceneTriangles = 0;
-    ++sceneGeneration;
-    cache.invalidate();
-    refinement.reset();
+    poses.clear();
+    geometryChanged();
 }
 
 Renderer::Renderer() : m_impl(std::make_unique<Impl>()) {}
@@ -257,6 +265,28 @@ void Renderer::setScene(const vrml::Scene* scene, std::span<const TextureImage> 
     d.boundsMin = b.min;
     d.boundsMax = b.max;
 }
+
+bool Renderer::setSurfacePositions(int surface, std::span<const glm::vec3> positions)
+{
+    Impl& d = *m_impl;
+    if (d.released || !d.scene || surface < 0 || std::size_t(surface) >= d.surfaces.size() ||
+        std::size_t(surface) >= d.scene->surfaces.size())
+        return false;
+    const auto s = std::size_t(surface);
+    if (!d.poses.set(d.gl, d.surfaces[s], d.scene->surfaces[s], s, positions))
+        return false;
+    d.geometryChanged();
+    return true;
+}
+
+void Renderer::resetSurfacePositions()
+{
+    Impl& d = *m_impl;
+    if (!d.released && d.scene && d.poses.reset(d.gl, d.surfaces, *d.scene))
+        d.geometryChanged();
+}
+
+bool Renderer::posed() const { return m_impl->poses.any(); }
 
 void Renderer::render(const Camera& camera, const Viewport& viewport, const RenderSettings& settings,
                       std::span<const Marker> markers, unsigned framebuffer)

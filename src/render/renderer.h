@@ -66,6 +66,17 @@ public:
     // setScene: the renderer keeps a pointer to it for the materials.
     void setScene(const vrml::Scene* scene, std::span<const TextureImage> textures = {});
 
+    // Posing (the editor's Motion panel): draws surface `surface` of the current scene at `positions` (one per
+    // vertex, world space, as Surface::positions) instead of its own, until resetSurfacePositions or the next
+    // setScene. Rewrites the surface's vertex buffers in place (triangles with normals recomputed from the posed
+    // triangles, area-weighted; edges; points) and draws the next frame afresh; far cheaper than setScene
+    // (bench/render_bench, BM_PoseSurface). The scene's bounds, and so the depth cue, stay the neutral ones.
+    // Returns false and changes nothing when there is no such surface or the count differs.
+    bool setSurfacePositions(int surface, std::span<const glm::vec3> positions);
+    // Every posed surface back to the scene's own positions and normals, exactly as setScene uploaded them.
+    void resetSurfacePositions();
+    bool posed() const;
+
     // Draws into framebuffer `framebuffer` (QOpenGLWidget's own, or 0) of the given size. The frame is drawn
     // multisampled (4x where the driver has it) into the renderer's own buffers, then copied with a full-screen
     // triangle, so the target needs no depth buffer and no multisampling of its own; its depth is not written.

@@ -26,7 +26,7 @@ struct SceneKey {
     bool showDecorations = true;
     glm::vec4 clipPlane{0.0f};
     glm::vec3 wireColor{0.0f};
-    std::uint64_t sceneGeneration = 0;  // the renderer's count of setScene calls
+    std::uint64_t sceneGeneration = 0;  // the renderer's count of setScene and pose calls
     bool operator==(const SceneKey&) const = default;
 
     static SceneKey of(const glm::mat4& view, const glm::mat4& projection, const Viewport& viewport,
