@@ -7,6 +7,7 @@ add_library(fdp_motion STATIC
   fap_units.cpp
   motion_check.cpp
   motion_file.cpp
+  motion_file_reader.cpp
   motion_set.cpp
 )
 target_include_directories(fdp_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

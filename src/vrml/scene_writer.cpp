@@ -1,8 +1,7 @@
 #include "scene_writer.h"
 
 #include "sys/atomic_file.h"
-
-#include <zlib.h>
+#include "sys/gzip.h"
 
 #include <charconv>
 #include <cmath>
@@ -270,21 +269,6 @@ void writeDecoration(std::string& out, const Decoration& d)
     out += "  }\n}\n";
 }
 
-bool gzipText(const std::string& text, std::string& out)
-{
-    z_stream z{};
-    if (deflateInit2(&z, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK)
-        return false;
-    out.resize(deflateBound(&z, uLong(text.size())) + 64);
-    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(text.data()));
-    z.avail_in = uInt(text.size());
-    z.next_out = reinterpret_cast<Bytef*>(out.data());
-    z.avail_out = uInt(out.size());
-    const int rc = deflate(&z, Z_FINISH);
-    out.resize(z.total_out);
-    deflateEnd(&z);
-    return rc == Z_STREAM_END;
-}
 
 }  // namespace
 
@@ -348,7 +332,7 @@ WriteResult writeSceneFile(const Scene& scene, const std::string& path, const Wr
     std::string data = sceneToVrml(scene, path, &result.warnings);
     if (options.gzip) {
         std::string compressed;
-        if (!gzipText(data, compressed)) {
+        if (!sys::gzipText(data, compressed)) {
             result.error = "cannot write '" + path + "': compression failed";
             return result;
         }
