@@ -1,6 +1,7 @@
 # MPEG-4 motion (issue 18): the FAP table and units, morph targets and poses, their file, the high-level
 # presets, cloning a guide's motion onto a face, and the motion check. Plain C++20 + GLM, no Qt.
 add_library(fdp_motion STATIC
+  animated_guide.cpp
   clone.cpp
   expressions.cpp
   fap_table.cpp
@@ -11,4 +12,4 @@ add_library(fdp_motion STATIC
   motion_set.cpp
 )
 target_include_directories(fdp_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(fdp_motion PUBLIC fdp_fdp fdp_assist fdp_sys glm::glm PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
+target_link_libraries(fdp_motion PUBLIC fdp_fdp fdp_assist fdp_vrml fdp_sys glm::glm PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)

@@ -269,7 +269,6 @@ void writeDecoration(std::string& out, const Decoration& d)
     out += "  }\n}\n";
 }
 
-
 }  // namespace
 
 std::string vrmlName(const std::string& name)
