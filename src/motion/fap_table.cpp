@@ -155,8 +155,8 @@ const std::array<FapInfo, kLowLevelFapCount> kFaps = {
     fap(68, "pull_r_ear", "Horizontal displacement of right ear", U::ENS, true, kRight, "10.4", G::Ears, 100, -200,
         200),
 };
-return faps;
-}
+
+const std::array<FapInfo, kLowLevelFapCount>& table() { return kFaps; }
 
 }  // namespace
 
