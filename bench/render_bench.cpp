@@ -313,6 +313,41 @@ void BM_ResidentWithModelShown(benchmark::State& state)
     state.counters["frame_B_per_vertex"] = (resident - uploaded) / v;
 }
 
+// A slider of the Motion panel moved: every surface posed again (Renderer::setSurfacePositions, two poses in turn
+// so no driver can skip an unchanged buffer) and one frame drawn, against BM_Upload and BM_FirstFrame, what the same
+// change would cost through setScene. The pose's own arithmetic (motion::applyPose) is in bench/motion_bench.
+void poseFrames(benchmark::State& state, bool draw)
+{
+    const vrml::Scene* s = scene(state);
+    std::unique_ptr<render::Renderer> renderer = s ? makeRenderer(state) : nullptr;
+    if (!renderer)
+        return;
+    const View view(*s);
+    renderer->setScene(s);
+    drawFrame(*renderer, view);
+    std::vector<std::vector<glm::vec3>> poses[2];
+    for (int k = 0; k < 2; ++k)
+        for (const vrml::Surface& surface : s->surfaces) {
+            poses[k].push_back(surface.positions);
+            for (std::size_t i = 0; i < surface.positions.size(); i += 3)
+                poses[k].back()[i].y += k == 0 ? 0.002f : -0.002f;
+        }
+    int turn = 0;
+    const std::size_t peak = measured(state, [&] {
+        const std::vector<std::vector<glm::vec3>>& pose = poses[turn++ % 2];
+        for (std::size_t i = 0; i < pose.size(); ++i)
+            renderer->setSurfacePositions(int(i), pose[i]);
+        if (draw)
+            drawFrame(*renderer, view);
+        else
+            benchmark::DoNotOptimize(renderer->readDepth(0, 0));
+    });
+    counters(state, *s, peak);
+}
+
+void BM_PoseSurfaces(benchmark::State& state) { poseFrames(state, false); }
+void BM_PosedFrame(benchmark::State& state) { poseFrames(state, true); }
+
 void sizes(benchmark::internal::Benchmark* b)
 {
     for (std::size_t n : bench::kSizes)
@@ -328,6 +363,8 @@ BENCHMARK(BM_Frame)->Apply(sizes);
 BENCHMARK(BM_InteractiveFrame)->Apply(sizes);
 BENCHMARK(BM_MarkerFrame)->Apply(sizes);
 BENCHMARK(BM_CameraStops)->Apply(sizes);
+BENCHMARK(BM_PoseSurfaces)->Apply(sizes);
+BENCHMARK(BM_PosedFrame)->Apply(sizes);
 BENCHMARK(BM_EmptyFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ResidentWithModelShown)->Apply(sizes)->Iterations(1);
 

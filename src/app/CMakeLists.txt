@@ -5,6 +5,9 @@ qt_add_resources(FDP_RESOURCES ${PROJECT_SOURCE_DIR}/resources/fdpedit.qrc)
 # The window as a library, so GUI tests drive the same code the executable runs.
 add_library(fdp_app STATIC
   main_window.cpp
+  main_window_motion.cpp
+  motion_controller.cpp
+  lip_mode_motion.cpp
   editor_actions.cpp
   editor_menus.cpp
   recent_files_menu.cpp

@@ -60,6 +60,11 @@ void EditorActions::createFileActions(QObject* parent)
                   {QKeySequence::SaveAs});
     exportVrml = make(parent, QObject::tr("&Export VRML97..."),
                       QObject::tr("Write the model as VRML97 for FMC; the points refer to it unchanged"), {});
+    exportAnimated = make(parent, QObject::tr("Export &animated face..."),
+                          QObject::tr("Write the face with its cloned motion: VRML97 that plays the test sequence, "
+                                      "or glTF 2.0 with a morph target per FAP"),
+                          {});
+    exportAnimated->setEnabled(false);
     screenshot = make(parent, QObject::tr("Save &screenshot..."), QObject::tr("Save the 3D view as a PNG image"),
                       {QKeySequence(Qt::Key_F12)}, "screenshot");
     quit = make(parent, QObject::tr("&Quit"), QObject::tr("Quit fdpedit"), {QKeySequence::Quit});
@@ -147,10 +152,15 @@ void EditorActions::createLipActions(QObject* parent)
     hideLowerLip = make(parent, QObject::tr("Open mouth: hide lo&wer lip"),
                         QObject::tr("Cut away everything below the mouth line, to reach the upper lip's inner contour"),
                         {QKeySequence(Qt::SHIFT | Qt::Key_L)});
+    openMouthMotion = make(parent, QObject::tr("Open the mo&uth (motion)"),
+                           QObject::tr("Pose the jaw open with the cloned motion: a vertex on the wrong lip tears, "
+                                       "the stretched triangles are marked"),
+                           {QKeySequence(Qt::Key_O)});
     hideUpperLip->setCheckable(true);
     hideLowerLip->setCheckable(true);
+    openMouthMotion->setCheckable(true);
     for (QAction* a : {assignUpper, assignLower, selectUndecided, clearSelection, frameMouth, isolateLips, hideUpperLip,
-                       hideLowerLip})
+                       hideLowerLip, openMouthMotion})
         a->setEnabled(false);
 }
 
@@ -228,6 +238,7 @@ QList<QAction*> EditorActions::all() const
             save,
             saveAs,
             exportVrml,
+            exportAnimated,
             screenshot,
             quit,
             preferences,
@@ -257,6 +268,7 @@ QList<QAction*> EditorActions::all() const
             isolateLips,
             hideUpperLip,
             hideLowerLip,
+            openMouthMotion,
             textured,
             solid,
             solidWireframe,

@@ -21,6 +21,7 @@ struct EditorActions {
     QAction* save;
     QAction* saveAs;
     QAction* exportVrml;
+    QAction* exportAnimated;
     QAction* screenshot;
     QAction* quit;
     QAction* preferences;
@@ -53,6 +54,7 @@ struct EditorActions {
     QAction* isolateLips;
     QAction* hideUpperLip;
     QAction* hideLowerLip;
+    QAction* openMouthMotion;
 
     QActionGroup* modes;
     QAction* textured;

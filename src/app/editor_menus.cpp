@@ -27,6 +27,7 @@ void addFileMenu(QMenuBar* bar, const EditorActions& a, QMenu* recentFiles)
     file->addAction(a.save);
     file->addAction(a.saveAs);
     file->addAction(a.exportVrml);
+    file->addAction(a.exportAnimated);
     file->addSeparator();
     file->addAction(a.screenshot);
     file->addSeparator();
@@ -65,7 +66,7 @@ void addPointsMenu(QMenuBar* bar, const EditorActions& a)
     points->addAction(a.lipMode);
     QMenu* lips = points->addMenu(tr("&Lips"));
     for (QAction* action : {a.assignUpper, a.assignLower, a.selectUndecided, a.clearSelection, a.frameMouth,
-                            a.isolateLips, a.hideUpperLip, a.hideLowerLip})
+                            a.isolateLips, a.hideUpperLip, a.hideLowerLip, a.openMouthMotion})
         lips->addAction(action);
 }
 

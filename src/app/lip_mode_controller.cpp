@@ -47,6 +47,7 @@ LipModeController::LipModeController(Document* document, ViewportWidget* view, c
     connect(actions.isolateLips, &QAction::triggered, this, &LipModeController::isolateLipSurface);
     connect(actions.hideUpperLip, &QAction::toggled, this, [this](bool on) { openMouth(on ? 1 : 0); });
     connect(actions.hideLowerLip, &QAction::toggled, this, [this](bool on) { openMouth(on ? 2 : 0); });
+    connect(actions.openMouthMotion, &QAction::toggled, this, &LipModeController::openMouthWithMotion);
 }
 
 bool LipModeController::enter()
@@ -72,6 +73,7 @@ void LipModeController::onActiveChanged(bool active)
          {m_actions.assignUpper, m_actions.assignLower, m_actions.selectUndecided, m_actions.clearSelection,
           m_actions.frameMouth, m_actions.isolateLips, m_actions.hideUpperLip, m_actions.hideLowerLip})
         a->setEnabled(active);
+    updateMotionAction();
     // Point editing does not apply in lip mode.
     for (QAction* a : {m_actions.acceptPoint, m_actions.clearPoint, m_actions.autoAccept})
         a->setEnabled(!active);
@@ -86,6 +88,7 @@ void LipModeController::onActiveChanged(bool active)
     } else {
         m_actions.hideUpperLip->setChecked(false);
         m_actions.hideLowerLip->setChecked(false);
+        m_actions.openMouthMotion->setChecked(false);
         openMouth(0);
         m_view->setPickSubset({});
         m_view->setSelectionTool(false);

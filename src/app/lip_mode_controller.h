@@ -1,10 +1,15 @@
 #pragma once
 
+#include "motion/pose_stretch.h"
+#include "render/render_settings.h"
+
 #include <QObject>
 #include <QPolygonF>
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+
+#include <vector>
 
 class QDockWidget;
 class QWidget;
@@ -12,6 +17,7 @@ class QWidget;
 namespace fdp {
 
 class Document;
+class MotionController;
 class ViewportWidget;
 struct EditorActions;
 
@@ -31,6 +37,17 @@ public:
     // Whether a point is drawn and pickable with the mouth opened (true for everything when it is not).
     bool isShown(const glm::vec3& p) const;
 
+    // "Open the mouth" with the cloned motion (actions.openMouthMotion, lip mode only, lip_mode_motion.cpp): poses
+    // the jaw open at 60% of open_jaw's full value, so a vertex on the wrong lip tears, and marks the triangles
+    // stretched more than 3x (not across the mouth opening) at their posed centres. Re-marked whenever the motion
+    // is cloned again (the lip lists changed). Off: the face goes back to neutral.
+    void setMotion(MotionController* motion);
+    void openMouthWithMotion(bool on);
+    // The torn triangles of the pose shown; empty when the mouth is not opened with the motion.
+    const std::vector<motion::PoseStretch>& tears() const { return m_tears; }
+    static constexpr float kOpenJawFraction = 0.6f;
+    static constexpr float kTearStretch = 3.0f;
+
 signals:
     void markersChanged();
 
@@ -47,6 +64,8 @@ private:
     // Cuts away the other lip's half (above or below the mouth line in the face frame), or nothing.
     void openMouth(int hide);  // 0 nothing, 1 the upper lip, 2 the lower lip
     void updatePickSubset();
+    void updateMotionAction();
+    std::vector<render::Marker> tearMarkers(const std::vector<std::vector<glm::vec3>>& posed);
 
     Document* m_document;
     ViewportWidget* m_view;
@@ -57,6 +76,8 @@ private:
     bool m_guideWasVisible = true;
     bool m_allRequiredDefined = false;  // to offer the lip check once, when the last required point is accepted
     glm::vec4 m_clip{0.0f, 0.0f, 0.0f, 1.0f};
+    MotionController* m_motion = nullptr;
+    std::vector<motion::PoseStretch> m_tears;
 };
 
 }  // namespace fdp

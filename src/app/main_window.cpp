@@ -6,6 +6,7 @@
 #include "lip_mode_controller.h"
 #include "live_reload_controller.h"
 #include "model_export_controller.h"
+#include "motion_controller.h"
 #include "point_markers.h"
 #include "points_file_controller.h"
 #include "recent_files_menu.h"
@@ -79,6 +80,7 @@ MainWindow::MainWindow(QWidget* parent)
     connectActions();
     connectPointActions();
     createAssistControllers();
+    createMotion();
     connectDocument();
     // The model's first frame before the guide's (GuideView::holdLoading): the guide loads once the main view has
     // shown a frame with no model loading, or the load failed.
@@ -300,7 +302,7 @@ void MainWindow::createAssistControllers()
 
     m_lipMode = new LipModeController(m_document, m_viewport, a, m_guideDock, m_lipDock, this);
     m_lipPanel->setActions({a.assignUpper, a.assignLower, a.selectUndecided, a.clearSelection, a.frameMouth,
-                            a.isolateLips, a.hideUpperLip, a.hideLowerLip, a.lipMode});
+                            a.isolateLips, a.hideUpperLip, a.hideLowerLip, a.openMouthMotion, a.lipMode});
     connect(m_lipMode, &LipModeController::markersChanged, this, &MainWindow::updateMarkers);
 }
 
@@ -347,6 +349,7 @@ void MainWindow::applyWorkflowPreferences()
     const QString guide = m_preferences.guideFace.isEmpty() ? standardGuideFace() : m_preferences.guideFace;
     if (guide != m_guide->guidePath())
         m_guide->setGuideFace(guide);
+    m_motion->setGuideFace(guide);
 }
 
 void MainWindow::updateMarkers()
@@ -399,6 +402,7 @@ void MainWindow::runValidation()
         m_messages->addMessage(QString::fromStdString(issue.message), issue.severity == ValidationIssue::Severity::Error
                                                                           ? MessagesPanel::Kind::Error
                                                                           : MessagesPanel::Kind::Warning);
+    addMotionCheck();
     if (!report.issues.empty())
         showMessages();
     statusBar()->showMessage(report.passed() ? tr("Validation passed (%n warning(s)).", "", report.warningCount())

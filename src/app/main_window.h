@@ -23,6 +23,8 @@ class SuggestionController;
 class DetectionController;
 class LiveReloadController;
 class LipPanel;
+class MotionController;
+class MotionPanel;
 class Autosave;
 class RecentFilesMenu;
 class RecoveryController;
@@ -59,6 +61,8 @@ public:
     LipPanel* lipPanel() const { return m_lipPanel; }
     Autosave* autosave() const { return m_autosave; }
     RecoveryController* recovery() const { return m_recovery; }
+    MotionController* motion() const { return m_motion; }
+    MotionPanel* motionPanel() const { return m_motionPanel; }
     // The guide face used when the preferences name none: guide_faces/standard.wrl.gz.
     static QString standardGuideFace();
 
@@ -96,6 +100,13 @@ private:
     void runValidation();
     void editStepOrder();
     void applyWorkflowPreferences();
+    // The cloned motion, the Motion panel and dock, lip mode's Open the mouth, Export animated face
+    // (main_window_motion.cpp).
+    void createMotion();
+    void updateMotionPanel();
+    // Validation's motion check into the Messages panel: one line per tear, naming the FAP and the vertex.
+    void addMotionCheck();
+    void exportAnimatedFace();
 
     Document* m_document;
     ModelLoader* m_loader;
@@ -112,6 +123,9 @@ private:
     DetectionController* m_detection = nullptr;
     LiveReloadController* m_liveReload = nullptr;
     LipPanel* m_lipPanel = nullptr;
+    MotionController* m_motion = nullptr;
+    MotionPanel* m_motionPanel = nullptr;
+    QDockWidget* m_motionDock = nullptr;
     QDockWidget* m_guideDock = nullptr;
     QDockWidget* m_lipDock = nullptr;
     bool m_layoutRestored = false;  // the window state of the last session was restored

@@ -10,6 +10,7 @@ add_library(fdp_motion STATIC
   motion_file.cpp
   motion_file_reader.cpp
   motion_set.cpp
+  pose_stretch.cpp
 )
 target_include_directories(fdp_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(fdp_motion PUBLIC fdp_fdp fdp_assist fdp_vrml fdp_sys glm::glm PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)

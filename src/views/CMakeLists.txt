@@ -14,7 +14,9 @@ add_library(fdp_views STATIC
   guide_camera.cpp
   guide_view.cpp
   lip_panel.cpp
+  motion_panel.cpp
+  viewport_pose.cpp
 )
 set_target_properties(fdp_views PROPERTIES AUTOMOC ON)
 target_include_directories(fdp_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(fdp_views PUBLIC fdp_document fdp_render Qt6::Widgets Qt6::OpenGLWidgets)
+target_link_libraries(fdp_views PUBLIC fdp_document fdp_render fdp_motion Qt6::Widgets Qt6::OpenGLWidgets)

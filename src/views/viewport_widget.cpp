@@ -132,11 +132,12 @@ void ViewportWidget::paintGL()
             model ? std::span<const image::TextureImage>(model->textures) : std::span<const image::TextureImage>());
         m_sceneDirty = false;
     }
+    uploadPose();
     m_settings.pulsePhase = std::fmod(float(m_clock.elapsed()) * 0.001f * m_pulseRate, 1.0f);
     // While the camera moves, heavy scenes are drawn single-sampled; the frame after it rests at full quality.
     m_settings.interactive =
         m_drag == Drag::Orbit || m_drag == Drag::Pan || m_drag == Drag::Zoom || m_settleTimer.isActive();
-    m_frameMarkers = m_markers;
+    m_frameMarkers = isPosed() ? m_poseMarkers : m_markers;
     if (m_hover.surface >= 0)
         m_frameMarkers.push_back({glm::vec3(m_hover.position.x(), m_hover.position.y(), m_hover.position.z()),
                                   render::MarkerKind::Hover,
@@ -149,6 +150,7 @@ void ViewportWidget::paintGL()
 void ViewportWidget::onSceneReplaced()
 {
     m_sceneDirty = true;
+    m_posed.clear();  // a new scene is uploaded neutral
     m_hover = {};
     m_hasPicked = false;
     m_subsetActive = false;  // its vertex numbers belonged to the old model
@@ -305,7 +307,7 @@ bool ViewportWidget::occlusionPicking() const
 render::PickResult ViewportWidget::pickAt(const QPointF& position)
 {
     const vrml::Scene* scene = m_document->scene();
-    if (!scene || !m_renderer)
+    if (!scene || !m_renderer || isPosed())
         return {};
     const std::vector<render::PickSurface> surfaces = pickSurfaces();
     render::PickQuery query;

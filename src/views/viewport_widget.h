@@ -80,6 +80,17 @@ public:
     // Markers to draw over the model (feature points); the hover marker is added by the view itself.
     void setMarkers(std::vector<render::Marker> markers);
 
+    // Posing (the Motion panel): draws the model at `positions` (per surface, one per vertex, as the scene's
+    // surfaces) until the next call or another model; empty goes back to the neutral model. A surface whose count
+    // differs stays neutral. While posed, the view picks nothing and hovers nothing (the points and the picker
+    // work on the neutral positions, which a posed face no longer shows) and draws `poseMarkers` instead of the
+    // point markers: the honest rule is that points are placed on the neutral face. Viewport_pose.cpp.
+    void setPosedPositions(std::vector<std::vector<glm::vec3>> positions, std::vector<render::Marker> poseMarkers = {});
+    bool isPosed() const { return !m_posed.empty(); }
+    const std::vector<std::vector<glm::vec3>>& posedPositions() const { return m_posed; }
+    // Whether the renderer shows a pose now (false before the frame after setPosedPositions is drawn).
+    bool rendererPosed() const { return m_renderer && m_renderer->posed(); }
+
     void frameAll();
     void frameOn(const QVector3D& point);
     // Zooms in on the hovered vertex, else on the last one picked; does nothing when there is neither.
@@ -134,6 +145,8 @@ private:
     std::vector<render::PickSurface> pickSurfaces() const;
     int subsetVertex(int surface, int index) const;
     void showSelectionShape();
+    // The pose into the renderer before a frame (viewport_pose.cpp).
+    void uploadPose();
 
     Document* m_document;
     std::unique_ptr<render::Renderer> m_renderer;
@@ -141,6 +154,9 @@ private:
     render::RenderSettings m_settings;
     std::vector<render::Marker> m_markers;
     std::vector<render::Marker> m_frameMarkers;
+    std::vector<std::vector<glm::vec3>> m_posed;
+    std::vector<render::Marker> m_poseMarkers;
+    bool m_poseDirty = false;
     HoverInfo m_hover;
     QVector3D m_lastPicked;
     bool m_hasPicked = false;
