@@ -12,8 +12,8 @@ using U = FapUnit;
 constexpr glm::vec3 kUp{0, 1, 0}, kDown{0, -1, 0}, kLeft{1, 0, 0}, kRight{-1, 0, 0}, kForward{0, 0, 1};
 constexpr glm::vec3 kAxisX{1, 0, 0}, kAxisY{0, 1, 0}, kAxisZ{0, 0, 1}, kNone{0, 0, 0};
 
-FapInfo fap(int number, std::string_view name, std::string_view description, U unit, bool bidirectional,
-            glm::vec3 direction, std::string_view point, G group, float full, float min, float max)
+constexpr FapInfo fap(int number, std::string_view name, std::string_view description, U unit, bool bidirectional,
+                      glm::vec3 direction, std::string_view point, G group, float full, float min, float max)
 {
     FapInfo info;
     info.number = number;
@@ -31,8 +31,8 @@ FapInfo fap(int number, std::string_view name, std::string_view description, U u
     return info;
 }
 
-FapInfo turn(int number, std::string_view name, std::string_view description, bool bidirectional, glm::vec3 axis,
-             std::string_view point, G group, float full, float range)
+constexpr FapInfo turn(int number, std::string_view name, std::string_view description, bool bidirectional,
+                       glm::vec3 axis, std::string_view point, G group, float full, float range)
 {
     FapInfo info = fap(number, name, description, U::AU, bidirectional, axis, point, group, full,
                        bidirectional ? -range : 0.0f, range);
@@ -42,7 +42,7 @@ FapInfo turn(int number, std::string_view name, std::string_view description, bo
 
 // Full values: a strong but natural extreme. The lips meet in the neutral face, so the FAPs that move one lip
 // towards the other are stored at their opening (negative) value; see docs/motion-cloning.md.
-const std::array<FapInfo, kLowLevelFapCount> kFaps = {
+constexpr std::array<FapInfo, kLowLevelFapCount> kFaps = {
     fap(3, "open_jaw", "Vertical jaw displacement", U::MNS, false, kDown, "2.1", G::Jaw, 1024, 0, 1500),
     fap(4, "lower_t_midlip", "Vertical top middle inner lip displacement", U::MNS, true, kDown, "2.2", G::Lips, -300,
         -600, 600),
