@@ -1,4 +1,5 @@
 #include "main_window.h"
+#include "motion_controller.h"
 
 #include "document/document.h"
 #include "sys/memory_tuning.h"
@@ -11,6 +12,8 @@
 #include <QSurfaceFormat>
 
 #include <iostream>
+#include <memory>
+#include <optional>
 
 namespace {
 
@@ -31,6 +34,38 @@ void exitAfterFirstFrame(fdp::MainWindow& window, bool withModel)
         QObject::connect(window.document(), &fdp::Document::sceneReplaced, qApp, armed, Qt::SingleShotConnection);
     else
         armed();
+}
+
+// --pose "3=600,12=200": FAP numbers 3..68 and values; nullopt when the text is not that.
+std::optional<fdp::motion::Pose> parsePoseOption(const QString& text)
+{
+    fdp::motion::Pose pose;
+    const QStringList items = text.split(',', Qt::SkipEmptyParts);
+    for (const QString& item : items) {
+        const QStringList parts = item.split('=');
+        bool fapOk = false, valueOk = false;
+        const int fap = parts.size() == 2 ? parts[0].trimmed().toInt(&fapOk) : 0;
+        const float value = parts.size() == 2 ? parts[1].trimmed().toFloat(&valueOk) : 0.0f;
+        if (!fapOk || !valueOk || fap < fdp::motion::kFirstLowLevelFap || fap > fdp::motion::kLastFap)
+            return std::nullopt;
+        pose[fap] = value;
+    }
+    if (items.isEmpty())
+        return std::nullopt;
+    return pose;
+}
+
+// The first time the face has a motion, shows it in `pose` (the Motion panel follows).
+void poseWhenCloned(fdp::MainWindow& window, const fdp::motion::Pose& pose)
+{
+    fdp::MotionController* motion = window.motion();
+    auto connection = std::make_shared<QMetaObject::Connection>();
+    *connection = QObject::connect(motion, &fdp::MotionController::motionChanged, motion, [motion, pose, connection] {
+        if (!motion->motion())
+            return;
+        QObject::disconnect(*connection);
+        motion->setPose(pose);
+    });
 }
 
 }  // namespace
@@ -62,6 +97,15 @@ int main(int argc, char** argv)
                                  "[MODEL");
     parser.addPositionalArgument("points", "Feature points to open with it (default: the .fdp beside it).",
                                  "[POINTS.fdp]]");
+    const QCommandLineOption guideOption("guide",
+                                         "The animated guide face to clone the motion from (a .wrl with its .fdp "
+                                         "and .morphs.json[.gz] beside it; default: the guide face of the "
+                                         "preferences).",
+                                         "G.wrl");
+    const QCommandLineOption poseOption("pose", "Show the face posed once its motion is cloned: \"3=600,12=200\".",
+                                        "FAPS");
+    parser.addOption(guideOption);
+    parser.addOption(poseOption);
     parser.process(app);
     const QStringList args = parser.positionalArguments();
     if (args.size() > 2) {
@@ -79,7 +123,20 @@ int main(int argc, char** argv)
                       << " beside it (the one its header names, or one of its name); open the model first\n";
     }
 
+    std::optional<fdp::motion::Pose> pose;
+    if (parser.isSet(poseOption)) {
+        pose = parsePoseOption(parser.value(poseOption));
+        if (!pose) {
+            std::cerr << "fdpedit: --pose wants FAP=VALUE pairs separated by commas, FAPs 3 to 68\n";
+            return 2;
+        }
+    }
+
     fdp::MainWindow window;
+    if (parser.isSet(guideOption))
+        window.motion()->setGuideFace(QFileInfo(parser.value(guideOption)).absoluteFilePath());
+    if (pose)
+        poseWhenCloned(window, *pose);
     if (qEnvironmentVariableIsSet("FDP_EXIT_AFTER_FIRST_FRAME"))
         exitAfterFirstFrame(window, !model.isEmpty());
     // The model is read on the loader's thread while the window shows and draws its first, empty frame.

@@ -81,7 +81,13 @@ void MainWindow::createMotion()
     m_motionDock = new QDockWidget(tr("Motion"), this);
     m_motionDock->setObjectName("motionDock");
     m_motionDock->setWidget(m_motionPanel);
+    // Beside the surfaces, as a tab: the 3D view keeps its width, the panel is one click away.
+    auto* surfaceDock = findChild<QDockWidget*>("surfacesDock");
     addDockWidget(Qt::LeftDockWidgetArea, m_motionDock);
+    if (surfaceDock) {
+        tabifyDockWidget(surfaceDock, m_motionDock);
+        surfaceDock->raise();
+    }
     connect(m_motionPanel, &MotionPanel::poseEdited, m_motion, &MotionController::setPose);
     connect(m_motion, &MotionController::poseChanged, this, [this] { m_motionPanel->setPose(m_motion->pose()); });
     connect(m_motion, &MotionController::motionChanged, this, &MainWindow::updateMotionPanel);

@@ -177,15 +177,25 @@ void MotionController::startClone()
     m_cancel = std::make_shared<std::atomic<bool>>(false);
     setStatus(tr("Cloning the guide's motion onto the face..."));
     const unsigned generation = ++m_generation;
-    m_worker = std::thread(
-        [this, target, guide = m_guide, points = m_document->points(), clone = m_clone, cancel = m_cancel, generation] {
-            const ModelGeometry source = geometryOf(guide->scene);
-            const ModelGeometry model = geometryOf(target->scene);
+    // The guide itself open: cloning a face onto itself gives back its own motion (what tests/motion checks of
+    // cloneMotion), so it is taken as it is.
+    const QString guideFile = QFileInfo(QString::fromStdString(m_guide->path)).canonicalFilePath();
+    const bool itself =
+        !guideFile.isEmpty() && guideFile == QFileInfo(QString::fromStdString(target->path)).canonicalFilePath();
+    m_worker = std::thread([this, target, guide = m_guide, points = m_document->points(), clone = m_clone,
+                            cancel = m_cancel, generation, itself] {
+        const ModelGeometry source = geometryOf(guide->scene);
+        const ModelGeometry model = geometryOf(target->scene);
+        auto result = std::make_shared<motion::CloneResult>();
+        if (itself && motion::motionMismatch(guide->motion, model).empty()) {
+            result->motion = guide->motion;
+        } else {
             const motion::CloneInput input{&source, &guide->points, &guide->motion, &model, &points};
-            auto result = std::make_shared<motion::CloneResult>(clone(input, cancel.get()));
-            QMetaObject::invokeMethod(
-                this, [this, generation, result] { onCloned(generation, result); }, Qt::QueuedConnection);
-        });
+            *result = clone(input, cancel.get());
+        }
+        QMetaObject::invokeMethod(
+            this, [this, generation, result] { onCloned(generation, result); }, Qt::QueuedConnection);
+    });
     m_motionModel = target;
 }
 

@@ -2,6 +2,7 @@
 
 #include "motion/animated_guide.h"
 #include "motion/clone.h"
+#include "motion/fap_table.h"
 #include "motion/motion_check.h"
 #include "motion/motion_set.h"
 #include "render/render_settings.h"

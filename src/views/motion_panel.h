@@ -53,6 +53,10 @@ public:
     QPushButton* stopButton() const { return m_stop; }
     QPushButton* neutralButton() const { return m_neutral; }
 
+    // Narrow: the panel shares the left column with the surfaces and must not widen it; its sliders scroll.
+    QSize sizeHint() const override { return {220, 480}; }
+    QSize minimumSizeHint() const override { return {160, 200}; }
+
 signals:
     // The artist moved a slider, chose a preset or Neutral, or a frame of Play was reached.
     void poseEdited(const fdp::motion::Pose& pose);

@@ -35,8 +35,8 @@ TEST(PoseStretch, AVertexPulledFarStretchesOnlyItsTriangles)
     EXPECT_EQ(found[0].triangle.triangle, 1u);
     EXPECT_EQ(found[0].triangle.surface, 0);
     EXPECT_EQ(found[0].triangle.fap, 3);
-    // Longest posed edge 2-3 is sqrt(1 + 25), neutral longest sqrt(2).
-    EXPECT_NEAR(found[0].triangle.stretch, std::sqrt(26.0f) / std::sqrt(2.0f), 1e-5f);
+    // The longest posed edge is 1-3, 6 long; the neutral longest is 1-2, sqrt(2).
+    EXPECT_NEAR(found[0].triangle.stretch, 6.0f / std::sqrt(2.0f), 1e-5f);
     EXPECT_NEAR(found[0].centroid.y, (0.0f + 6.0f + 1.0f) / 3.0f, 1e-5f);
 }
 
@@ -44,9 +44,9 @@ TEST(PoseStretch, AStretchBelowTheFactorIsNotATear)
 {
     const Strip strip;
     std::vector<std::vector<glm::vec3>> posed{strip.positions};
-    posed[0][3] = {1.0f, 3.0f, 0.0f};  // edge 2-3 becomes sqrt(5): 1.58x the neutral sqrt(2)
+    posed[0][3] = {1.0f, 3.0f, 0.0f};  // edge 1-3 becomes 3: 2.12x the neutral sqrt(2)
     EXPECT_TRUE(stretchedTriangles(strip.model(), posed, 3.0f).empty());
-    EXPECT_EQ(stretchedTriangles(strip.model(), posed, 1.5f).size(), 1u);
+    EXPECT_EQ(stretchedTriangles(strip.model(), posed, 2.0f).size(), 1u);
 }
 
 TEST(PoseStretch, ASurfaceWhosePoseHasAnotherCountIsSkipped)

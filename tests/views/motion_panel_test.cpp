@@ -125,7 +125,7 @@ protected:
     void giveMotion()
     {
         auto guide = std::make_shared<motion::AnimatedGuide>();
-        guide->path = dir->filePath("face.wrl").toStdString();
+        guide->path = dir->filePath("elsewhere/guide.wrl").toStdString();  // not the face: cloned, not taken
         guide->points = document->points();
         motion->setCloneFunction([](const motion::CloneInput& input, const std::atomic<bool>*) {
             motion::CloneResult result;
@@ -197,6 +197,27 @@ TEST_F(MotionPanelTest, WithoutAMotionThePanelIsDisabledAndSaysWhy)
     motion->waitForIdle();
     EXPECT_FALSE(panel->isAvailable());
     EXPECT_TRUE(panel->reason().contains("at least")) << panel->reason().toStdString();
+}
+
+TEST_F(MotionPanelTest, TheGuideItselfOpenShowsItsOwnMotionWithoutCloning)
+{
+    auto guide = std::make_shared<motion::AnimatedGuide>();
+    guide->path = dir->filePath("face.wrl").toStdString();
+    guide->points = document->points();
+    const ModelGeometry model = geometryOf(*document->scene());
+    guide->motion = standInMotion(model, document->points());
+    guide->motion.surfaces = motion::surfaceRecordsOf(model);
+    bool cloned = false;
+    motion->setCloneFunction([&cloned](const motion::CloneInput&, const std::atomic<bool>*) {
+        cloned = true;
+        return motion::CloneResult{};
+    });
+    motion->setGuide(guide);
+    motion->waitForIdle();
+    EXPECT_FALSE(cloned);
+    ASSERT_NE(motion->motion(), nullptr);
+    EXPECT_EQ(motion->motion()->targets.size(), guide->motion.targets.size());
+    EXPECT_TRUE(panel->isAvailable());
 }
 
 TEST_F(MotionPanelTest, MovingASliderPosesTheViewAndNeutralPutsItBack)
