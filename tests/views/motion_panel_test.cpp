@@ -29,6 +29,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <thread>
 #include <cmath>
 #include <memory>
 
@@ -218,6 +221,46 @@ TEST_F(MotionPanelTest, TheGuideItselfOpenShowsItsOwnMotionWithoutCloning)
     ASSERT_NE(motion->motion(), nullptr);
     EXPECT_EQ(motion->motion()->targets.size(), guide->motion.targets.size());
     EXPECT_TRUE(panel->isAvailable());
+}
+
+TEST_F(MotionPanelTest, AChangeOfThePointsWhileCloningCancelsTheCloneAndClonesAgain)
+{
+    struct Calls {
+        std::atomic<int> count{0};
+        std::atomic<bool> firstStarted{false}, firstSawCancel{false};
+        std::atomic<std::size_t> lastPointCount{0};
+    };
+    auto calls = std::make_shared<Calls>();
+    auto guide = std::make_shared<motion::AnimatedGuide>();
+    guide->path = dir->filePath("elsewhere/guide.wrl").toStdString();
+    guide->points = document->points();
+    motion->setCloneFunction([calls](const motion::CloneInput& input, const std::atomic<bool>* cancel) {
+        motion::CloneResult result;
+        if (calls->count++ == 0) {
+            calls->firstStarted = true;
+            // The first clone runs until it is told to stop, as a long clone of a big face would.
+            for (int i = 0; i < 2000 && !cancel->load(); ++i)
+                std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            calls->firstSawCancel = cancel->load();
+            result.report.cancelled = true;
+            return result;
+        }
+        calls->lastPointCount = input.targetPoints->points.size();
+        result.motion = standInMotion(*input.targetModel, *input.targetPoints);
+        return result;
+    });
+    motion->setGuide(guide);
+    QTRY_VERIFY_WITH_TIMEOUT(calls->firstStarted.load(), 5000);
+    EXPECT_TRUE(motion->isCloning());
+    EXPECT_EQ(motion->motion(), nullptr);
+
+    const std::size_t before = document->points().points.size();
+    document->clearPoint(document->points().points.back().id());
+    motion->waitForIdle();
+    EXPECT_TRUE(calls->firstSawCancel.load());
+    EXPECT_EQ(calls->count.load(), 2);
+    EXPECT_EQ(calls->lastPointCount.load(), before - 1);
+    EXPECT_NE(motion->motion(), nullptr);
 }
 
 TEST_F(MotionPanelTest, MovingASliderPosesTheViewAndNeutralPutsItBack)
