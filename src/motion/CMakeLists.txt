@@ -2,7 +2,9 @@
 # presets, cloning a guide's motion onto a face, and the motion check. Plain C++20 + GLM, no Qt.
 add_library(fdp_motion STATIC
   clone.cpp
+  clone_mapping.cpp
   expressions.cpp
+  face_openings.cpp
   fap_table.cpp
   fap_units.cpp
   motion_check.cpp

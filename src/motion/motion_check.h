@@ -39,7 +39,8 @@ MotionCheckResult checkMotion(const ModelGeometry& model, const FdpFile& points,
                               const MotionCheckOptions& options = {});
 
 // Across the mouth opening or an eyelid slit: a triangle of `surface` whose corners lie on both sides of the lip
-// line between the inner lip corners, or of an eye's slit between its corners.
+// line between the inner lip corners, or of an eye's slit between its corners. Keeps a view of `model`, which must
+// outlive it.
 class OpeningMask {
 public:
     OpeningMask(const ModelGeometry& model, const FdpFile& points);
