@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
+#include <span>
 #include <memory>
 #include <thread>
 
@@ -143,23 +145,7 @@ void labelLips(const ModelGeometry& model, const FdpFile& points, FaceParts& fac
     }
 }
 
-void labelLidsAndTeeth(const ModelGeometry& model, FaceParts& face)
-{
-    const FaceOpenings& o = face.openings;
-    for (std::size_t s = 0; s < model.size(); ++s) {
-        auto& labels = face.labels[s];
-        if (face.parts[s] == Part::Skin) {
-            for (std::size_t v = 0; v < labels.size(); ++v)
-                labels[v] |= lidLabel(o, model[s].positions[v]);
-        } else if (face.parts[s] == Part::Teeth && o.frame && o.hasOcclusal) {
-            for (std::size_t v = 0; v < labels.size(); ++v)
-                labels[v] |=
-                    glm::dot(model[s].positions[v] - o.occlusal, o.frame->up) >= 0.0f ? kUpperTeeth : kLowerTeeth;
-        }
-    }
-}
-
-glm::vec3 centroid(const std::vector<glm::vec3>& positions)
+glm::vec3 centroid(std::span<const glm::vec3> positions)
 {
     glm::dvec3 sum(0.0);
     std::size_t n = 0;
@@ -169,6 +155,49 @@ glm::vec3 centroid(const std::vector<glm::vec3>& positions)
             ++n;
         }
     return n ? glm::vec3(sum / double(n)) : glm::vec3(0.0f);
+}
+
+// The side of each teeth surface: the one a teeth point sits on says it (9.8, 9.10 upper; 9.9, 9.11 lower); else,
+// among several teeth surfaces, its centroid against theirs; a single unmarked one is split vertex by vertex.
+std::vector<int> teethSides(const ModelGeometry& model, const FdpFile& points, const FaceParts& face)
+{
+    std::vector<int> side(model.size(), 0);  // +1 upper, -1 lower, 0 by vertex
+    for (const FeaturePoint& p : points.points)
+        if (p.group == 9 && p.index >= 8 && p.index <= 11 && p.surface >= 0 && std::size_t(p.surface) < side.size())
+            side[std::size_t(p.surface)] = p.index == 8 || p.index == 10 ? 1 : -1;
+    std::vector<std::size_t> teeth;
+    for (std::size_t s = 0; s < model.size(); ++s)
+        if (face.parts[s] == Part::Teeth && !model[s].positions.empty())
+            teeth.push_back(s);
+    if (teeth.size() < 2 || !face.openings.frame)
+        return side;
+    const glm::vec3 up = face.openings.frame->up;
+    float mean = 0.0f;
+    for (std::size_t s : teeth)
+        mean += glm::dot(centroid(model[s].positions), up) / float(teeth.size());
+    for (std::size_t s : teeth)
+        if (side[s] == 0)
+            side[s] = glm::dot(centroid(model[s].positions), up) >= mean ? 1 : -1;
+    return side;
+}
+
+void labelLidsAndTeeth(const ModelGeometry& model, const FdpFile& points, FaceParts& face)
+{
+    const FaceOpenings& o = face.openings;
+    const std::vector<int> sides = teethSides(model, points, face);
+    for (std::size_t s = 0; s < model.size(); ++s) {
+        auto& labels = face.labels[s];
+        if (face.parts[s] == Part::Skin) {
+            for (std::size_t v = 0; v < labels.size(); ++v)
+                labels[v] |= lidLabel(o, model[s].positions[v]);
+        } else if (face.parts[s] == Part::Teeth && sides[s] != 0) {
+            std::fill(labels.begin(), labels.end(), sides[s] > 0 ? kUpperTeeth : kLowerTeeth);
+        } else if (face.parts[s] == Part::Teeth && o.frame && o.hasOcclusal) {
+            for (std::size_t v = 0; v < labels.size(); ++v)
+                labels[v] |=
+                    glm::dot(model[s].positions[v] - o.occlusal, o.frame->up) >= 0.0f ? kUpperTeeth : kLowerTeeth;
+        }
+    }
 }
 
 }  // namespace
@@ -185,7 +214,7 @@ FaceParts describeFace(const ModelGeometry& model, const FdpFile& points)
     for (std::size_t s = 0; s < model.size(); ++s)
         face.labels[s].assign(model[s].positions.size(), 0);
     labelLips(model, points, face);
-    labelLidsAndTeeth(model, face);
+    labelLidsAndTeeth(model, points, face);
     return face;
 }
 
@@ -283,8 +312,7 @@ std::vector<const SurfaceLocator*> planLocators(const FaceParts& source,
         else if (part == Part::Tongue)
             chosen = tongue;
         else if (part == Part::Eye && !eyes.empty()) {
-            const glm::vec3 c = centroid(
-                std::vector<glm::vec3>((*target.model)[s].positions.begin(), (*target.model)[s].positions.end()));
+            const glm::vec3 c = centroid((*target.model)[s].positions);
             std::size_t best = 0;
             for (std::size_t i = 1; i < eyes.size(); ++i)
                 if (glm::length(eyeCentres[i] - c) < glm::length(eyeCentres[best] - c))

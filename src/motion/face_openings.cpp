@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fdp::motion::detail {
 namespace {
@@ -76,14 +77,29 @@ OpeningLine::OpeningLine(const glm::vec3& start, const glm::vec3& end, const std
     m_forward = glm::cross(m_axis, m_up);
     m_start = start;
     m_valid = true;
-    m_knots.push_back({0.0f, 0.0f});
-    m_knots.push_back({1.0f, 0.0f});
+    std::vector<std::pair<float, glm::vec3>> path{{0.0f, start}, {1.0f, end}};
     for (const glm::vec3& k : knots) {
         const float s = along(k);
         if (s > 0.0f && s < 1.0f)
-            m_knots.push_back({s, glm::dot(k - m_start, m_up)});
+            path.push_back({s, k});
     }
-    std::sort(m_knots.begin(), m_knots.end(), [](const glm::vec2& x, const glm::vec2& y) { return x.x < y.x; });
+    std::sort(path.begin(), path.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (const auto& [s, k] : path) {
+        m_knots.push_back({s, s > 0.0f && s < 1.0f ? glm::dot(k - m_start, m_up) : 0.0f});
+        m_path.push_back(k);
+    }
+}
+
+float OpeningLine::distance(const glm::vec3& p) const
+{
+    float best = std::numeric_limits<float>::infinity();
+    for (std::size_t i = 1; i < m_path.size(); ++i) {
+        const glm::vec3 a = m_path[i - 1], ab = m_path[i] - a;
+        const float len2 = glm::dot(ab, ab);
+        const float t = len2 > 0.0f ? std::clamp(glm::dot(p - a, ab) / len2, 0.0f, 1.0f) : 0.0f;
+        best = std::min(best, glm::length(p - (a + t * ab)));
+    }
+    return best;
 }
 
 float OpeningLine::along(const glm::vec3& p) const { return glm::dot(p - m_start, m_axis) / m_length; }

@@ -40,12 +40,15 @@ public:
     float height(const glm::vec3& p) const;
     // Signed distance in front of the line's own plane (along forward).
     float depth(const glm::vec3& p) const;
+    // Distance in space to the line through the corners and the knots.
+    float distance(const glm::vec3& p) const;
 
 private:
     bool m_valid = false;
     glm::vec3 m_start{0.0f}, m_axis{1, 0, 0}, m_up{0, 1, 0}, m_forward{0, 0, 1};
     float m_length = 0.0f;
     std::vector<glm::vec2> m_knots;  // (along, height above the straight line), ascending along, ends included
+    std::vector<glm::vec3> m_path;   // the corners and the knots in space, in the same order
 };
 
 struct FaceOpenings {

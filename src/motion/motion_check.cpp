@@ -28,20 +28,21 @@ OpeningMask::OpeningMask(const ModelGeometry& model, const FdpFile& points)
 
 namespace {
 
-// Corners within the line's span (widened by `margin` of its length), near it, and on both sides of it (a corner
-// on the line counts for both).
-bool across(const detail::OpeningLine& line, const std::array<glm::vec3, 3>& p, float margin, float band)
+// Corners within the line's span (widened by `margin` of its length), within `radius` of it in space, and on both
+// sides of it. A corner within a tolerance of the line counts for both sides; the tolerance grows towards the
+// line's ends, where the lips (or lids) meet and the fan of triangles around the corner opens with the mouth.
+bool across(const detail::OpeningLine& line, const std::array<glm::vec3, 3>& p, float margin, float radius)
 {
     if (!line.valid())
         return false;
-    const float eps = 0.02f * line.length();
-    float lo = 0.0f, hi = 0.0f;
+    float lo = 0.0f, hi = 0.0f, eps = 0.0f;
     for (int k = 0; k < 3; ++k) {
         const float s = line.along(p[std::size_t(k)]);
-        const float h = line.height(p[std::size_t(k)]);
-        if (s < -margin || s > 1.0f + margin || std::abs(h) > band * line.length() ||
-            std::abs(line.depth(p[std::size_t(k)])) > 0.6f * line.length())
+        if (s < -margin || s > 1.0f + margin || line.distance(p[std::size_t(k)]) > radius)
             return false;
+        const float h = line.height(p[std::size_t(k)]);
+        const float toCorner = std::min(std::abs(s), std::abs(1.0f - s));
+        eps = std::max(eps, line.length() * std::max(0.02f, 0.12f - 0.4f * toCorner));
         lo = k ? std::min(lo, h) : h;
         hi = k ? std::max(hi, h) : h;
     }
@@ -59,7 +60,9 @@ bool OpeningMask::acrossOpening(int surface, std::uint32_t a, std::uint32_t b, s
         return false;
     const std::array<glm::vec3, 3> p{pos[a], pos[b], pos[c]};
     const detail::FaceOpenings& o = m_impl->openings;
-    return across(o.mouth, p, 0.15f, 0.4f) || across(o.eyes[0], p, 0.2f, 0.6f) || across(o.eyes[1], p, 0.2f, 0.6f);
+    const float mouthRadius = 0.15f * o.mouthWidth;
+    return across(o.mouth, p, 0.15f, mouthRadius) || across(o.eyes[0], p, 0.2f, 0.3f * o.eyes[0].length()) ||
+           across(o.eyes[1], p, 0.2f, 0.3f * o.eyes[1].length());
 }
 
 namespace {

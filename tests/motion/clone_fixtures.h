@@ -224,7 +224,7 @@ private:
         const float xr = m_face.point("2.5").x, xl = m_face.point("2.4").x;
         const float xm = 0.5f * (xl + xr), half = 0.5f * (xl - xr);
         const float beyond = std::max(0.0f, std::abs(p.x - xm) - half);
-        const float w = 0.04f * m_mw + 0.5f * beyond;
+        const float w = 0.12f * m_mw + 0.5f * beyond;
         float b = smoothstep(w, -w, p.y - lineHeight(p.x));
         const float zBack = m_face.point("10.9").z, zChin = m_face.point("2.10").z;
         b *= smoothstep(zBack, zBack + 0.6f * (zChin - zBack), p.z);
@@ -237,15 +237,19 @@ private:
         return b;
     }
 
+    // The upper lid (above the slit through the corners and the middle of the lid centres) closes onto the lower.
     glm::vec3 lid(const glm::vec3& p) const
     {
         const glm::vec3 inner = m_face.point("3.11"), outer = m_face.point("3.7");
         const glm::vec3 top = m_face.point("3.1"), bottom = m_face.point("3.3");
+        const glm::vec3 mid = 0.5f * (top + bottom);
         const float s = (p.x - inner.x) / (outer.x - inner.x);
         if (s <= 0.0f || s >= 1.0f || p.z < m_face.point("3.5").z - 1.5f * m_irisd)
             return glm::vec3(0.0f);
-        const float slit = inner.y + s * (outer.y - inner.y);
-        if (p.y <= slit + 0.25f * (top.y - slit))
+        const float sm = (mid.x - inner.x) / (outer.x - inner.x);
+        const float slit =
+            s < sm ? inner.y + s / sm * (mid.y - inner.y) : mid.y + (s - sm) / (1.0f - sm) * (outer.y - mid.y);
+        if (p.y <= slit)
             return glm::vec3(0.0f);
         const float lateral = std::sqrt(std::max(0.0f, 1.0f - (2.0f * s - 1.0f) * (2.0f * s - 1.0f)));
         const float above = std::max(0.0f, p.y - top.y);

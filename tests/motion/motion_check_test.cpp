@@ -102,22 +102,23 @@ TEST(OpeningMask, ForgivesTrianglesAcrossTheMouthAndTheEyeSlitsOnly)
     EXPECT_FALSE(mask.acrossOpening(7, 0, 1, 2));
 }
 
-// The upper-lip vertex a little above the middle of the inner contour: clear of the mouth line.
+// An upper-lip vertex on the midline well above the mouth line (clear of the opening), the nearest to 2.2.
 int upperLipVertex(const Face& face, const LipClassification& lips, const LipAssignment& assignment)
 {
     const glm::vec3 mid = face.point("2.2");
     const float mw = face.mouthWidth();
     int best = -1;
-    float bestScore = 0.0f;
+    float bestDistance = 0.0f;
     for (std::size_t i = 0; i < lips.vertices.size(); ++i) {
         const LipVertexClass& v = lips.vertices[i];
         if (assignment[i] != Lip::Upper || v.surface != 0)
             continue;
         const glm::vec3 p = face.geometry[0].positions[std::size_t(v.vertex)];
-        const float score = std::abs(p.y - mid.y - 0.06f * mw) + std::abs(p.x - mid.x);
-        if (best < 0 || score < bestScore) {
+        if (p.y - mid.y < 0.05f * mw || std::abs(p.x - mid.x) > 0.05f * mw)
+            continue;
+        if (best < 0 || glm::length(p - mid) < bestDistance) {
             best = int(i);
-            bestScore = score;
+            bestDistance = glm::length(p - mid);
         }
     }
     return best;
