@@ -5,6 +5,12 @@ add_library(fdp_facegen STATIC
   ears.cpp
   face_fdp.cpp
   face_generator.cpp
+  face_motion.cpp
+  face_motion_eyes.cpp
+  face_motion_face.cpp
+  face_motion_jaw.cpp
+  face_motion_lips.cpp
+  face_motion_tongue_head.cpp
   hair.cpp
   iris.cpp
   landmark_vertices.cpp
@@ -16,4 +22,4 @@ add_library(fdp_facegen STATIC
   vrml_writer.cpp
 )
 target_include_directories(fdp_facegen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(fdp_facegen PUBLIC glm::glm fdp_fdp PRIVATE fdp_sys Threads::Threads)
+target_link_libraries(fdp_facegen PUBLIC glm::glm fdp_fdp fdp_motion PRIVATE fdp_sys Threads::Threads)

@@ -1,35 +1,21 @@
 #include "face_generator.h"
 
+#include "head_placement.h"
 #include "number_text.h"
 #include "parts.h"
 #include "skin_shape.h"
 
 #include <glm/geometric.hpp>
-#include <glm/mat3x3.hpp>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <numbers>
 
 namespace fdp::facegen {
 
 namespace {
 
 using detail::RawLandmark;
-
-glm::mat3 poseMatrix(const glm::vec3& degrees)
-{
-    const glm::vec3 r = degrees * (std::numbers::pi_v<float> / 180.0f);
-    const float cx = std::cos(r.x), sx = std::sin(r.x);
-    const float cy = std::cos(r.y), sy = std::sin(r.y);
-    const float cz = std::cos(r.z), sz = std::sin(r.z);
-    // glm is column-major: each glm::vec3 below is a column.
-    const glm::mat3 rx{{1, 0, 0}, {0, cx, sx}, {0, -sx, cx}};
-    const glm::mat3 ry{{cy, 0, -sy}, {0, 1, 0}, {sy, 0, cy}};
-    const glm::mat3 rz{{cz, sz, 0}, {-sz, cz, 0}, {0, 0, 1}};
-    return rz * ry * rx;
-}
 
 // Area-weighted vertex normals (a polygon's Newell vector is its area times its normal).
 std::vector<glm::vec3> vertexNormals(const FaceSurface& s)
@@ -86,6 +72,7 @@ detail::SkinMesh buildSurfaces(const detail::Anatomy& anatomy, const detail::Ski
         used += s.positions.size();
     detail::SkinMesh skin = detail::buildSkin(shape, target > used + 400 ? target - used : 400, options.texCoords, raw);
     model.surfaces[detail::kSkin] = std::move(skin.surface);
+    model.skinParts = skin.parts;
     return skin;
 }
 
@@ -110,23 +97,7 @@ std::vector<std::uint8_t> skinVertexFlags(const std::vector<glm::vec3>& position
     return flags;
 }
 
-// Head centimetres to model units, posed about the top of the spine.
-struct HeadPlacement {
-    glm::mat3 pose{1.0f};
-    float unit = 1.0f;
-    glm::vec3 pivot{0.0f};
-
-    HeadPlacement(const FaceOptions& options, const detail::Anatomy& anatomy) : pivot(anatomy.spineTop)
-    {
-        const glm::vec3& rotation = options.rotationDegrees;
-        const bool finite = std::isfinite(rotation.x) && std::isfinite(rotation.y) && std::isfinite(rotation.z);
-        const glm::vec3 degrees = finite ? rotation : glm::vec3(0.0f);
-        pose = poseMatrix(degrees);
-        const float scale = options.scale > 0.0f && std::isfinite(options.scale) ? options.scale : 1.0f;
-        unit = 0.25f * scale / detail::kHeadHeightCm;
-    }
-    glm::vec3 operator()(const glm::vec3& p) const { return unit * (pose * (p - pivot) + pivot); }
-};
+using detail::HeadPlacement;
 
 // Every vertex placed, then rounded as the file will hold it, so that every position here (a landmark's vertex
 // included) is what a reader of writeVrml's output gets, bit for bit.

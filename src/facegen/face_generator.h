@@ -78,12 +78,23 @@ struct Landmark {
     int vertex = 0;      // the vertex of that surface placed on `position`, used by no other landmark
 };
 
+// What a skin vertex belongs to, as the generator built it (FaceModel::skinParts): the face's motion
+// (facegen/face_motion.h) moves each lip by it, and tests tell the lips apart by it.
+enum class SkinPart : std::uint8_t {
+    Upper,      // above the mouth line, the upper lip's copy of the mouth cut included (the whole head above it)
+    Lower,      // below it, the lower lip's copy of the cut included
+    MouthLine,  // on the mouth line's row outside the cut: the inner lip corners and on out to the cheeks
+    LeftEar,    // the ear at +x, a connected component of its own
+    RightEar,
+};
+
 struct FaceModel {
     FaceOptions options;  // what generateFace was given
     // Skin 0, LeftEye 1, RightEye 2, UpperTeeth 3, LowerTeeth 4, Tongue 5, Hair 6. Positions are already rounded
     // as writeVrml writes them: a reader of the file gets exactly these floats.
     std::vector<FaceSurface> surfaces;
     std::vector<Landmark> landmarks;  // sorted by group, then index ("2.1", "2.2", ..., "2.10", ...)
+    std::vector<SkinPart> skinParts;  // one per vertex of the skin (surface 0)
 
     std::size_t vertexCount() const;
     // The surface with that name, or -1.

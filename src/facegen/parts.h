@@ -37,6 +37,7 @@ struct SkinMesh {
     std::vector<std::uint32_t> lowerLipCut;
     // The vertices of both ears (each ear is a connected component of its own, its root buried in the head).
     std::vector<std::uint32_t> earVertices;
+    std::vector<SkinPart> parts;  // one per vertex of `surface`
 };
 
 // Indices into FaceModel::surfaces, in the order generateFace builds them.

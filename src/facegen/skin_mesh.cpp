@@ -217,6 +217,24 @@ void addSkinTexCoords(const Anatomy& anatomy, const Grid& g, const SkinLayout& l
     }
 }
 
+// Rows above the mouth row are the upper lip's side, rows below it the lower lip's; the mouth row itself is the
+// upper lip's copy of the cut between the inner corners, the lower copies follow the grid (up to gridEnd).
+void markSkinParts(const SkinLayout& l, std::size_t gridEnd, SkinMesh& mesh)
+{
+    std::vector<SkinPart>& parts = mesh.parts;
+    parts.assign(mesh.surface.positions.size(), SkinPart::Upper);
+    for (std::size_t j = 1; j <= l.nv; ++j)
+        for (std::size_t i = 0; i < l.nu; ++i)
+            parts[l.index(i, j)] = j < l.jm ? SkinPart::Upper : (j > l.jm ? SkinPart::Lower : SkinPart::MouthLine);
+    for (std::uint32_t v : mesh.upperLipCut)
+        parts[v] = SkinPart::Upper;
+    for (std::uint32_t v : mesh.lowerLipCut)
+        parts[v] = SkinPart::Lower;
+    for (std::uint32_t v : mesh.earVertices)
+        if (v >= gridEnd)
+            parts[v] = mesh.surface.positions[v].x > 0.0f ? SkinPart::LeftEar : SkinPart::RightEar;
+}
+
 }  // namespace
 
 SkinMesh buildSkin(const SkinShape& shape, std::size_t vertexBudget, bool texCoords,
@@ -236,8 +254,10 @@ SkinMesh buildSkin(const SkinShape& shape, std::size_t vertexBudget, bool texCoo
     if (texCoords)
         addSkinTexCoords(shape.anatomy(), g, layout, lowerCopy, s);
 
+    const std::size_t gridEnd = s.positions.size();
     addEars(shape, earBudget, texCoords, mesh, landmarks);
     addSkinLandmarks(shape, landmarks);
+    markSkinParts(layout, gridEnd, mesh);
     return mesh;
 }
 
