@@ -18,7 +18,11 @@
 // affine part it reproduces an affine map exactly, so a face cloned onto an affinely posed copy of itself gets
 // exactly the transformed motion. A displacement d at a source point s becomes G(s + d) - G(s), which carries
 // the local scale of the morph: that is the FAP-unit scaling of Pandzic's method, per region rather than per
-// unit, so no further FAPU factor is applied (the morph targets keep the source's FAP values).
+// unit, so no further FAPU factor is applied (the morph targets keep the source's FAP values). The head's turns
+// (FAPs 48-50) are the exception: Pandzic copies such "geometry transforms" apart from the vertex motion, and a
+// turn moves the face by centimetres, through regions where the morph bends to fit differently placed points (the
+// realistic head's outer brows sit 2 cm further back than the guide's), so G would shear a rigid turn; they are
+// carried by the linear part of the affine map nearest G instead, which is G itself when G is affine.
 
 namespace fdp::motion {
 namespace {
@@ -187,8 +191,43 @@ void addRefinementPairs(const FaceParts& source, const FaceParts& target, const 
     }
 }
 
+// The linear part of the affine map that takes `from` nearest to `to` (least squares); the identity when the
+// points do not span space.
+glm::dmat3 affineLinear(const std::vector<glm::dvec3>& from, const std::vector<glm::dvec3>& to)
+{
+    glm::dvec3 cf(0.0), ct(0.0);
+    for (std::size_t i = 0; i < from.size(); ++i) {
+        cf += from[i];
+        ct += to[i];
+    }
+    cf /= double(from.size());
+    ct /= double(from.size());
+    std::vector<double> normal(9, 0.0);
+    std::vector<double> rhs[3] = {std::vector<double>(3, 0.0), std::vector<double>(3, 0.0),
+                                  std::vector<double>(3, 0.0)};
+    for (std::size_t i = 0; i < from.size(); ++i) {
+        const glm::dvec3 f = from[i] - cf, t = to[i] - ct;
+        for (int r = 0; r < 3; ++r) {
+            for (int c = 0; c < 3; ++c)
+                normal[std::size_t(r * 3 + c)] += f[r] * f[c];
+            for (int axis = 0; axis < 3; ++axis)
+                rhs[axis][std::size_t(r)] += f[r] * t[axis];
+        }
+    }
+    glm::dmat3 linear(1.0);
+    for (int axis = 0; axis < 3; ++axis) {
+        std::vector<double> row;
+        if (!assist::solveLinear(normal, rhs[axis], 3, row))
+            return glm::dmat3(1.0);
+        for (int c = 0; c < 3; ++c)
+            linear[c][axis] = row[std::size_t(c)];
+    }
+    return linear;
+}
+
 struct Fit {
     assist::Warp g;
+    glm::dmat3 linear{1.0};  // of the affine map nearest g at the feature points
     std::vector<std::vector<glm::dvec3>> fitted;
     int correspondences = 0;
 };
@@ -198,6 +237,7 @@ Fit fitSource(const FaceParts& source, const FaceParts& target, const Pairs& fea
 {
     Fit fit;
     fit.g = assist::Warp(features.from, features.to);
+    fit.linear = affineLinear(features.from, features.to);
     fit.fitted = morphed(*source.model, fit.g);
     fit.correspondences = int(features.from.size());
     std::vector<int> skin;
@@ -222,12 +262,15 @@ Fit fitSource(const FaceParts& source, const FaceParts& target, const Pairs& fea
     return fit;
 }
 
-// One morph target carried over: G(s + d) - G(s) at the source vertices it moves, interpolated at the mapped
-// points. `carried` and `stamp` are the calling thread's scratch, one entry per source vertex.
+// One morph target carried over: G(s + d) - G(s) at the source vertices it moves (A d for a head turn, A the
+// linear part of the affine map nearest G), interpolated at the mapped points. `carried` and `stamp` are the calling
+// thread's scratch, one entry per source vertex.
 MorphTarget transferTarget(const MorphTarget& in, const Fit& fit, const ModelGeometry& sourceModel,
                            const Mapping& mapping, std::vector<std::vector<glm::vec3>>& carried,
                            std::vector<std::vector<int>>& stamp)
 {
+    const FapInfo* info = findFap(in.fap);
+    const bool global = info && info->group == FapGroup::Head;
     for (const SurfaceDisplacement& d : in.surfaces) {
         if (d.surface < 0 || std::size_t(d.surface) >= sourceModel.size())
             continue;
@@ -237,8 +280,9 @@ MorphTarget transferTarget(const MorphTarget& in, const Fit& fit, const ModelGeo
             const std::uint32_t v = d.vertices[i];
             if (v >= pos.size())
                 continue;
-            const glm::dvec3 moved = glm::dvec3(pos[v]) + glm::dvec3(d.offsets[i]);
-            carried[s][v] = glm::vec3(fit.g.apply(moved) - fit.fitted[s][v]);
+            const glm::dvec3 offset(d.offsets[i]);
+            carried[s][v] = global ? glm::vec3(fit.linear * offset)
+                                   : glm::vec3(fit.g.apply(glm::dvec3(pos[v]) + offset) - fit.fitted[s][v]);
             stamp[s][v] = in.fap;
         }
     }

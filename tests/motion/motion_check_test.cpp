@@ -1,5 +1,7 @@
 #include "clone_fixtures.h"
 
+#include "fdp/lip_classification.h"
+
 #include "motion/clone.h"
 #include "motion/motion_check.h"
 
@@ -17,7 +19,7 @@ using testing::Face;
 
 struct Guide {
     std::unique_ptr<Face> face = testing::generatedFace(0, 9000);
-    MotionSet motion = testing::SyntheticMotion(*face).build();
+    MotionSet motion = facegen::generateMotion(*face->generated);
 };
 
 const Guide& guide()
