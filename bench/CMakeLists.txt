@@ -61,3 +61,7 @@ if(TARGET fdp_detect)
                              FDP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              FDP_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 endif()
+
+# Motion (issue 18): cloning the guide's motion onto a 100k face and posing it, against loading that face.
+add_executable(motion_bench motion_bench.cpp)
+target_link_libraries(motion_bench PRIVATE fdp_motion fdp_facegen fdp_vrml benchmark::benchmark)
