@@ -12,6 +12,7 @@
 #include <map>
 #include <atomic>
 #include <string>
+#include <tuple>
 
 namespace fdp::motion {
 namespace {
@@ -104,11 +105,13 @@ void expectPlausible(const Face& target, const MotionSet& motion, const std::map
         const FeaturePoint* p = target.points.find(*parseFeaturePointId(id));
         return testing::dense(t, target.geometry)[std::size_t(p->surface)][std::size_t(p->vertex)];
     };
-    const MorphTarget* lid = motion.find(19);
-    ASSERT_NE(lid, nullptr);
-    const glm::vec3 closed = target.point("3.1") + pointOffset(*lid, "3.1");
-    const float irisd = glm::length(target.point("3.1") - target.point("3.3"));
-    EXPECT_LT(std::abs(glm::dot(closed - target.point("3.3"), up)), 0.25f * irisd);
+    for (const auto& [fap, top, bottom] : {std::tuple{19, "3.1", "3.3"}, std::tuple{20, "3.2", "3.4"}}) {
+        const MorphTarget* lid = motion.find(fap);
+        ASSERT_NE(lid, nullptr);
+        const glm::vec3 closed = target.point(top) + pointOffset(*lid, top);
+        const float irisd = glm::length(target.point(top) - target.point(bottom));
+        EXPECT_LT(std::abs(glm::dot(closed - target.point(bottom), up)), 0.25f * irisd) << "FAP " << fap;
+    }
     for (const MorphTarget& t : motion.targets)
         for (const auto& [u, l] : {std::pair{"2.2", "2.3"}, std::pair{"2.6", "2.8"}, std::pair{"2.7", "2.9"}}) {
             const float gap = glm::dot(target.point(u) + pointOffset(t, u) - target.point(l) - pointOffset(t, l), up);
