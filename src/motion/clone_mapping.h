@@ -54,7 +54,10 @@ struct SurfacePoint {
 };
 
 // Closest points on some surfaces of a face, at `positions` (the face's own or a morphed copy, per surface, which
-// must outlive the locator). With a label, only vertices and triangles compatible with it are used.
+// must outlive the locator). With a label, only vertices and triangles compatible with it are used (none of the
+// other side). Not "only the same side": a target's lip list reaching further than the source's would pull its
+// edge onto the source's lip; with the whole-region lists fdpedit writes and estimates, a vertex in the wrong list
+// still finds only the other lip near it, so it tears.
 class SurfaceLocator {
 public:
     SurfaceLocator(const FaceParts& face, const std::vector<std::vector<glm::vec3>>& positions,
