@@ -3,7 +3,9 @@
 add_library(fdp_motion STATIC
   animated_guide.cpp
   clone.cpp
+  clone_mapping.cpp
   expressions.cpp
+  face_openings.cpp
   fap_table.cpp
   fap_units.cpp
   motion_check.cpp
