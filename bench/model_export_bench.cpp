@@ -1,7 +1,10 @@
 // Export VRML97 (vrml::sceneToVrml, shortest round-trip floats) against the face generator's own writer
 // (printf "%g", 6 digits, the style of the exporters) on the same 200k-vertex face; and numbering a mesh that
-// arrives with one vertex per face corner, as OBJ does (import::numberSurface), against copying its corners.
+// arrives with one vertex per face corner, as OBJ does (import::numberSurface), against copying its corners; and the
+// generated face's MPEG-4 motion (facegen::generateMotion, 64 morph targets) against generateFace of the same
+// 100k-vertex face (goal: well under a second).
 #include "facegen/face_generator.h"
+#include "facegen/face_motion.h"
 #include "import/mesh_numbering.h"
 #include "vrml/loader.h"
 #include "vrml/scene_writer.h"
@@ -102,10 +105,43 @@ void BM_CopyCornersBaseline(benchmark::State& state)
     }
 }
 
+fdp::facegen::FaceOptions motionFaceOptions()
+{
+    fdp::facegen::FaceOptions options;
+    options.targetVertices = 100'000;
+    return options;
+}
+
+void BM_GenerateFaceForMotion(benchmark::State& state)
+{
+    for (auto _ : state) {
+        fdp::facegen::FaceModel model = fdp::facegen::generateFace(motionFaceOptions());
+        benchmark::DoNotOptimize(model);
+    }
+}
+
+void BM_GenerateMotion(benchmark::State& state)
+{
+    static const fdp::facegen::FaceModel model = fdp::facegen::generateFace(motionFaceOptions());
+    std::size_t offsets = 0;
+    for (auto _ : state) {
+        fdp::motion::MotionSet motion = fdp::facegen::generateMotion(model);
+        offsets = 0;
+        for (const fdp::motion::MorphTarget& t : motion.targets)
+            for (const fdp::motion::SurfaceDisplacement& d : t.surfaces)
+                offsets += d.vertices.size();
+        benchmark::DoNotOptimize(motion);
+    }
+    state.counters["vertices"] = double(model.vertexCount());
+    state.counters["offsets"] = double(offsets);
+}
+
 }  // namespace
 
 BENCHMARK(BM_SceneToVrml)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FacegenWriterBaseline)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NumberCornerMesh)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CopyCornersBaseline)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GenerateFaceForMotion)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GenerateMotion)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -2,7 +2,9 @@
 
 #include "facegen/face_fdp.h"
 #include "facegen/face_generator.h"
+#include "facegen/face_motion.h"
 #include "image/png_io.h"
+#include "motion/motion_file.h"
 
 #include <charconv>
 #include <cmath>
@@ -13,11 +15,13 @@ namespace fdp::cli {
 namespace {
 
 constexpr const char* kMakeFaceUsage =
-    R"(usage: fdptool make-face -o OUT.wrl [--vertices N] [--variant K] [--scale S] [--rotate X,Y,Z] [--iris] [--no-fdp]
+    R"(usage: fdptool make-face -o OUT.wrl [--vertices N] [--variant K] [--scale S] [--rotate X,Y,Z] [--iris] [--no-fdp] [--no-motion]
 
 Writes a generated VRML97 face (skin with ears and separate upper and lower lips, eyes, teeth, tongue, a
 short-hair cap), the kind of model the tests, the benchmarks, the guide face and the demo use, and beside it
-OUT.fdp with all 84 MPEG-4 feature points on their vertices (OUT.wrl's name with .fdp for .wrl).
+OUT.fdp with all 84 MPEG-4 feature points on their vertices (OUT.wrl's name with .fdp for .wrl), and
+OUT.morphs.json.gz with its MPEG-4 motion: a morph target for each low-level FAP it can express (all but the
+pupils' 29 and 30), at the FAP's full value in the face's own FAP units (docs/motion-cloning.md, "Storage").
 
   -o, --output FILE   where to write (required)
   --vertices N        about N vertices over all surfaces (default 12000, at least about 600)
@@ -25,7 +29,8 @@ OUT.fdp with all 84 MPEG-4 feature points on their vertices (OUT.wrl's name with
   --scale S           head height about 0.25*S model units (default 1)
   --rotate X,Y,Z      head pose in degrees about x, then y, then z, around the top of the spine (default 0,0,0)
   --iris              give the eyes an iris texture, written beside the model as NAME-iris.png
-  --no-fdp            write the model only
+  --no-fdp            leave the .fdp out
+  --no-motion         leave the .morphs.json.gz out
   --no-normals        leave normals out (the reader computes them)
   --no-texcoords      leave texture coordinates out
 )";
@@ -57,6 +62,13 @@ std::string fdpPathFor(const std::string& wrl)
     return wrl + ".fdp";
 }
 
+// face.wrl -> face.morphs.json.gz beside it.
+std::string motionPathFor(const std::string& wrl)
+{
+    const std::string fdp = fdpPathFor(wrl);
+    return fdp.substr(0, fdp.size() - 4) + ".morphs.json.gz";
+}
+
 // face.wrl -> face-iris.png beside it.
 std::string irisPathFor(const std::string& wrl)
 {
@@ -71,6 +83,7 @@ int runMakeFace(std::span<const std::string_view> args, std::ostream& out, std::
     facegen::FaceOptions options;
     std::string output;
     bool withFdp = true;
+    bool withMotion = true;
     bool iris = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string_view a = args[i];
@@ -105,6 +118,8 @@ int runMakeFace(std::span<const std::string_view> args, std::ostream& out, std::
             iris = true;
         } else if (a == "--no-fdp") {
             withFdp = false;
+        } else if (a == "--no-motion") {
+            withMotion = false;
         } else if (a == "--no-normals") {
             options.normals = false;
         } else if (a == "--no-texcoords") {
@@ -136,6 +151,10 @@ int runMakeFace(std::span<const std::string_view> args, std::ostream& out, std::
     if (!facegen::writeFaceFiles(model, output, withFdp ? fdpPathFor(output) : std::string(), &error)) {
         err << "fdptool make-face: cannot write " << output << (withFdp ? " and its .fdp" : "") << ": " << error
             << '\n';
+        return 1;
+    }
+    if (withMotion && !motion::writeMotionFile(facegen::generateMotion(model), motionPathFor(output), &error)) {
+        err << "fdptool make-face: cannot write " << motionPathFor(output) << ": " << error << '\n';
         return 1;
     }
     return 0;

@@ -1,4 +1,6 @@
-// fdptool make-face, run as the real binary: the model, the .fdp beside it, and the options' errors.
+// fdptool make-face, run as the real binary: the model, the .fdp and the motion file beside it, and the options'
+// errors.
+#include "motion/motion_file.h"
 #include "tool_run.h"
 #include "vrml/loader.h"
 
@@ -105,6 +107,25 @@ TEST_F(FdptoolMakeFace, NoFdpWritesTheModelOnly)
     EXPECT_FALSE(std::filesystem::exists(path("bare.fdp")));
 }
 
+TEST_F(FdptoolMakeFace, WritesTheFacesMotionBesideItUnlessToldNot)
+{
+    const ToolRun r = runTool("make-face -o '" + path("moving.wrl") + "' --vertices 2000 --variant 1");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_EQ(fdp::motion::motionFileBeside(path("moving.wrl")), path("moving.morphs.json.gz"));
+    const fdp::motion::MotionReadResult read = fdp::motion::readMotionFile(path("moving.morphs.json.gz"));
+    ASSERT_TRUE(read.ok) << read.error;
+    EXPECT_EQ(read.motion.targets.size(), 64u) << "every low-level FAP but the pupils' 29 and 30";
+    EXPECT_EQ(read.motion.find(29), nullptr);
+    ASSERT_NE(read.motion.find(3), nullptr);
+    ASSERT_EQ(read.motion.surfaces.size(), 7u);
+    EXPECT_EQ(read.motion.surfaces[0].name, "Skin");
+
+    const ToolRun still = runTool("make-face -o '" + path("still.wrl") + "' --vertices 1000 --no-motion");
+    ASSERT_EQ(still.exitCode, 0) << still.out;
+    EXPECT_TRUE(std::filesystem::exists(path("still.fdp")));
+    EXPECT_FALSE(std::filesystem::exists(path("still.morphs.json.gz")));
+}
+
 TEST_F(FdptoolMakeFace, WrongArgumentsExitWithTwo)
 {
     for (const char* bad : {"--rotate 1,2", "--rotate a,b,c", "--rotate 1,2,3,4", "--scale 0", "--vertices 5"}) {
@@ -115,7 +136,7 @@ TEST_F(FdptoolMakeFace, WrongArgumentsExitWithTwo)
     EXPECT_FALSE(std::filesystem::exists(path("x.wrl")));
     const ToolRun help = runTool("make-face --help");
     EXPECT_EQ(help.exitCode, 0);
-    for (const char* option : {"--rotate X,Y,Z", "--no-fdp", "--variant", "--vertices", ".fdp"})
+    for (const char* option : {"--rotate X,Y,Z", "--no-fdp", "--no-motion", "--variant", "--vertices", ".fdp"})
         EXPECT_NE(help.out.find(option), std::string::npos) << option;
 }
 

@@ -2,8 +2,11 @@
 // When this fails after a change to the generator, run scripts/make-guide-face and commit the result.
 #include "facegen/face_fdp.h"
 #include "facegen/face_generator.h"
+#include "facegen/face_motion.h"
 #include "fdp/fdp_file.h"
 #include "image/png_io.h"
+#include "motion/motion_file.h"
+#include "sys/gzip.h"
 
 #include <gtest/gtest.h>
 
@@ -68,6 +71,27 @@ TEST(GuideFace, CommittedModelCarriesTheCurrentStamp)
     ASSERT_FALSE(head.empty()) << "missing or unreadable " << kGuideDir << "standard.wrl.gz";
     EXPECT_EQ(head, "#VRML V2.0 utf8\n" + generatorStamp(guideOptions()) + "\n")
         << "guide_faces/standard.wrl.gz is stale: run scripts/make-guide-face";
+}
+
+TEST(GuideFace, CommittedMotionIsWhatTheGeneratorMakes)
+{
+    const std::string path = kGuideDir + "standard.morphs.json.gz";
+    std::string committed, error;
+    ASSERT_TRUE(sys::readMaybeGzippedFile(path, committed, &error)) << error;
+    const FaceModel model = generateFace(guideOptions());
+    const motion::MotionSet now = generateMotion(model);
+    EXPECT_EQ(committed, motion::writeMotion(now))
+        << "guide_faces/standard.morphs.json.gz is stale: run scripts/make-guide-face";
+    // And it is the guide's motion file: found beside the model, read back, made for its surfaces.
+    EXPECT_EQ(motion::motionFileBeside(kGuideDir + "standard.wrl.gz"), path);
+    const motion::MotionReadResult read = motion::readMotionFile(path);
+    ASSERT_TRUE(read.ok) << read.error;
+    EXPECT_EQ(read.motion.targets.size(), now.targets.size());
+    ASSERT_EQ(read.motion.surfaces.size(), model.surfaces.size());
+    for (std::size_t s = 0; s < model.surfaces.size(); ++s) {
+        EXPECT_EQ(read.motion.surfaces[s].name, model.surfaces[s].name);
+        EXPECT_EQ(read.motion.surfaces[s].vertexCount, model.surfaces[s].positions.size());
+    }
 }
 
 TEST(GuideFace, CommittedIrisIsWhatTheGeneratorDraws)
