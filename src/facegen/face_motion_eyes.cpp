@@ -28,7 +28,7 @@ EyeLocal eyeLocal(const MotionContext& c, int eye, const glm::vec3& p)
     const float side = eye == 0 ? 1.0f : -1.0f;
     e.alpha = std::atan2(side * u.x, u.z);
     e.beta = std::asin(std::clamp(u.y, -1.0f, 1.0f));
-    e.weight = (1.0f - smoothstep(1.3f * r, 2.0f * r, e.dist)) * smoothstep(-0.2f, 0.2f, u.z);
+    e.weight = (1.0f - smoothstep(1.2f * r, 2.35f * r, e.dist)) * smoothstep(-0.2f, 0.2f, u.z);
     return e;
 }
 
@@ -39,8 +39,8 @@ glm::vec3 fromEyeLocal(const MotionContext& c, int eye, float alpha, float beta,
     return c.eyeCentre(eye) + dist * u;
 }
 
-// The opening at alpha: the upper lid's rim at top, the lower's at bottom, and how far apart (radians, 0 at and
-// beyond the corners).
+// The opening at alpha: the upper lid's rim at top, the lower's at bottom, and how far a closing lid turns there
+// (radians, 0 at and beyond the corners).
 struct Opening {
     float top, bottom, gap;
 };
@@ -48,12 +48,25 @@ struct Opening {
 Opening openingAt(const MotionContext& c, float alpha)
 {
     const SkinShape::Fissure& f = c.shape.fissure();
-    const float t = std::clamp((alpha - f.alpha0) / f.halfWidth, -1.0f, 1.0f);
     const float margin = c.shape.marginOffset();
-    Opening o;
-    o.top = c.shape.upperLidBeta(alpha) + margin * (1.0f - t * t);
-    o.bottom = c.shape.lowerLidBeta(alpha) - margin * (1.0f - t * t);
-    o.gap = std::max(o.top - o.bottom, 0.0f);
+    const auto at = [&](float a) {
+        const float t = std::clamp((a - f.alpha0) / f.halfWidth, -1.0f, 1.0f);
+        Opening o;
+        o.top = c.shape.upperLidBeta(a) + margin * (1.0f - t * t);
+        o.bottom = c.shape.lowerLidBeta(a) - margin * (1.0f - t * t);
+        o.gap = std::max(o.top - o.bottom, 0.0f);
+        return o;
+    };
+    Opening o = at(alpha);
+    // The outline meets the corners at an infinite slope, and so would the turn: over the outer 30% of the
+    // opening it tapers quadratically instead, leaving a hairline there when closed rather than tearing the
+    // skin round the corners.
+    constexpr float kTaper = 0.7f;
+    const float t = std::clamp((alpha - f.alpha0) / f.halfWidth, -1.0f, 1.0f);
+    if (std::abs(t) > kTaper) {
+        const float edge = at(f.alpha0 + std::copysign(kTaper, t) * f.halfWidth).gap;
+        o.gap = std::min(o.gap, edge * (1.0f - t * t) / (1.0f - kTaper * kTaper));
+    }
     return o;
 }
 
