@@ -1,6 +1,6 @@
-// Brows (31-38), cheeks (39-42), nose (61-64) and ears (65-68): the skin round each point by a compact
-// ellipsoidal falloff; the brows and cheeks leave the lids to the eyelid FAPs, the ears move rigidly with the skin
-// round their roots.
+// Brows (31-38), cheeks (39-42), nose (61-64) and ears (65-68): the brows share the skin along them, the cheeks and
+// the nose move the skin round each point by a compact ellipsoidal falloff (the cheeks leaving the lids to the
+// eyelid FAPs), the ears move rigidly with the skin round their roots.
 
 #include "face_motion_parts.h"
 
@@ -22,7 +22,7 @@ float awayFromEyes(const MotionContext& c, const glm::vec3& p, float inner, floa
 struct Falloff {
     int fap;
     glm::vec3 radii;  // cm
-    enum Keep { Anywhere, OffLids, AboveLids } keep = Anywhere;
+    enum Keep { Anywhere, OffLids } keep = Anywhere;
 };
 
 float falloffWeight(const MotionContext& c, const Falloff& f, const glm::vec3& centre, std::uint32_t v,
@@ -36,11 +36,6 @@ float falloffWeight(const MotionContext& c, const Falloff& f, const glm::vec3& c
     switch (f.keep) {
         case Falloff::Anywhere: return w;
         case Falloff::OffLids: return w * awayFromEyes(c, p, 1.25f, 2.0f);
-        case Falloff::AboveLids: {
-            // The upper lid rises a little with the brow; the opening and the lower lid stay.
-            const float eyeY = c.eyeCentre(0).y;
-            return w * smoothstep(eyeY + 0.2f * c.a.eyeRadius, eyeY + 1.8f * c.a.eyeRadius, p.y);
-        }
     }
     return w;
 }
@@ -56,6 +51,55 @@ void addFalloff(const MotionContext& c, const Falloff& f, std::vector<TargetDraf
     const glm::vec3 d = c.amount(info) * info.direction / w0;
     TargetDraft t{f.fap, {}};
     t.add(c, kSkin, [&](std::uint32_t v, const glm::vec3& p) { return falloffWeight(c, f, centre, v, p) * d; });
+    out.push_back(std::move(t));
+}
+
+// A brow FAP's weight: along the brow, the inner, middle and outer FAPs of a side share the skin between their
+// points (each rises from 0 at its neighbour's point to 1 at its own), the two inner ones share the glabella, so
+// raising a whole brow lifts it evenly instead of piling the falloffs up; up the forehead it fades over 4 cm, down
+// towards the eye it fades out on the upper lid, whose opening and lower lid stay.
+float browWeight(const MotionContext& c, int index, float side, std::uint32_t v, const glm::vec3& p)
+{
+    if (isEar(c.part(v)))
+        return 0.0f;
+    const glm::vec3 inner = c.point(side > 0.0f ? "4.1" : "4.2");
+    const glm::vec3 middle = c.point(side > 0.0f ? "4.3" : "4.4");
+    const glm::vec3 outer = c.point(side > 0.0f ? "4.5" : "4.6");
+    const glm::vec3& own = index == 0 ? inner : (index == 1 ? middle : outer);
+    const float x = side * p.x;
+    const float x1 = side * inner.x, x3 = side * middle.x, x5 = side * outer.x;
+    float along = 0.0f;
+    if (index == 0)
+        along = x < x1 ? smoothstep(-x1, x1, x) : 1.0f - smoothstep(x1, x3, x);
+    else if (index == 1)
+        along = x < x3 ? smoothstep(x1, x3, x) : 1.0f - smoothstep(x3, x5, x);
+    else
+        along = x < x5 ? smoothstep(x3, x5, x) : 1.0f - smoothstep(x5, x5 + 2.5f, x);
+    if (along <= 0.0f)
+        return 0.0f;
+    const float eyeY = c.eyeCentre(0).y;
+    const float up = p.y < own.y ? smoothstep(eyeY + 0.2f * c.a.eyeRadius, own.y, p.y)
+                                 : 1.0f - smoothstep(own.y + 0.5f, own.y + 4.5f, p.y);
+    const float front = smoothstep(own.z - 5.0f, own.z - 3.0f, p.z);
+    return along * up * front;
+}
+
+void addBrowFap(const MotionContext& c, int fap, std::vector<TargetDraft>& out)
+{
+    const motion::FapInfo& info = *motion::findFap(fap);
+    // 31-36 raise inner, middle, outer, left before right; 37 and 38 squeeze the whole brow.
+    const float side = fap % 2 == 1 ? 1.0f : -1.0f;
+    const int index = fap <= 36 ? (fap - 31) / 2 : 0;
+    const glm::vec3 d = c.amount(info) * info.direction;
+    TargetDraft t{fap, {}};
+    t.add(c, kSkin, [&](std::uint32_t v, const glm::vec3& p) {
+        if (fap <= 36)
+            return browWeight(c, index, side, v, p) * d;
+        float w = 0.0f;
+        for (int i = 0; i < 3; ++i)
+            w += browWeight(c, i, side, v, p);
+        return w * d;
+    });
     out.push_back(std::move(t));
 }
 
@@ -93,9 +137,8 @@ void addEarFap(const MotionContext& c, int fap, std::vector<TargetDraft>& out)
 
 void addFaceMotion(const MotionContext& c, std::vector<TargetDraft>& out)
 {
-    const glm::vec3 brow{1.9f, 3.5f, 2.5f};
     for (int fap = 31; fap <= 38; ++fap)
-        addFalloff(c, {fap, brow, Falloff::AboveLids}, out);
+        addBrowFap(c, fap, out);
     for (int fap = 39; fap <= 42; ++fap)
         addFalloff(c, {fap, {3.0f, 3.0f, 3.0f}, Falloff::OffLids}, out);
     addFalloff(c, {61, {1.1f, 1.2f, 1.4f}}, out);
