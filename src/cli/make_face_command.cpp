@@ -76,6 +76,23 @@ std::string irisPathFor(const std::string& wrl)
     return fdp.substr(0, fdp.size() - 4) + "-iris.png";
 }
 
+// The model, then its .fdp and its motion beside it; the exit status.
+int writeFace(const facegen::FaceModel& model, const std::string& output, bool withFdp, bool withMotion,
+              std::ostream& err)
+{
+    std::string error;
+    if (!facegen::writeFaceFiles(model, output, withFdp ? fdpPathFor(output) : std::string(), &error)) {
+        err << "fdptool make-face: cannot write " << output << (withFdp ? " and its .fdp" : "") << ": " << error
+            << '\n';
+        return 1;
+    }
+    if (withMotion && !motion::writeMotionFile(facegen::generateMotion(model), motionPathFor(output), &error)) {
+        err << "fdptool make-face: cannot write " << motionPathFor(output) << ": " << error << '\n';
+        return 1;
+    }
+    return 0;
+}
+
 }  // namespace
 
 int runMakeFace(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
@@ -147,17 +164,7 @@ int runMakeFace(std::span<const std::string_view> args, std::ostream& out, std::
             return 1;
         }
     }
-    const facegen::FaceModel model = facegen::generateFace(options);
-    if (!facegen::writeFaceFiles(model, output, withFdp ? fdpPathFor(output) : std::string(), &error)) {
-        err << "fdptool make-face: cannot write " << output << (withFdp ? " and its .fdp" : "") << ": " << error
-            << '\n';
-        return 1;
-    }
-    if (withMotion && !motion::writeMotionFile(facegen::generateMotion(model), motionPathFor(output), &error)) {
-        err << "fdptool make-face: cannot write " << motionPathFor(output) << ": " << error << '\n';
-        return 1;
-    }
-    return 0;
+    return writeFace(facegen::generateFace(options), output, withFdp, withMotion, err);
 }
 
 }  // namespace fdp::cli
