@@ -257,6 +257,36 @@ TEST(FaceMotion, ClosedUpperLidsMeetTheLowerLids)
     }
 }
 
+TEST(FaceMotion, ClosingLidsSlideOverTheEyeballAtTheirOwnDistanceFromItsCentre)
+{
+    for (const Case& c : cases()) {
+        for (auto [fap, eye] : {std::pair{19, 1}, std::pair{20, 2}, std::pair{21, 1}, std::pair{22, 2}}) {
+            // The eyeball's centre: the middle of its equator, its back pole a radius behind (the cornea bulges
+            // in front, so the middle of its box is a little forward). The rings miss the equator slightly, so
+            // the radius is a little short: distances are kept to 1% of it (a lid is 15% of it thick).
+            const std::vector<glm::vec3>& ball = c.model.surfaces[std::size_t(eye)].positions;
+            const glm::vec3 inBall = glm::transpose(c.pose) * boxCentre(ball);
+            float back = 1e30f, radius = 0.0f;
+            for (const glm::vec3& p : ball) {
+                const glm::vec3 q = glm::transpose(c.pose) * p;
+                back = std::min(back, q.z);
+                radius = std::max(radius, std::abs(q.x - inBall.x));
+            }
+            const glm::vec3 centre = c.pose * glm::vec3(inBall.x, inBall.y, back + radius);
+            const MorphTarget* t = c.motion.find(fap);
+            ASSERT_NE(t, nullptr);
+            ASSERT_EQ(t->surfaces.size(), 1u);
+            const motion::SurfaceDisplacement& d = t->surfaces[0];
+            const std::vector<glm::vec3>& skin = c.model.surfaces[0].positions;
+            for (std::size_t i = 0; i < d.vertices.size(); ++i) {
+                const glm::vec3& p = skin[d.vertices[i]];
+                ASSERT_NEAR(glm::distance(p + d.offsets[i], centre), glm::distance(p, centre), 1e-2f * radius)
+                    << name(c) << " FAP " << fap << " skin vertex " << d.vertices[i];
+            }
+        }
+    }
+}
+
 TEST(FaceMotion, TheLipsNeverCrossAtAnyFullValue)
 {
     for (const Case& c : cases()) {
