@@ -19,6 +19,10 @@ MotionContext::MotionContext(const FaceModel& m, const Anatomy& anatomy)
         for (const glm::vec3& p : m.surfaces[s].positions)
             head[s].push_back(place.unplace(p));
     }
+    // The mouth line through its points: the middle between 2.2 and 2.3 (lowered with FaceOptions::upperLipDip,
+    // as the generator lowers it), the inner corners level with the line outside them.
+    mouthMiddleY = 0.5f * (point("2.2").y + point("2.3").y);
+    mouthCornerY = 0.5f * (point("2.4").y + point("2.5").y);
     cornerX = std::max(0.5f * (point("8.3").x - point("8.4").x), 0.5f);
     innerX = std::clamp(0.5f * (point("2.4").x - point("2.5").x), 0.3f, cornerX);
     upperLipHeight = std::max(point("8.1").y - mouthLineY(0.0f), 0.2f);
@@ -44,8 +48,8 @@ float MotionContext::amount(const motion::FapInfo& fap) const
 float MotionContext::mouthLineY(float x) const
 {
     const float s = x / std::max(innerX, 1e-3f);
-    const float dip = std::abs(s) < 1.0f ? a.mouthDip * (1.0f - s * s) * (1.0f - s * s) : 0.0f;
-    return a.mouthY - dip;
+    const float q = std::abs(s) < 1.0f ? (1.0f - s * s) * (1.0f - s * s) : 0.0f;
+    return mouthCornerY + (mouthMiddleY - mouthCornerY) * q;
 }
 
 }  // namespace detail

@@ -47,7 +47,7 @@ void addFalloff(const MotionContext& c, const Falloff& f, std::vector<TargetDraf
     if (!l)
         return;
     const glm::vec3 centre = c.point(l->id);
-    const float w0 = std::max(falloffWeight(c, f, centre, std::uint32_t(l->vertex), centre), 1e-3f);
+    const float w0 = ownWeight(falloffWeight(c, f, centre, std::uint32_t(l->vertex), centre));
     const glm::vec3 d = c.amount(info) * info.direction / w0;
     TargetDraft t{f.fap, {}};
     t.add(c, kSkin, [&](std::uint32_t v, const glm::vec3& p) { return falloffWeight(c, f, centre, v, p) * d; });

@@ -62,7 +62,7 @@ void addJawMotion(const MotionContext& c, std::vector<TargetDraft>& out)
 {
     const glm::vec3 hinge = jawHinge(c);
     const glm::vec3 chin = c.point("2.1");
-    const float skinAt21 = std::max(jawWeight(c, std::uint32_t(c.model.landmark("2.1")->vertex), chin), 1e-3f);
+    const float skinAt21 = ownWeight(jawWeight(c, std::uint32_t(c.model.landmark("2.1")->vertex), chin));
     {
         // open_jaw: the turn about the hinge (with the condyles' glide forward and down the joint's slope, as a
         // real jaw opens: a pure turn would swing the chin, which lies mostly under the hinge, back rather than
@@ -108,7 +108,7 @@ void addJawMotion(const MotionContext& c, std::vector<TargetDraft>& out)
             const float below = c.mouthLineY(p.x) - p.y;
             return bump(glm::length(q)) * smoothstep(0.5f * c.lowerLipHeight, 1.3f * c.lowerLipHeight, below);
         };
-        const float at = std::max(weight(std::uint32_t(c.model.landmark("2.10")->vertex), p210), 1e-3f);
+        const float at = ownWeight(weight(std::uint32_t(c.model.landmark("2.10")->vertex), p210));
         const glm::vec3 d = c.amount(info) * info.direction / at;
         TargetDraft t{18, {}};
         t.add(c, kSkin, [&](std::uint32_t v, const glm::vec3& p) { return weight(v, p) * d; });

@@ -52,9 +52,17 @@ float frontOfMouth(const MotionContext& c, const glm::vec3& p)
     return smoothstep(c.mouthZ - 4.0f, c.mouthZ - 2.5f, p.z);
 }
 
+// Where a contour FAP's point is: along the lip (s0 = x / corner x) and how the lip's height there compares with
+// lipHeight (an outer contour point is on its lip's border, whatever shape the mouth has).
+struct LipPoint {
+    float s0 = 0.0f;
+    float heightScale = 1.0f;
+};
+
 // A contour FAP's weight at a skin vertex, before normalising to 1 at the FAP's point.
-float lipWeight(const MotionContext& c, const LipFap& f, float s0, std::uint32_t v, const glm::vec3& p)
+float lipWeight(const MotionContext& c, const LipFap& f, const LipPoint& at, std::uint32_t v, const glm::vec3& p)
 {
+    const float s0 = at.s0;
     if (c.part(v) != (f.upper ? SkinPart::Upper : SkinPart::Lower))
         return 0.0f;
     const float s = p.x / c.cornerX;
@@ -65,7 +73,7 @@ float lipWeight(const MotionContext& c, const LipFap& f, float s0, std::uint32_t
     if (along <= 0.0f)
         return 0.0f;
     const float height = f.upper ? p.y - c.mouthLineY(p.x) : c.mouthLineY(p.x) - p.y;
-    return along * acrossLip(f.contour, height / lipHeight(c, f.upper, s)) * frontOfMouth(c, p);
+    return along * acrossLip(f.contour, height / (at.heightScale * lipHeight(c, f.upper, s))) * frontOfMouth(c, p);
 }
 
 void addContourFap(const MotionContext& c, const LipFap& f, std::vector<TargetDraft>& out)
@@ -74,12 +82,17 @@ void addContourFap(const MotionContext& c, const LipFap& f, std::vector<TargetDr
     const Landmark* l = c.model.landmark(std::string(info.point));
     if (!l)
         return;
-    const glm::vec3 at = c.point(l->id);
-    const float s0 = at.x / c.cornerX;
-    const float w0 = std::max(lipWeight(c, f, s0, std::uint32_t(l->vertex), at), 1e-3f);
+    const glm::vec3 p0 = c.point(l->id);
+    LipPoint at;
+    at.s0 = p0.x / c.cornerX;
+    if (f.contour == Contour::Outer) {
+        const float height = f.upper ? p0.y - c.mouthLineY(p0.x) : c.mouthLineY(p0.x) - p0.y;
+        at.heightScale = std::clamp(height / lipHeight(c, f.upper, at.s0), 0.3f, 3.0f);
+    }
+    const float w0 = ownWeight(lipWeight(c, f, at, std::uint32_t(l->vertex), p0));
     const glm::vec3 d = c.amount(info) * info.direction / w0;
     TargetDraft t{f.fap, {}};
-    t.add(c, kSkin, [&](std::uint32_t v, const glm::vec3& p) { return lipWeight(c, f, s0, v, p) * d; });
+    t.add(c, kSkin, [&](std::uint32_t v, const glm::vec3& p) { return lipWeight(c, f, at, v, p) * d; });
     out.push_back(std::move(t));
 }
 
@@ -102,7 +115,7 @@ void addCornerFap(const MotionContext& c, int fap, std::vector<TargetDraft>& out
         const float off = std::abs(p.y - c.mouthLineY(p.x));
         return along * (1.0f - smoothstep(0.0f, 2.0f, off)) * frontOfMouth(c, p);
     };
-    const float w0 = std::max(weight(std::uint32_t(l->vertex), at), 1e-3f);
+    const float w0 = ownWeight(weight(std::uint32_t(l->vertex), at));
     const glm::vec3 d = c.amount(info) * info.direction / w0;
     TargetDraft t{fap, {}};
     t.add(c, kSkin, [&](std::uint32_t v, const glm::vec3& p) { return weight(v, p) * d; });

@@ -35,6 +35,10 @@ inline float bump(float x)
     return q > 0.0f ? q * q : 0.0f;
 }
 
+// A falloff's weight at its own FAP point, which the offsets are divided by so the point moves by exactly the full
+// value. Floored: a point its falloff hardly reaches then moves less, rather than the whole region by far more.
+inline float ownWeight(float w) { return std::max(w, 0.25f); }
+
 // Rotation by `angle` radians about the unit `axis` through `centre` (Rodrigues).
 inline glm::vec3 rotateAbout(const glm::vec3& p, const glm::vec3& centre, const glm::vec3& axis, float angle)
 {
@@ -58,6 +62,7 @@ struct MotionContext {
     // The FAP's full value as a length in head centimetres, or as an angle in radians (AU).
     float amount(const motion::FapInfo& fap) const;
     // The mouth line's height at x (the lip line, lowered in the middle by FaceOptions::upperLipDip).
+    // Valid once the constructor has measured the mouth's points.
     float mouthLineY(float x) const;
     glm::vec3 eyeCentre(int eye) const { return shape.eyeCenter(eye); }
     SkinPart part(std::uint32_t v) const { return model.skinParts[v]; }
@@ -66,6 +71,7 @@ struct MotionContext {
     float innerX = 1.0f;                                  // of the inner ones (2.4, 2.5)
     float upperLipHeight = 0.85f, lowerLipHeight = 1.0f;  // of the vermilion at the middle, cm
     float mouthZ = 10.0f;                                 // 2.2's depth
+    float mouthMiddleY = -7.8f, mouthCornerY = -7.8f;     // the mouth line at the middle and at the inner corners
 };
 
 // One morph target in head centimetres while it is built: the regions add surfaces in ascending order.

@@ -27,7 +27,7 @@ void addTipFap(const MotionContext& c, const TongueBox& box, int fap, std::vecto
     const motion::FapInfo& info = *motion::findFap(fap);
     const glm::vec3 tip = c.point("6.1");
     const auto weight = [&](const glm::vec3& p) { return smoothstep(box.lo.z + 0.25f * box.length(), tip.z, p.z); };
-    const glm::vec3 d = c.amount(info) * info.direction / std::max(weight(tip), 1e-3f);
+    const glm::vec3 d = c.amount(info) * info.direction / ownWeight(weight(tip));
     TargetDraft t{fap, {}};
     t.add(c, kTongue, [&](std::uint32_t, const glm::vec3& p) { return weight(p) * d; });
     out.push_back(std::move(t));
@@ -47,7 +47,7 @@ void addTongueFaps(const MotionContext& c, std::vector<TargetDraft>& out)
         const auto weight = [&](const glm::vec3& p) {
             return bump((p.z - top.z) / (0.8f * box.length())) * (0.3f + 0.7f * smoothstep(box.lo.y, top.y, p.y));
         };
-        const glm::vec3 d = c.amount(info) * info.direction / std::max(weight(top), 1e-3f);
+        const glm::vec3 d = c.amount(info) * info.direction / ownWeight(weight(top));
         TargetDraft t{46, {}};
         t.add(c, kTongue, [&](std::uint32_t, const glm::vec3& p) { return weight(p) * d; });
         out.push_back(std::move(t));
