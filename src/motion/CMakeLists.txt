@@ -1,13 +1,16 @@
 # MPEG-4 motion (issue 18): the FAP table and units, morph targets and poses, their file, the high-level
 # presets, cloning a guide's motion onto a face, and the motion check. Plain C++20 + GLM, no Qt.
 add_library(fdp_motion STATIC
+  animated_vrml.cpp
   clone.cpp
+  export_plan.cpp
   expressions.cpp
   fap_table.cpp
   fap_units.cpp
   motion_check.cpp
   motion_file.cpp
   motion_set.cpp
+  pose_text.cpp
 )
 target_include_directories(fdp_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(fdp_motion PUBLIC fdp_fdp fdp_assist fdp_sys glm::glm PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
+target_link_libraries(fdp_motion PUBLIC fdp_fdp fdp_assist fdp_vrml fdp_sys glm::glm PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)

@@ -20,7 +20,13 @@ namespace {
 
 // The shortest decimal that reads back as `v`. The VRML reader rounds through double, so a float whose
 // shortest form would round differently that way is written in double precision instead.
-void appendFloat(std::string& out, float v)
+void appendFloat(std::string& out, float v) { appendVrmlFloat(out, v); }
+
+void appendVec(std::string& out, const float* v, int n);
+
+}  // namespace
+
+void appendVrmlFloat(std::string& out, float v)
 {
     if (v == 0.0f) {
         out += std::signbit(v) ? "-0" : "0";
@@ -34,6 +40,17 @@ void appendFloat(std::string& out, float v)
         end = std::to_chars(buffer, buffer + sizeof buffer, double(v)).ptr;
     out.append(buffer, end);
 }
+
+void appendVrmlPoints(std::string& out, std::span<const glm::vec3> points, std::string_view indent)
+{
+    for (const glm::vec3& p : points) {
+        out += indent;
+        appendVec(out, &p.x, 3);
+        out += ",\n";
+    }
+}
+
+namespace {
 
 void appendVec(std::string& out, const float* v, int n)
 {
@@ -172,16 +189,12 @@ void writeAppearance(std::string& out, bool hasMaterial, const Material& m, cons
 }
 
 // " field [ ... ] }": the list of a Coordinate, Normal or Color node that the caller opened.
-void writePoints(std::string& out, const char* field, const std::vector<glm::vec3>& points)
+void writePoints(std::string& out, const char* field, std::span<const glm::vec3> points)
 {
     out += ' ';
     out += field;
     out += " [\n";
-    for (const glm::vec3& p : points) {
-        out += "      ";
-        appendVec(out, &p.x, 3);
-        out += ",\n";
-    }
+    appendVrmlPoints(out, points);
     out += "    ] }\n";
 }
 
@@ -202,22 +215,30 @@ void writeIndex(std::string& out, const char* field, const std::vector<Triangle>
     out += "\n    ]\n";
 }
 
-void writeSurface(std::string& out, const Surface& s, const std::string& outputPath)
+void writeSurface(std::string& out, const Surface& s, const std::string& outputPath,
+                  const WriteHooks::SurfaceHook& hook)
 {
     out += "DEF " + vrmlName(s.name) + " Shape {\n";
     writeAppearance(out, s.hasMaterial, s.material, s.hasTexture ? &s.texture : nullptr, outputPath);
     out += "  geometry IndexedFaceSet {\n";
     if (!s.solid)
         out += "    solid FALSE\n";
-    out += "    coord Coordinate {";
-    writePoints(out, "point", s.positions);
+    if (hook.dropNormals) {
+        out += "    creaseAngle ";
+        appendFloat(out, hook.creaseAngle);
+        out += '\n';
+    }
+    out +=
+        hook.coordinateDef.empty() ? "    coord Coordinate {" : "    coord DEF " + hook.coordinateDef + " Coordinate {";
+    const bool replaced = hook.positions.size() == s.positions.size() && !s.positions.empty();
+    writePoints(out, "point", replaced ? hook.positions : std::span<const glm::vec3>(s.positions));
     writeIndex(out, "coordIndex", s.triangles);
     const RenderMesh& r = s.render;
     // The render mesh's triangles run parallel to the surface's, so its vertices index the attributes per corner.
     const std::vector<Triangle>& renderTriangles = s.renderTriangles();
     if (renderTriangles.size() != s.triangles.size() || r.positionOf.empty())
         return void(out += "  }\n}\n");
-    if (r.normals.size() == r.positionOf.size()) {
+    if (r.normals.size() == r.positionOf.size() && !hook.dropNormals) {
         out += "    normal Normal {";
         writePoints(out, "vector", r.normals);
         writeIndex(out, "normalIndex", renderTriangles);
@@ -314,6 +335,12 @@ std::string vrmlName(const std::string& name)
 
 std::string sceneToVrml(const Scene& scene, const std::string& outputPath, std::vector<std::string>* warnings)
 {
+    return sceneToVrml(scene, outputPath, warnings, {});
+}
+
+std::string sceneToVrml(const Scene& scene, const std::string& outputPath, std::vector<std::string>* warnings,
+                        const WriteHooks& hooks)
+{
     std::string out;
     // Enough for typical numbers (about 10 characters a float, 7 an index), so the text is not copied as it grows.
     std::size_t estimate = 4096;
@@ -321,8 +348,10 @@ std::string sceneToVrml(const Scene& scene, const std::string& outputPath, std::
         estimate += 256 + s.positions.size() * 36 + s.render.positionOf.size() * 96 + s.triangles.size() * 96;
     out.reserve(estimate);
     out += "#VRML V2.0 utf8\n# Written by fdpedit: one Shape per surface, in surface order, world-space points.\n";
-    for (const Surface& s : scene.surfaces)
-        writeSurface(out, s, outputPath);
+    for (const std::string& line : hooks.headerComments)
+        out += "# " + line + "\n";
+    for (std::size_t i = 0; i < scene.surfaces.size(); ++i)
+        writeSurface(out, scene.surfaces[i], outputPath, hooks.surface ? hooks.surface(i) : WriteHooks::SurfaceHook{});
     std::size_t dropped = 0;
     for (const Decoration& d : scene.decorations) {
         if (d.kind == DecorationKind::Triangles)
@@ -334,10 +363,22 @@ std::string sceneToVrml(const Scene& scene, const std::string& outputPath, std::
         warnings->push_back(std::to_string(dropped) +
                             " primitive decoration(s) (Box, Sphere, Cylinder, Cone) not written: they take no "
                             "surface number and VRML97 has no node that keeps their triangles unnumbered");
+    if (hooks.epilogue)
+        hooks.epilogue(out);
     return out;
 }
 
 WriteResult writeSceneFile(const Scene& scene, const std::string& path, const WriteOptions& options)
+{
+    if (fs::path(path).filename().empty())
+        return {false, "cannot write '" + path + "': the path names no file", {}};
+    std::vector<std::string> warnings;
+    WriteResult result = writeVrmlText(sceneToVrml(scene, path, &warnings), path, options);
+    result.warnings.insert(result.warnings.begin(), warnings.begin(), warnings.end());
+    return result;
+}
+
+WriteResult writeVrmlText(const std::string& text, const std::string& path, const WriteOptions& options)
 {
     WriteResult result;
     const fs::path target(path);
@@ -345,17 +386,15 @@ WriteResult writeSceneFile(const Scene& scene, const std::string& path, const Wr
         result.error = "cannot write '" + path + "': the path names no file";
         return result;
     }
-    std::string data = sceneToVrml(scene, path, &result.warnings);
+    std::string compressed;
     if (options.gzip) {
-        std::string compressed;
-        if (!gzipText(data, compressed)) {
+        if (!gzipText(text, compressed)) {
             result.error = "cannot write '" + path + "': compression failed";
             return result;
         }
-        data = std::move(compressed);
     }
     std::string failure;
-    if (!sys::writeFileAtomically(path, data, &failure)) {
+    if (!sys::writeFileAtomically(path, options.gzip ? compressed : text, &failure)) {
         result.error = "cannot write '" + path + "': " + failure;
         return result;
     }
