@@ -1,6 +1,7 @@
 # MPEG-4 motion (issue 18): the FAP table and units, morph targets and poses, their file, the high-level
 # presets, cloning a guide's motion onto a face, and the motion check. Plain C++20 + GLM, no Qt.
 add_library(fdp_motion STATIC
+  animated_guide.cpp
   animated_vrml.cpp
   clone.cpp
   export_plan.cpp
@@ -9,6 +10,7 @@ add_library(fdp_motion STATIC
   fap_units.cpp
   motion_check.cpp
   motion_file.cpp
+  motion_file_reader.cpp
   motion_set.cpp
   pose_text.cpp
 )
