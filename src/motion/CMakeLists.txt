@@ -8,6 +8,10 @@ add_library(fdp_motion STATIC
   expressions.cpp
   fap_table.cpp
   fap_units.cpp
+  gltf_animation.cpp
+  gltf_buffers.cpp
+  gltf_export.cpp
+  gltf_materials.cpp
   motion_check.cpp
   motion_file.cpp
   motion_file_reader.cpp
@@ -15,4 +19,4 @@ add_library(fdp_motion STATIC
   pose_text.cpp
 )
 target_include_directories(fdp_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(fdp_motion PUBLIC fdp_fdp fdp_assist fdp_vrml fdp_sys glm::glm PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
+target_link_libraries(fdp_motion PUBLIC fdp_fdp fdp_assist fdp_vrml fdp_sys glm::glm PRIVATE fdp_image nlohmann_json::nlohmann_json ZLIB::ZLIB)
