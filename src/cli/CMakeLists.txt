@@ -14,9 +14,11 @@ add_executable(fdptool
   export_command.cpp
   import_command.cpp
   convert_command.cpp
+  clone_command.cpp
+  motion_inputs.cpp
   json_output.cpp
 )
-target_link_libraries(fdptool PRIVATE fdp_vrml fdp_fdp fdp_facegen fdp_render_headless fdp_sys fdp_assist fdp_import fdp_detect nlohmann_json::nlohmann_json)
+target_link_libraries(fdptool PRIVATE fdp_vrml fdp_fdp fdp_facegen fdp_render_headless fdp_sys fdp_assist fdp_import fdp_detect fdp_motion nlohmann_json::nlohmann_json)
 # fdptool suggest's default guide face when no installed copy sits beside the executable.
 target_compile_definitions(fdptool PRIVATE FDP_SOURCE_GUIDE_FACES="${PROJECT_SOURCE_DIR}/guide_faces")
 

@@ -26,5 +26,8 @@ int runExport(std::span<const std::string_view> args, std::ostream& out, std::os
 int runImport(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 // convert: any model format to VRML97 with the surface numbering kept (docs/model-formats.md).
 int runConvert(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+// clone: the guide face's MPEG-4 motion cloned onto a model, written as animated VRML97 or glTF 2.0 (or a posed
+// still); 1 when an input cannot be read or cloning is impossible.
+int runClone(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
 }  // namespace fdp::cli

@@ -14,7 +14,8 @@ constexpr const char* kUsage = R"(usage: fdptool COMMAND [ARGS]
 commands:
   info MODEL [--json] [--vertices]   surfaces, counts, materials, textures, bounds and warnings of a model
   render MODEL -o OUT.png [--size WxH] [--mode MODE] [--view VIEW] [--ortho] [--surface N] [--fdp F]
-                                     draw a model off-screen (OSMesa) into a PNG
+         [--pose "3=600,..." [--guide G.wrl]]
+                                     draw a model off-screen (OSMesa) into a PNG, posed with --pose
   make-face -o OUT.wrl [--vertices N] [--variant K] [--scale S]
                                      write a generated face model (for tests, benchmarks and demos)
   rematch MODEL FDP -o OUT           re-match a .fdp against a re-modelled face; flags points to place again
@@ -31,6 +32,9 @@ commands:
                                      points from another tool, snapped to MODEL's vertices
   convert IN -o OUT.wrl [--gzip]     any model (.wrl, .obj, .ply, .stl, .gltf, .glb, .fbx, .dae) to VRML97,
                                      surface numbering kept (docs/model-formats.md)
+  clone MODEL FDP [--guide G.wrl] -o OUT.wrl|OUT.wrl.gz|OUT.glb|OUT.gltf [--pose "3=600,..."] [--faps LIST]
+                                     clone the guide face's MPEG-4 motion onto MODEL; write it animated
+                                     (docs/motion-cloning.md)
 
 MODEL may be in any of the formats convert reads.
 
@@ -84,6 +88,8 @@ int main(int argc, char** argv)
         return fdp::cli::runImport(rest, std::cout, std::cerr);
     if (command == "convert")
         return fdp::cli::runConvert(rest, std::cout, std::cerr);
+    if (command == "clone")
+        return fdp::cli::runClone(rest, std::cout, std::cerr);
     std::cerr << "fdptool: unknown command '" << command << "'\n" << kUsage;
     return 2;
 }

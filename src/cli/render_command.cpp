@@ -10,6 +10,9 @@
 #include "image/png_io.h"
 #include "render/renderer.h"
 #include "import/model_import.h"
+#include "motion/export_plan.h"
+#include "motion/pose_text.h"
+#include "motion_inputs.h"
 #include "vrml/loader.h"
 
 #include <charconv>
@@ -24,7 +27,7 @@ namespace {
 
 constexpr const char* kRenderUsage =
     R"(usage: fdptool render MODEL -o OUT.png [--size WxH] [--mode MODE] [--view VIEW] [--ortho]
-                      [--surface N] [--fdp FILE [--labels]]
+                      [--surface N] [--fdp FILE [--labels]] [--fdp FILE --pose VALUES [--guide GUIDE.wrl]]
 
 Draws a model (any format fdptool reads) off-screen (OSMesa) with the editor's renderer and writes a PNG. Exit status 0 when the
 image was written, 1 when the model could not be read or the image not rendered or written, 2 for wrong
@@ -38,6 +41,11 @@ arguments.
   --surface N         draw surface N only (numbered as 'fdptool info' lists them), framed
   --fdp FILE          draw the feature points of a .fdp file as markers, over the mesh (x-ray)
   --labels            write each point's id (8.3) next to its marker
+  --pose VALUES       draw the face posed: the guide face's motion is cloned onto it through the points of
+                      --fdp (then not drawn as markers), as fdptool clone does; FAP=VALUE items separated by
+                      commas, the FAP by number or name (3=600,open_jaw=600), values in FAP units
+  --guide GUIDE.wrl   the guide face to clone from, with GUIDE.fdp and GUIDE.morphs.json[.gz] beside it;
+                      default: the standard guide face
 
 Textures: SGI (.rgb, .rgba, .bw, .sgi) and PNG files are decoded; other formats (JPEG, BMP) are drawn
 without their texture, with a warning.
@@ -125,6 +133,8 @@ struct RenderRequest {
     render::ViewPreset view = render::ViewPreset::Front;
     bool ortho = false;
     std::string fdpPath;
+    std::optional<motion::Pose> pose;
+    std::string guide;
 };
 
 // The request, or none with the exit status in `exitCode` (0 after --help, 2 for wrong arguments, with the usage).
@@ -139,7 +149,7 @@ std::optional<RenderRequest> readRequest(std::span<const std::string_view> args,
     const std::optional<Arguments> read =
         readArguments(args,
                       {{"--ortho", "--labels"},
-                       {"-o", "--output", "--size", "--mode", "--view", "--surface", "--fdp"},
+                       {"-o", "--output", "--size", "--mode", "--view", "--surface", "--fdp", "--pose", "--guide"},
                        1,
                        "give one model",
                        false},
@@ -163,7 +173,19 @@ std::optional<RenderRequest> readRequest(std::span<const std::string_view> args,
             return wrong("unknown view '" + v + "'");
         else if (a == "--surface" && (!parseInt(v, r.surface) || r.surface < 0))
             return wrong("bad surface number '" + v + "'");
+        else if (a == "--guide")
+            r.guide = v;
+        else if (a == "--pose") {
+            const motion::PoseText pose = motion::parsePose(v);
+            if (!pose.ok)
+                return wrong("--pose \"" + v + "\": " + pose.error);
+            r.pose = pose.pose;
+        }
     }
+    if (r.pose && r.fdpPath.empty())
+        return wrong("--pose needs --fdp: the points the guide's motion is cloned through");
+    if (!r.guide.empty() && !r.pose)
+        return wrong("--guide is the guide face of --pose; give --pose too");
     if (r.model.empty())
         return wrong("no model given");
     if (r.output.empty())
@@ -214,6 +236,20 @@ image::TextureImage renderOffscreen(const vrml::Scene& scene, std::span<const im
     return frame;
 }
 
+// The model at the request's pose, through the guide's motion cloned onto it; nullopt after printing why.
+std::optional<vrml::Scene> posedModel(const vrml::Scene& model, const RenderRequest& r, std::ostream& out,
+                                      std::ostream& err)
+{
+    const std::optional<FdpFile> points = readPoints(r.fdpPath, "render", "not rendered", err);
+    if (!points)
+        return std::nullopt;
+    const std::optional<motion::CloneResult> cloned =
+        cloneOntoModel(model, *points, r.guide, "render", "not rendered", out, err);
+    if (!cloned)
+        return std::nullopt;
+    return motion::posedScene(model, cloned->motion, *r.pose);
+}
+
 }  // namespace
 
 int runRender(std::span<const std::string_view> args, std::ostream& out, std::ostream& err)
@@ -230,7 +266,13 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
             err << d.format() << '\n';
         return 1;
     }
-    const vrml::Scene& scene = *result.scene;
+    std::optional<vrml::Scene> posed;
+    if (r.pose) {
+        posed = posedModel(*result.scene, r, out, err);
+        if (!posed)
+            return 1;
+    }
+    const vrml::Scene& scene = posed ? *posed : *result.scene;
     if (r.surface >= 0 && std::size_t(r.surface) >= scene.surfaces.size()) {
         err << "fdptool render: " << r.model << " has " << scene.surfaces.size() << " surfaces; there is no surface "
             << r.surface << "\n";
@@ -238,7 +280,7 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
     }
     const std::vector<image::TextureImage> textures = loadTextures(scene, "render", err);
     std::vector<render::Marker> markers;
-    if (!r.fdpPath.empty()) {
+    if (!r.fdpPath.empty() && !r.pose) {
         if (!readMarkers(r.fdpPath, scene, markers, err))
             return 1;
         r.settings.xray = true;  // a still image: every point should show

@@ -28,7 +28,7 @@ struct AnimatedVrmlOptions {
     std::vector<int> faps;     // the FAPs written (morph targets and sequence); empty: every target of the motion
     bool morphTargets = true;  // false: the sequence only
     Sequence sequence;         // empty: no TimeSensor, no ROUTEs
-    float creaseAngle = 1.5708f;
+    float creaseAngle = kMovedCreaseAngle;
 };
 
 // The VRML97 text. `outputPath` anchors relative texture urls; `result` (when given) receives the counts and
@@ -44,9 +44,10 @@ ExportResult writeAnimatedVrml(const vrml::Scene& scene, const MotionSet& motion
 // One posed still: the surfaces at `pose`, no interpolators; moved surfaces without their Normal node, as above.
 // A FAP of the pose that the motion has no target for is named in the warnings.
 std::string posedVrml(const vrml::Scene& scene, const MotionSet& motion, const Pose& pose,
-                      const std::string& outputPath, ExportResult* result = nullptr, float creaseAngle = 1.5708f);
+                      const std::string& outputPath, ExportResult* result = nullptr,
+                      float creaseAngle = kMovedCreaseAngle);
 ExportResult writePosedVrml(const vrml::Scene& scene, const MotionSet& motion, const Pose& pose,
-                            const std::string& path, float creaseAngle = 1.5708f);
+                            const std::string& path, float creaseAngle = kMovedCreaseAngle);
 
 // The DEF names the file uses for one surface, unique in the file (a surface name that two surfaces share, or
 // that would collide, gets "_2", "_3", ... ): NAME of NAME_Coord, Play_NAME and FAP3_open_jaw_NAME.

@@ -1,6 +1,7 @@
 #include "export_plan.h"
 
 #include "fap_table.h"
+#include "vrml/normals.h"
 
 #include <algorithm>
 
@@ -89,6 +90,35 @@ std::vector<std::vector<glm::vec3>> posedPositions(const vrml::Scene& scene, con
         positions.push_back(s.positions);
     addPose(motion, pose, positions);
     return positions;
+}
+
+std::vector<glm::vec3> computedNormals(const vrml::Surface& surface, std::span<const glm::vec3> positions)
+{
+    const vrml::RenderMesh& r = surface.render;
+    const bool parallel = !r.positionOf.empty() && surface.renderTriangles().size() == surface.triangles.size();
+    const std::vector<vrml::Triangle>& triangles = parallel ? surface.renderTriangles() : surface.triangles;
+    const std::vector<glm::vec3> corners = vrml::computeCornerNormals(positions, surface.triangles, kMovedCreaseAngle);
+    std::vector<glm::vec3> normals(parallel ? r.positionOf.size() : positions.size(), glm::vec3(0, 0, 1));
+    for (std::size_t t = 0; t < triangles.size() && 3 * t + 2 < corners.size(); ++t)
+        for (int c = 0; c < 3; ++c)
+            if (triangles[t].v[c] < normals.size())
+                normals[triangles[t].v[c]] = corners[3 * t + std::size_t(c)];
+    return normals;
+}
+
+vrml::Scene posedScene(const vrml::Scene& scene, const MotionSet& motion, const Pose& pose)
+{
+    vrml::Scene posed = scene;
+    std::vector<std::vector<glm::vec3>> positions = posedPositions(scene, motion, pose);
+    for (std::size_t s = 0; s < posed.surfaces.size(); ++s) {
+        vrml::Surface& surface = posed.surfaces[s];
+        if (positions[s] == surface.positions)
+            continue;
+        surface.positions = std::move(positions[s]);
+        if (!surface.render.normals.empty() && surface.render.normals.size() == surface.render.positionOf.size())
+            surface.render.normals = computedNormals(surface, surface.positions);
+    }
+    return posed;
 }
 
 CleanSequence cleanSequence(const Sequence& sequence)

@@ -69,6 +69,19 @@ Pose restrictedPose(const ExportPlan& plan, const Pose& pose);
 // The posed positions of every surface (neutral where nothing moves): motion_set.h applyPose over the scene.
 std::vector<std::vector<glm::vec3>> posedPositions(const vrml::Scene& scene, const MotionSet& motion, const Pose& pose);
 
+// The creaseAngle of normals computed for moved points (animated_vrml.h writes it; gltf_export.h and
+// posedScene() compute with it), smooth over a face's curvature.
+inline constexpr float kMovedCreaseAngle = 1.5708f;
+
+// Normals for `surface` drawn at `positions` (its points, moved), as a VRML97 browser computes them for a Shape
+// without normals (creaseAngle kMovedCreaseAngle): one per render vertex when the surface's render mesh runs
+// parallel to its triangles (each takes one of its corners' normals), else one per position.
+std::vector<glm::vec3> computedNormals(const vrml::Surface& surface, std::span<const glm::vec3> positions);
+
+// `scene` with its surfaces at `pose`: positions moved, and the render normals of the surfaces that moved
+// recomputed (computedNormals). For drawing a posed face (fdptool render --pose).
+vrml::Scene posedScene(const vrml::Scene& scene, const MotionSet& motion, const Pose& pose);
+
 // Keyframes with strictly increasing times in [0, duration] (later ones at an equal or earlier time are dropped,
 // with a warning), and the loop's duration; empty when the sequence has fewer than 2 keyframes.
 struct CleanSequence {

@@ -3,15 +3,12 @@
 #include "fap_table.h"
 #include "gltf_document.h"
 #include "sys/atomic_file.h"
-#include "vrml/normals.h"
 
 namespace fdp::motion {
 
 namespace {
 
 using gltf::Document;
-
-constexpr float kCreaseAngle = 1.5708f;  // for normals recomputed on moved points, as animated_vrml.h writes
 
 // The vertices glTF gets for a surface: its render vertices (each one normal, texture coordinate and colour),
 // standing for surface positions; the surface's own vertices when it has no render mesh that fits.
@@ -46,18 +43,12 @@ std::vector<glm::vec3> gather(std::span<const glm::vec3> perPosition, const Rend
     return out;
 }
 
-// Normals per render vertex for `positions` (the surface's points, moved), computed as a VRML browser would for a
-// Shape without normals (creaseAngle kCreaseAngle); each render vertex takes one of its corners' normals.
+// Normals for moved points, per glTF vertex: the render vertices when they apply, else the surface's positions,
+// as renderVertices() chose.
 std::vector<glm::vec3> computedNormals(std::span<const glm::vec3> positions, const vrml::Surface& s,
-                                       const RenderVertices& r)
+                                       const RenderVertices&)
 {
-    const std::vector<glm::vec3> corners = vrml::computeCornerNormals(positions, s.triangles, kCreaseAngle);
-    std::vector<glm::vec3> normals(r.positionOf.size(), glm::vec3(0, 0, 1));
-    for (std::size_t t = 0; t < r.triangles->size() && 3 * t + 2 < corners.size(); ++t)
-        for (int c = 0; c < 3; ++c)
-            if ((*r.triangles)[t].v[c] < normals.size())
-                normals[(*r.triangles)[t].v[c]] = corners[3 * t + std::size_t(c)];
-    return normals;
+    return motion::computedNormals(s, positions);
 }
 
 // What one mesh is made of: the surface, the points it is drawn at, and the targets it carries.
