@@ -71,7 +71,8 @@ std::optional<CloneRequest> readRequest(std::span<const std::string_view> args, 
         exitCode = 2;
         return std::nullopt;
     };
-    const ArgumentSpec spec{{}, {"-o", "--output", "--guide", "--pose", "--faps"}, 2, "give one model and one .fdp"};
+    const ArgumentSpec spec{
+        {}, {"-o", "--output", "--guide", "--pose", "--faps"}, 2, "give one model and one .fdp file"};
     const std::optional<Arguments> read = readArguments(args, spec, {"clone", kCloneUsage}, out, err, exitCode);
     if (!read)
         return std::nullopt;

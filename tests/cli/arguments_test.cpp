@@ -53,7 +53,8 @@ INSTANTIATE_TEST_SUITE_P(
                       CommandCase{"validate", "--profile", "a.wrl b.fdp", "give one model and one .fdp file"},
                       CommandCase{"suggest", "--guide", "a.wrl", "give one model"},
                       CommandCase{"convert", "-o", "a.obj", "give one input model"},
-                      CommandCase{"render", "--size", "a.wrl", "give one model"}),
+                      CommandCase{"render", "--size", "a.wrl", "give one model"},
+                      CommandCase{"clone", "--pose", "a.wrl b.fdp", "give one model and one .fdp file"}),
     [](const auto& info) { return std::string(info.param.command); });
 
 }  // namespace

@@ -4,7 +4,7 @@ find_package(Coin QUIET)
 if(Coin_FOUND)
   add_library(fdp_coin_reader STATIC coin_reader.cpp)
   target_link_libraries(fdp_coin_reader PUBLIC Coin::Coin glm::glm)
-  fdp_add_test_suite(coin_diff_tests fdp_vrml fdp_coin_reader)
+  fdp_add_test_suite(coin_diff_tests fdp_vrml fdp_motion fdp_coin_reader)
   # What Coin reads of the files named on its command line, for scripts/real-files-check; not a test.
   add_executable(coin_counts coin_counts.cpp)
   target_link_libraries(coin_counts PRIVATE fdp_coin_reader)

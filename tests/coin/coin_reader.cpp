@@ -6,6 +6,10 @@
 #include <Inventor/SoPath.h>
 #include <Inventor/SoPrimitiveVertex.h>
 #include <Inventor/VRMLnodes/SoVRMLCoordinate.h>
+#include <Inventor/VRMLnodes/SoVRMLCoordinateInterpolator.h>
+#include <Inventor/VRMLnodes/SoVRMLTimeSensor.h>
+#include <Inventor/engines/SoEngineOutput.h>
+#include <Inventor/engines/SoNodeEngine.h>
 #include <Inventor/VRMLnodes/SoVRMLGroup.h>
 #include <Inventor/VRMLnodes/SoVRMLImageTexture.h>
 #include <Inventor/VRMLnodes/SoVRMLIndexedFaceSet.h>
@@ -14,6 +18,7 @@
 #include <Inventor/actions/SoSearchAction.h>
 #include <Inventor/errors/SoDebugError.h>
 #include <Inventor/errors/SoReadError.h>
+#include <Inventor/lists/SoFieldList.h>
 #include <Inventor/lists/SoPathList.h>
 
 #include <filesystem>
@@ -138,6 +143,74 @@ CoinScene readTextWithCoin(const std::string& text, bool firstLevel)
     SoInput input;
     input.setBuffer(text.data(), text.size());
     return readCoin(input, firstLevel);
+}
+
+namespace {
+
+// Every node of `type` under `root`, in traversal order.
+std::vector<SoNode*> nodesOfType(SoNode* root, SoType type)
+{
+    SoSearchAction search;
+    search.setType(type);
+    search.setInterest(SoSearchAction::ALL);
+    search.setSearchingAll(TRUE);
+    search.apply(root);
+    std::vector<SoNode*> nodes;
+    const SoPathList& paths = search.getPaths();
+    for (int i = 0; i < paths.getLength(); ++i)
+        nodes.push_back(paths[i]->getTail());
+    return nodes;
+}
+
+// The DEF name of the node engine that drives `field` through a ROUTE, or empty.
+std::string routedFrom(const SoField& field)
+{
+    SoEngineOutput* output = nullptr;
+    if (!field.getConnectedEngine(output) || !output || !output->getNodeContainer())
+        return {};
+    return output->getNodeContainer()->getName().getString();
+}
+
+void collectAnimation(SoNode* root, CoinAnimation& out)
+{
+    out.faceSets = nodesOfType(root, SoVRMLIndexedFaceSet::getClassTypeId()).size();
+    for (SoNode* node : nodesOfType(root, SoVRMLCoordinateInterpolator::getClassTypeId())) {
+        auto* interpolator = static_cast<SoVRMLCoordinateInterpolator*>(node);
+        // The Coordinates sit in IndexedFaceSet.coord, where a search does not look: follow the ROUTE forward.
+        SoFieldList targets;
+        std::string valueTo;
+        if (interpolator->value_changed.getForwardConnections(targets) > 0 && targets[0]->getContainer())
+            valueTo = targets[0]->getContainer()->getName().getString();
+        out.interpolators.push_back({interpolator->getName().getString(), std::size_t(interpolator->key.getNum()),
+                                     std::size_t(interpolator->keyValue.getNum()),
+                                     routedFrom(interpolator->set_fraction), valueTo});
+    }
+    for (SoNode* node : nodesOfType(root, SoVRMLTimeSensor::getClassTypeId())) {
+        auto* sensor = static_cast<SoVRMLTimeSensor*>(node);
+        out.timeSensors.push_back({sensor->getName().getString(), sensor->loop.getValue() != FALSE,
+                                   sensor->cycleInterval.getValue().getValue()});
+    }
+}
+
+}  // namespace
+
+CoinAnimation readAnimationWithCoin(const std::string& path)
+{
+    initCoin();
+    g_coinMessages.clear();
+    CoinAnimation out;
+    SoInput input;
+    if (input.openFile(path.c_str())) {
+        if (SoVRMLGroup* root = SoDB::readAllVRML(&input)) {
+            root->ref();
+            collectAnimation(root, out);
+            root->unref();
+            out.ok = true;
+        }
+    }
+    input.closeFile();
+    out.messages = g_coinMessages;
+    return out;
 }
 
 void finishCoin()
