@@ -4,8 +4,10 @@ add_library(fdp_motion STATIC
   animated_guide.cpp
   animated_vrml.cpp
   clone.cpp
+  clone_mapping.cpp
   export_plan.cpp
   expressions.cpp
+  face_openings.cpp
   fap_table.cpp
   fap_units.cpp
   gltf_animation.cpp
