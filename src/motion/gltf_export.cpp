@@ -104,7 +104,8 @@ int addMesh(Document& d, const MeshInput& in, std::map<std::string, int>& images
     if (hasNormals)
         attributes["NORMAL"] = d.vec3Accessor(in.moved ? computedNormals(in.positions, s, r) : s.render.normals,
                                               gltf::kArrayBuffer, false);
-    if (r.own && s.render.texCoords.size() == r.positionOf.size()) {
+    // Only for a textured surface: without a texture they are VRML's default box mapping, of no use to a viewer.
+    if (r.own && s.hasTexture && s.render.texCoords.size() == r.positionOf.size()) {
         std::vector<glm::vec2> uv(s.render.texCoords);
         for (glm::vec2& t : uv)
             t.y = 1.0f - t.y;

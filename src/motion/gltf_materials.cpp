@@ -5,6 +5,7 @@
 #include "image/sgi_image.h"
 
 #include <algorithm>
+#include <filesystem>
 
 namespace fdp::motion::gltf {
 
@@ -87,9 +88,10 @@ int addTexture(Document& d, const vrml::Surface& surface, std::map<std::string, 
             warnings.push_back("surface '" + surface.name + "': texture " + name + " not embedded: " + error);
             return -1;
         }
-        image = d.add("images", {{"bufferView", d.bufferView(encoded.bytes, kNoTarget)},
-                                 {"mimeType", encoded.mimeType},
-                                 {"name", key.empty() ? surface.name : key}});
+        image =
+            d.add("images", {{"bufferView", d.bufferView(encoded.bytes, kNoTarget)},
+                             {"mimeType", encoded.mimeType},
+                             {"name", key.empty() ? surface.name : std::filesystem::path(key).filename().string()}});
         if (!key.empty())
             images[key] = image;
     }
