@@ -126,6 +126,9 @@ ExportResult writeText(const std::string& text, const std::string& path, ExportR
 {
     vrml::WriteOptions options;
     options.gzip = endsWith(path, ".gz");
+    // Every interpolator repeats every point of its surface: the text of a dense face runs to hundreds of MB, where
+    // zlib's fastest level saves three quarters of the time for a fifth more bytes.
+    options.gzipLevel = text.size() > (64u << 20) ? 1 : -1;
     const vrml::WriteResult written = vrml::writeVrmlText(text, path, options);
     result.ok = written.ok;
     result.error = written.error;

@@ -9,10 +9,10 @@
 
 namespace fdp::sys {
 
-bool gzipText(std::string_view text, std::string& out)
+bool gzipText(std::string_view text, std::string& out, int level)
 {
     z_stream z{};
-    if (deflateInit2(&z, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+    if (deflateInit2(&z, level, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK)
         return false;
     out.resize(deflateBound(&z, uLong(text.size())) + 64);
     z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(text.data()));

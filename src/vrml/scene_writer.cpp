@@ -371,7 +371,7 @@ WriteResult writeVrmlText(const std::string& text, const std::string& path, cons
     }
     std::string compressed;
     if (options.gzip) {
-        if (!sys::gzipText(text, compressed)) {
+        if (!sys::gzipText(text, compressed, options.gzipLevel)) {
             result.error = "cannot write '" + path + "': compression failed";
             return result;
         }

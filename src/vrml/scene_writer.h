@@ -11,7 +11,8 @@
 namespace fdp::vrml {
 
 struct WriteOptions {
-    bool gzip = false;  // gzip-compress the file (fdpedit and most VRML browsers read .wrl.gz)
+    bool gzip = false;   // gzip-compress the file (fdpedit and most VRML browsers read .wrl.gz)
+    int gzipLevel = -1;  // zlib's level when gzip: -1 the default, 1 fastest (for very large files)
 };
 
 struct WriteResult {
