@@ -8,8 +8,10 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDockWidget>
 #include <QFileInfo>
 #include <QSurfaceFormat>
+#include <QTimer>
 
 #include <iostream>
 #include <memory>
@@ -55,10 +57,12 @@ std::optional<fdp::motion::Pose> parsePoseOption(const QString& text)
     return pose;
 }
 
-// The first time the face has a motion, shows it in `pose` (the Motion panel follows).
+// The first time the face has a motion, shows it in `pose` (the Motion panel follows, brought to the front).
 void poseWhenCloned(fdp::MainWindow& window, const fdp::motion::Pose& pose)
 {
     fdp::MotionController* motion = window.motion();
+    if (auto* dock = window.findChild<QDockWidget*>("motionDock"))
+        QTimer::singleShot(0, dock, [dock] { dock->raise(); });
     auto connection = std::make_shared<QMetaObject::Connection>();
     *connection = QObject::connect(motion, &fdp::MotionController::motionChanged, motion, [motion, pose, connection] {
         if (!motion->motion())

@@ -63,6 +63,9 @@ public:
     RecoveryController* recovery() const { return m_recovery; }
     MotionController* motion() const { return m_motion; }
     MotionPanel* motionPanel() const { return m_motionPanel; }
+    // File > Export animated face without the file dialog: VRML97 (.wrl, .wrl.gz) or glTF 2.0 (.glb, .gltf) by the
+    // suffix. False (the Messages panel says why) when there is no motion or nothing was written.
+    bool exportAnimatedFaceTo(const QString& path);
     // The guide face used when the preferences name none: guide_faces/standard.wrl.gz.
     static QString standardGuideFace();
 

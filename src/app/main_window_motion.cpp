@@ -8,7 +8,9 @@
 
 #include "document/document.h"
 #include "document/lip_session.h"
+#include "motion/animated_vrml.h"
 #include "motion/fap_table.h"
+#include "motion/gltf_export.h"
 #include "views/messages_panel.h"
 #include "views/motion_panel.h"
 #include "views/viewport_widget.h"
@@ -21,7 +23,6 @@
 #include <QStatusBar>
 
 #include <algorithm>
-#include <functional>
 
 namespace fdp {
 
@@ -58,17 +59,27 @@ std::uint32_t tornCorner(const vrml::Surface& surface, const motion::MorphTarget
     return best;
 }
 
-// File > Export animated face's writer: the "export" helper's motion/animated_vrml.h and motion/gltf_export.h
-// once merged. Returns false with `error` when it cannot write.
-using AnimatedFaceWriter = std::function<bool(const vrml::Scene& scene, const motion::MotionSet& motion,
-                                              const std::string& path, std::string* error)>;
-
-AnimatedFaceWriter animatedFaceWriter()
+// File > Export animated face's writer: VRML97 with the morph targets as CoordinateInterpolators and the test
+// sequence playing (motion/animated_vrml.h), or glTF 2.0 with one morph target per FAP and the sequence as an
+// animation (motion/gltf_export.h), by the file's suffix. False with `error` when nothing was written.
+bool writeAnimatedFace(const vrml::Scene& scene, const motion::MotionSet& motion, const std::string& path,
+                       std::string* error, std::vector<std::string>* warnings)
 {
-    return [](const vrml::Scene&, const motion::MotionSet&, const std::string&, std::string* error) {
-        *error = "the animated VRML97 and glTF writers are not in this build yet (issue 18)";
-        return false;
-    };
+    const QString suffix = QString::fromStdString(path).toLower();
+    motion::ExportResult result;
+    if (suffix.endsWith(".glb") || suffix.endsWith(".gltf")) {
+        motion::GltfOptions options;
+        options.sequence = motion::standardSequence();
+        options.binary = !suffix.endsWith(".gltf");
+        result = motion::writeAnimatedGltf(scene, motion, path, options);
+    } else {
+        motion::AnimatedVrmlOptions options;
+        options.sequence = motion::standardSequence();
+        result = motion::writeAnimatedVrml(scene, motion, path, options);
+    }
+    *error = result.error;
+    *warnings = result.warnings;
+    return result.ok;
 }
 
 }  // namespace
@@ -169,16 +180,30 @@ void MainWindow::exportAnimatedFace()
     const QString suggested = QFileInfo(m_document->path()).completeBaseName().section('.', 0, 0) + "-animated.wrl";
     const QString path = QFileDialog::getSaveFileName(this, tr("Export animated face"), suggested,
                                                       tr("VRML97 (*.wrl *.wrl.gz);;glTF 2.0 binary (*.glb)"));
-    if (path.isEmpty())
-        return;
+    if (!path.isEmpty())
+        exportAnimatedFaceTo(path);
+}
+
+bool MainWindow::exportAnimatedFaceTo(const QString& path)
+{
+    const motion::MotionSet* motion = m_motion->motion();
+    const vrml::Scene* scene = m_document->scene();
+    if (!motion || !scene)
+        return false;
     std::string error;
-    if (!animatedFaceWriter()(*scene, *motion, path.toStdString(), &error)) {
+    std::vector<std::string> warnings;
+    const bool written = writeAnimatedFace(*scene, *motion, path.toStdString(), &error, &warnings);
+    for (const std::string& warning : warnings)
+        m_messages->addMessage(tr("Export animated face: %1").arg(QString::fromStdString(warning)),
+                               MessagesPanel::Kind::Warning);
+    if (!written) {
         m_messages->addError(tr("Export animated face: %1").arg(QString::fromStdString(error)));
         showMessages();
         statusBar()->showMessage(tr("The animated face was not written."), 8000);
-        return;
+        return false;
     }
     statusBar()->showMessage(tr("Wrote %1").arg(path), 8000);
+    return true;
 }
 
 }  // namespace fdp

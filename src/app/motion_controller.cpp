@@ -12,6 +12,7 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QFileInfo>
+#include <QLabel>
 #include <QStatusBar>
 
 #include <chrono>
@@ -32,6 +33,12 @@ MotionController::MotionController(Document* document, ViewportWidget* view, Mes
           return motion::cloneMotion(input, {}, cancel);
       })
 {
+    if (status) {
+        m_statusLabel = new QLabel(status);
+        m_statusLabel->setObjectName("motionStatus");
+        m_statusLabel->hide();
+        status->addPermanentWidget(m_statusLabel);
+    }
     m_debounce.setSingleShot(true);
     m_debounce.setInterval(300);
     connect(&m_debounce, &QTimer::timeout, this, &MotionController::startClone);
@@ -175,7 +182,7 @@ void MotionController::startClone()
     m_running = true;
     m_pending = false;
     m_cancel = std::make_shared<std::atomic<bool>>(false);
-    setStatus(tr("Cloning the guide's motion onto the face..."));
+    setStatus(tr("Cloning the motion..."));
     const unsigned generation = ++m_generation;
     // The guide itself open: cloning a face onto itself gives back its own motion (what tests/motion checks of
     // cloneMotion), so it is taken as it is.
@@ -219,22 +226,21 @@ void MotionController::onCloned(unsigned generation, std::shared_ptr<motion::Clo
             m_messages->addMessage(tr("Motion: %1").arg(QString::fromStdString(warning)), MessagesPanel::Kind::Warning);
     m_report = std::move(result->report);
     m_motion = std::make_shared<const motion::MotionSet>(std::move(result->motion));
-    m_status->showMessage(motion() ? tr("Motion cloned: %n FAP(s).", "", int(m_motion->targets.size()))
-                                   : tr("No motion could be cloned onto this face."),
-                          4000);
+    setStatus({});
     showPose();
     emit motionChanged();
 }
 
 void MotionController::setStatus(const QString& text)
 {
-    if (!m_status)
+    // A permanent label rather than the status bar's message, which the picker and the point commands use.
+    if (!m_statusLabel)
         return;
-    if (text.isEmpty())
-        m_status->clearMessage();
-    else
-        m_status->showMessage(text);
+    m_statusLabel->setText(text);
+    m_statusLabel->setVisible(!text.isEmpty());
 }
+
+QString MotionController::statusText() const { return m_statusLabel ? m_statusLabel->text() : QString(); }
 
 void MotionController::waitForIdle()
 {

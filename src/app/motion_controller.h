@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+class QLabel;
 class QStatusBar;
 
 namespace fdp {
@@ -59,6 +60,8 @@ public:
     QString unavailableReason() const;
     const motion::CloneReport& lastReport() const { return m_report; }
     bool isCloning() const { return m_running || m_debounce.isActive(); }
+    // The status bar's "Cloning the motion..." while a clone runs; empty otherwise.
+    QString statusText() const;
     // Blocks until no clone is waiting or running and the last result is applied (tests).
     void waitForIdle();
 
@@ -93,6 +96,7 @@ private:
     ViewportWidget* m_view;
     MessagesPanel* m_messages;
     QStatusBar* m_status;
+    QLabel* m_statusLabel = nullptr;
     QTimer m_debounce;
     CloneFunction m_clone;
     PoseMarkers m_poseMarkers;

@@ -58,6 +58,7 @@ MotionPanel::MotionPanel(QWidget* parent) : QWidget(parent)
     auto* scroll = new QScrollArea(m_controls);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     auto* inner = new QWidget(scroll);
     auto* innerLayout = new QVBoxLayout(inner);
     innerLayout->setContentsMargins(0, 0, 0, 0);
@@ -94,9 +95,14 @@ QWidget* MotionPanel::makePresets()
         int i = 0;
         for (const motion::Preset& preset : presets) {
             auto* button = new QToolButton(box);
-            button->setText(qs(preset.name));
+            QString text = qs(preset.name);
+            if (text.startsWith(QLatin1String("viseme ")))
+                text.remove(0, 7);  // the section says it: "1: p b m"
+            button->setText(text);
             button->setObjectName(QStringLiteral("preset ") + qs(preset.name));
-            button->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+            // Squeezed to the column's width rather than widening it; the tooltip has the whole name.
+            button->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+            button->setToolTip(qs(preset.name));
             const motion::Pose pose = preset.pose;
             connect(button, &QToolButton::clicked, this, [this, pose] {
                 stop();
@@ -109,7 +115,7 @@ QWidget* MotionPanel::makePresets()
         row += (i + columns - 1) / columns;
     };
     addRow(tr("Expressions"), motion::expressions(), 3);
-    addRow(tr("Visemes"), motion::visemes(), 4);
+    addRow(tr("Visemes"), motion::visemes(), 3);
     return box;
 }
 
@@ -138,18 +144,23 @@ QWidget* MotionPanel::makeSliders()
                 continue;
             auto* label = new QLabel(QStringLiteral("%1 %2").arg(fap.number).arg(qs(fap.name)), body);
             label->setToolTip(qs(fap.description) + QStringLiteral(" (") + qs(motion::unitName(fap.unit)) + ")");
+            label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+            label->setMinimumWidth(60);
             auto* slider = new QSlider(Qt::Horizontal, body);
             slider->setObjectName(QStringLiteral("fap %1").arg(fap.number));
             slider->setRange(int(std::lround(fap.minValue)), int(std::lround(fap.maxValue)));
             slider->setValue(0);
             slider->setToolTip(tr("%1; double-click resets it to 0").arg(qs(fap.description)));
             slider->installEventFilter(this);
+            slider->setMinimumWidth(50);
             auto* value = new QLabel(QStringLiteral("0"), body);
-            value->setMinimumWidth(40);
+            value->setMinimumWidth(34);
             value->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
             grid->addWidget(label, row, 0);
             grid->addWidget(slider, row, 1);
             grid->addWidget(value, row, 2);
+            grid->setColumnStretch(0, 3);
+            grid->setColumnStretch(1, 4);
             ++row;
             const int number = fap.number;
             m_sliders.emplace(number, slider);

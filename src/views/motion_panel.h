@@ -54,7 +54,7 @@ public:
     QPushButton* neutralButton() const { return m_neutral; }
 
     // Narrow: the panel shares the left column with the surfaces and must not widen it; its sliders scroll.
-    QSize sizeHint() const override { return {220, 480}; }
+    QSize sizeHint() const override { return {240, 480}; }
     QSize minimumSizeHint() const override { return {160, 200}; }
 
 signals:

@@ -182,18 +182,20 @@ TEST_F(MotionPanelTest, ThePanelHasASliderPerFapOverItsRangeInFoldingGroups)
 
 TEST_F(MotionPanelTest, WithoutAMotionThePanelIsDisabledAndSaysWhy)
 {
-    // The standard guide has no motion file (yet): the panel says so instead of offering dead sliders.
+    // A guide without a motion file beside it (this face has only its .fdp): the panel says so instead of
+    // offering dead sliders.
+    motion->setGuideFace(dir->filePath("face.wrl"));
     motion->waitForIdle();
-    if (motion->motion())
-        GTEST_SKIP() << "the standard guide face has a motion now";
+    ASSERT_EQ(motion->motion(), nullptr);
     EXPECT_FALSE(panel->isAvailable());
-    EXPECT_FALSE(panel->reason().isEmpty());
+    EXPECT_TRUE(panel->reason().contains("no motion file")) << panel->reason().toStdString();
     EXPECT_FALSE(panel->playButton()->isEnabled());
     EXPECT_FALSE(window->actions().exportAnimated->isEnabled());
 
     // With a motion but too few points, it says how many are needed.
     giveMotion();
     EXPECT_TRUE(panel->isAvailable());
+    EXPECT_TRUE(window->actions().exportAnimated->isEnabled());
     FdpFile few = document->points();
     few.points.resize(2);
     ASSERT_TRUE(document->restorePoints(few, document->pointsPath()));
@@ -252,6 +254,7 @@ TEST_F(MotionPanelTest, AChangeOfThePointsWhileCloningCancelsTheCloneAndClonesAg
     motion->setGuide(guide);
     QTRY_VERIFY_WITH_TIMEOUT(calls->firstStarted.load(), 5000);
     EXPECT_TRUE(motion->isCloning());
+    EXPECT_FALSE(motion->statusText().isEmpty());  // the status bar says it clones
     EXPECT_EQ(motion->motion(), nullptr);
 
     const std::size_t before = document->points().points.size();
@@ -261,6 +264,7 @@ TEST_F(MotionPanelTest, AChangeOfThePointsWhileCloningCancelsTheCloneAndClonesAg
     EXPECT_EQ(calls->count.load(), 2);
     EXPECT_EQ(calls->lastPointCount.load(), before - 1);
     EXPECT_NE(motion->motion(), nullptr);
+    EXPECT_TRUE(motion->statusText().isEmpty());
 }
 
 TEST_F(MotionPanelTest, MovingASliderPosesTheViewAndNeutralPutsItBack)
@@ -363,8 +367,9 @@ TEST_F(MotionPanelTest, OpenTheMouthMarksTheTearOfAnUpperLipVertexPutOnTheLowerL
     ASSERT_TRUE(view->isPosed());
     EXPECT_GT(largestMotion(), 0.0f);
 
-    // The upper lip vertex nearest the middle of the inner contour (2.2).
-    const glm::vec3 middle = at(document->points(), "2.2");
+    // An upper lip vertex in the middle of the lip, between the inner (2.2) and the outer contour (8.1): off the
+    // mouth line, so the opening's own triangles are not in question.
+    const glm::vec3 middle = glm::mix(at(document->points(), "2.2"), at(document->points(), "8.1"), 0.6f);
     const std::vector<glm::vec3>& skin = document->scene()->surfaces[0].positions;
     int nearest = -1;
     for (const LipVertex& l : document->points().upperLip)
