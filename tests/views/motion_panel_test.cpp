@@ -18,6 +18,7 @@
 #include <QAbstractButton>
 #include <QAction>
 #include <QApplication>
+#include <QFile>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
@@ -265,6 +266,26 @@ TEST_F(MotionPanelTest, AChangeOfThePointsWhileCloningCancelsTheCloneAndClonesAg
     EXPECT_EQ(calls->lastPointCount.load(), before - 1);
     EXPECT_NE(motion->motion(), nullptr);
     EXPECT_TRUE(motion->statusText().isEmpty());
+}
+
+TEST_F(MotionPanelTest, ExportAnimatedFaceWritesVrmlWithInterpolatorsAndGltf)
+{
+    giveMotion();
+    ASSERT_TRUE(window->actions().exportAnimated->isEnabled());
+    const QString wrl = dir->filePath("animated.wrl"), glb = dir->filePath("animated.glb");
+    ASSERT_TRUE(window->exportAnimatedFaceTo(wrl));
+    QFile text(wrl);
+    ASSERT_TRUE(text.open(QIODevice::ReadOnly));
+    const QByteArray vrml = text.readAll();
+    EXPECT_TRUE(vrml.startsWith("#VRML V2.0 utf8"));
+    EXPECT_TRUE(vrml.contains("CoordinateInterpolator"));
+    EXPECT_TRUE(vrml.contains("TimeSensor"));
+    ASSERT_TRUE(window->exportAnimatedFaceTo(glb));
+    QFile binary(glb);
+    ASSERT_TRUE(binary.open(QIODevice::ReadOnly));
+    EXPECT_EQ(binary.read(4), QByteArray("glTF"));
+    // Nowhere to write: false, and nothing is left behind.
+    EXPECT_FALSE(window->exportAnimatedFaceTo(dir->filePath("no/such/folder/animated.wrl")));
 }
 
 TEST_F(MotionPanelTest, MovingASliderPosesTheViewAndNeutralPutsItBack)
