@@ -1,6 +1,6 @@
 // The eyes: the lids close by turning about the eyeball's centre (each skin vertex keeps its distance from it,
-// so a lid slides over the eyeball and never into it), the eyeballs turn rigidly about their centres and thrust
-// forward with the skin round them.
+// so a lid slides over the eyeball and never into it), the eyeballs turn rigidly about their centres (the lids
+// following a look up or down) and thrust forward with the skin round them.
 
 #include "face_motion_parts.h"
 
@@ -119,12 +119,29 @@ void addLidFap(const MotionContext& c, int fap, int eye, bool upper, std::vector
     out.push_back(std::move(t));
 }
 
-void addEyeballTurn(const MotionContext& c, int fap, int eye, std::vector<TargetDraft>& out)
+// The eyeball turns rigidly; when it looks up or down (pitch) the lids follow it by half the angle, turning about
+// its centre like a closing lid, so the rim keeps its place on the iris.
+void addEyeballTurn(const MotionContext& c, int fap, int eye, bool pitch, std::vector<TargetDraft>& out)
 {
     const motion::FapInfo& info = *motion::findFap(fap);
     const float angle = c.amount(info);
     const glm::vec3 centre = c.eyeCentre(eye);
     TargetDraft t{fap, {}};
+    if (pitch) {
+        constexpr float kLidsFollow = 0.5f;
+        t.add(c, kSkin, [&](std::uint32_t v, const glm::vec3& p) {
+            const SkinPart part = c.part(v);
+            if (part == SkinPart::LeftEar || part == SkinPart::RightEar)
+                return glm::vec3(0.0f);
+            const EyeLocal e = eyeLocal(c, eye, p);
+            if (e.weight <= 0.0f)
+                return glm::vec3(0.0f);
+            const Opening o = openingAt(c, e.alpha);
+            const float lids = lidProfile(o, e.beta, true) + lidProfile(o, e.beta, false);
+            const float turn = kLidsFollow * angle * lids * e.weight;
+            return turn == 0.0f ? glm::vec3(0.0f) : fromEyeLocal(c, eye, e.alpha, e.beta - turn, e.dist) - p;
+        });
+    }
     t.add(c, eye == 0 ? kLeftEye : kRightEye,
           [&](std::uint32_t, const glm::vec3& p) { return rotateAbout(p, centre, info.direction, angle) - p; });
     out.push_back(std::move(t));
@@ -156,10 +173,10 @@ void addEyeMotion(const MotionContext& c, std::vector<TargetDraft>& out)
     addLidFap(c, 20, 1, true, out);
     addLidFap(c, 21, 0, false, out);
     addLidFap(c, 22, 1, false, out);
-    addEyeballTurn(c, 23, 0, out);
-    addEyeballTurn(c, 24, 1, out);
-    addEyeballTurn(c, 25, 0, out);
-    addEyeballTurn(c, 26, 1, out);
+    addEyeballTurn(c, 23, 0, false, out);
+    addEyeballTurn(c, 24, 1, false, out);
+    addEyeballTurn(c, 25, 0, true, out);
+    addEyeballTurn(c, 26, 1, true, out);
     addEyeballThrust(c, 27, 0, out);
     addEyeballThrust(c, 28, 1, out);
 }

@@ -257,10 +257,12 @@ TEST(FaceMotion, ClosedUpperLidsMeetTheLowerLids)
     }
 }
 
-TEST(FaceMotion, ClosingLidsSlideOverTheEyeballAtTheirOwnDistanceFromItsCentre)
+TEST(FaceMotion, LidsSlideOverTheEyeballAtTheirOwnDistanceFromItsCentre)
 {
     for (const Case& c : cases()) {
-        for (auto [fap, eye] : {std::pair{19, 1}, std::pair{20, 2}, std::pair{21, 1}, std::pair{22, 2}}) {
+        // Closing, and following the eyeball's look down (pitch).
+        for (auto [fap, eye] : {std::pair{19, 1}, std::pair{20, 2}, std::pair{21, 1}, std::pair{22, 2},
+                                std::pair{25, 1}, std::pair{26, 2}}) {
             // The eyeball's centre: the middle of its equator, its back pole a radius behind (the cornea bulges
             // in front, so the middle of its box is a little forward). The rings miss the equator slightly, so
             // the radius is a little short: distances are kept to 1% of it (a lid is 15% of it thick).
@@ -275,14 +277,21 @@ TEST(FaceMotion, ClosingLidsSlideOverTheEyeballAtTheirOwnDistanceFromItsCentre)
             const glm::vec3 centre = c.pose * glm::vec3(inBall.x, inBall.y, back + radius);
             const MorphTarget* t = c.motion.find(fap);
             ASSERT_NE(t, nullptr);
-            ASSERT_EQ(t->surfaces.size(), 1u);
+            ASSERT_FALSE(t->surfaces.empty());
             const motion::SurfaceDisplacement& d = t->surfaces[0];
+            ASSERT_EQ(d.surface, 0);
             const std::vector<glm::vec3>& skin = c.model.surfaces[0].positions;
             for (std::size_t i = 0; i < d.vertices.size(); ++i) {
                 const glm::vec3& p = skin[d.vertices[i]];
                 ASSERT_NEAR(glm::distance(p + d.offsets[i], centre), glm::distance(p, centre), 1e-2f * radius)
                     << name(c) << " FAP " << fap << " skin vertex " << d.vertices[i];
             }
+            // The upper lid goes down, whether closing or looking down.
+            const Landmark* lid = c.model.landmark(eye == 1 ? "3.1" : "3.2");
+            if (fap != 21 && fap != 22)
+                EXPECT_LT(glm::dot(offsetOf(*t, 0, std::uint32_t(lid->vertex)), c.pose * glm::vec3(0, 1, 0)),
+                          -0.1f * radius)
+                    << name(c) << " FAP " << fap;
         }
     }
 }
