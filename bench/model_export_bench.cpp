@@ -2,7 +2,7 @@
 // (printf "%g", 6 digits, the style of the exporters) on the same 200k-vertex face; and numbering a mesh that
 // arrives with one vertex per face corner, as OBJ does (import::numberSurface), against copying its corners; and the
 // generated face's MPEG-4 motion (facegen::generateMotion, 64 morph targets) against generateFace of the same
-// 100k-vertex face (goal: well under a second).
+// 100k-vertex face (goal: well under a second). Both use a few threads: their CPU column is the whole process's.
 #include "facegen/face_generator.h"
 #include "facegen/face_motion.h"
 #include "import/mesh_numbering.h"
@@ -142,6 +142,6 @@ BENCHMARK(BM_SceneToVrml)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FacegenWriterBaseline)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NumberCornerMesh)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CopyCornersBaseline)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_GenerateFaceForMotion)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_GenerateMotion)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GenerateFaceForMotion)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_GenerateMotion)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK_MAIN();

@@ -58,13 +58,19 @@ void addFalloff(const MotionContext& c, const Falloff& f, std::vector<TargetDraf
 // points (each rises from 0 at its neighbour's point to 1 at its own), the two inner ones share the glabella, so
 // raising a whole brow lifts it evenly instead of piling the falloffs up; up the forehead it fades over 4 cm, down
 // towards the eye it fades out on the upper lid, whose opening and lower lid stay.
-float browWeight(const MotionContext& c, int index, float side, std::uint32_t v, const glm::vec3& p)
+struct Brow {
+    float side = 1.0f;               // +1 the left brow (+x), -1 the right
+    glm::vec3 inner, middle, outer;  // 4.1, 4.3, 4.5 or 4.2, 4.4, 4.6
+};
+
+float browWeight(const MotionContext& c, const Brow& b, int index, std::uint32_t v, const glm::vec3& p)
 {
     if (isEar(c.part(v)))
         return 0.0f;
-    const glm::vec3 inner = c.point(side > 0.0f ? "4.1" : "4.2");
-    const glm::vec3 middle = c.point(side > 0.0f ? "4.3" : "4.4");
-    const glm::vec3 outer = c.point(side > 0.0f ? "4.5" : "4.6");
+    const float side = b.side;
+    const glm::vec3& inner = b.inner;
+    const glm::vec3& middle = b.middle;
+    const glm::vec3& outer = b.outer;
     const glm::vec3& own = index == 0 ? inner : (index == 1 ? middle : outer);
     const float x = side * p.x;
     const float x1 = side * inner.x, x3 = side * middle.x, x5 = side * outer.x;
@@ -90,14 +96,16 @@ void addBrowFap(const MotionContext& c, int fap, std::vector<TargetDraft>& out)
     // 31-36 raise inner, middle, outer, left before right; 37 and 38 squeeze the whole brow.
     const float side = fap % 2 == 1 ? 1.0f : -1.0f;
     const int index = fap <= 36 ? (fap - 31) / 2 : 0;
+    const bool left = side > 0.0f;
+    const Brow brow{side, c.point(left ? "4.1" : "4.2"), c.point(left ? "4.3" : "4.4"), c.point(left ? "4.5" : "4.6")};
     const glm::vec3 d = c.amount(info) * info.direction;
     TargetDraft t{fap, {}};
     t.add(c, kSkin, [&](std::uint32_t v, const glm::vec3& p) {
         if (fap <= 36)
-            return browWeight(c, index, side, v, p) * d;
+            return browWeight(c, brow, index, v, p) * d;
         float w = 0.0f;
         for (int i = 0; i < 3; ++i)
-            w += browWeight(c, i, side, v, p);
+            w += browWeight(c, brow, i, v, p);
         return w * d;
     });
     out.push_back(std::move(t));
