@@ -106,7 +106,7 @@ void addFaceMotion(const MotionContext& c, std::vector<TargetDraft>& out);  // b
 void addTongueMotion(const MotionContext& c, std::vector<TargetDraft>& out);
 void addHeadMotion(const MotionContext& c, std::vector<TargetDraft>& out);
 
-// The jaw's rotation about its hinge for open_jaw at full value (radians about +x through jawHinge()).
+// A point on the jaw's hinge axis (along x, through both jaw joints in front of the ears), head centimetres.
 glm::vec3 jawHinge(const MotionContext& c);
 
 }  // namespace fdp::facegen::detail
