@@ -26,10 +26,12 @@ TEST(FapTable, HasTheSixtySixLowLevelFapsInNumberOrderEachOnAStandardPoint)
         EXPECT_NE(f.fullValue, 0.0f) << f.name;
         EXPECT_LE(f.minValue, std::min(0.0f, f.fullValue)) << f.name;
         EXPECT_GE(f.maxValue, std::max(0.0f, f.fullValue)) << f.name;
-        if (!f.bidirectional)
+        if (!f.bidirectional) {
             EXPECT_EQ(f.minValue, 0.0f) << f.name;
-        if (f.number != 29 && f.number != 30)  // pupil dilation is radial
+        }
+        if (f.number != 29 && f.number != 30) {  // pupil dilation is radial
             EXPECT_NEAR(glm::length(f.direction), 1.0f, 1e-6f) << f.name;
+        }
         EXPECT_EQ(findFap(f.name), &f);
         EXPECT_EQ(findFap(f.number), &f);
     }
