@@ -134,6 +134,19 @@ void expectPlausible(const Face& target, const MotionSet& motion, const std::map
     }
     const int upperTeeth = target.points.find({9, 8})->surface;
     EXPECT_LT(std::abs(meanDown(upperTeeth)), 0.1f * chinDown);
+    // Each eye takes the motion of the eye on its own side.
+    const MorphTarget* leftEyeTurn = motion.find(23);
+    ASSERT_NE(leftEyeTurn, nullptr);
+    const auto turned = testing::dense(*leftEyeTurn, target.geometry);
+    const auto meanMove = [&](const char* pupil) {
+        const auto& offsets = turned[std::size_t(target.points.find(*parseFeaturePointId(pupil))->surface)];
+        float sum = 0.0f;
+        for (const glm::vec3& o : offsets)
+            sum += glm::length(o);
+        return sum / float(offsets.size());
+    };
+    EXPECT_GT(meanMove("3.5"), 0.0f);
+    EXPECT_EQ(meanMove("3.6"), 0.0f);
 }
 
 TEST(CloneMotion, OntoOtherGeneratedVariantsMovesPlausibly)
@@ -143,6 +156,9 @@ TEST(CloneMotion, OntoOtherGeneratedVariantsMovesPlausibly)
         const auto target = testing::generatedFace(variant, 7000);
         const CloneResult r = cloneOnto(*target);
         ASSERT_FALSE(r.motion.empty());
+        EXPECT_TRUE(r.report.missingPoints.empty());
+        // The refinement added pairs on the skin to the 84 feature points.
+        EXPECT_GT(r.report.correspondences, 84 + 50);
         expectPlausible(*target, r.motion);
     }
 }
