@@ -31,7 +31,9 @@ struct StretchedTriangle {
 struct MotionCheckResult {
     std::vector<StretchedTriangle> stretched;  // worst per triangle over all FAPs
     std::vector<VertexRef> tornVertices;       // vertices of stretched triangles, ascending, unique
-    std::vector<std::string> messages;         // "FAP 3 open_jaw tears 12 triangles at the upper lip (0.1234 ...)"
+    // One per FAP that tears: "FAP 3 open_jaw tears 12 triangles near 2.2 (Middle point of inner upper lip
+    // contour): worst 5.2x its neutral length, at Skin vertex 4462." (the point nearest the worst triangle).
+    std::vector<std::string> messages;
     bool ok() const { return stretched.empty(); }
 };
 
