@@ -110,7 +110,7 @@ void expectPlausible(const Face& target, const MotionSet& motion, const std::map
         ASSERT_NE(lid, nullptr);
         const glm::vec3 closed = target.point(top) + pointOffset(*lid, top);
         const float irisd = glm::length(target.point(top) - target.point(bottom));
-        EXPECT_LT(std::abs(glm::dot(closed - target.point(bottom), up)), 0.25f * irisd) << "FAP " << fap;
+        EXPECT_LT(std::abs(glm::dot(closed - target.point(bottom), up)), 0.05f * irisd) << "FAP " << fap;
     }
     for (const MorphTarget& t : motion.targets)
         for (const auto& [u, l] : {std::pair{"2.2", "2.3"}, std::pair{"2.6", "2.8"}, std::pair{"2.7", "2.9"}}) {
