@@ -1,6 +1,6 @@
 // The eyes: the lids close by turning about the eyeball's centre (each skin vertex keeps its distance from it,
-// so a lid slides over the eyeball and never into it), the eyeballs turn rigidly about their centres and thrust
-// forward with the skin round them.
+// so a lid slides over the eyeball and never into it), the eyeballs turn rigidly about their centres (the lids
+// following a look up or down) and thrust forward with the skin round them.
 
 #include "face_motion_parts.h"
 
@@ -28,7 +28,7 @@ EyeLocal eyeLocal(const MotionContext& c, int eye, const glm::vec3& p)
     const float side = eye == 0 ? 1.0f : -1.0f;
     e.alpha = std::atan2(side * u.x, u.z);
     e.beta = std::asin(std::clamp(u.y, -1.0f, 1.0f));
-    e.weight = (1.0f - smoothstep(1.3f * r, 2.0f * r, e.dist)) * smoothstep(-0.2f, 0.2f, u.z);
+    e.weight = (1.0f - smoothstep(1.2f * r, 2.35f * r, e.dist)) * smoothstep(-0.2f, 0.2f, u.z);
     return e;
 }
 
@@ -39,8 +39,8 @@ glm::vec3 fromEyeLocal(const MotionContext& c, int eye, float alpha, float beta,
     return c.eyeCentre(eye) + dist * u;
 }
 
-// The opening at alpha: the upper lid's rim at top, the lower's at bottom, and how far apart (radians, 0 at and
-// beyond the corners).
+// The opening at alpha: the upper lid's rim at top, the lower's at bottom, and how far a closing lid turns there
+// (radians, 0 at and beyond the corners).
 struct Opening {
     float top, bottom, gap;
 };
@@ -48,12 +48,25 @@ struct Opening {
 Opening openingAt(const MotionContext& c, float alpha)
 {
     const SkinShape::Fissure& f = c.shape.fissure();
-    const float t = std::clamp((alpha - f.alpha0) / f.halfWidth, -1.0f, 1.0f);
     const float margin = c.shape.marginOffset();
-    Opening o;
-    o.top = c.shape.upperLidBeta(alpha) + margin * (1.0f - t * t);
-    o.bottom = c.shape.lowerLidBeta(alpha) - margin * (1.0f - t * t);
-    o.gap = std::max(o.top - o.bottom, 0.0f);
+    const auto at = [&](float a) {
+        const float t = std::clamp((a - f.alpha0) / f.halfWidth, -1.0f, 1.0f);
+        Opening o;
+        o.top = c.shape.upperLidBeta(a) + margin * (1.0f - t * t);
+        o.bottom = c.shape.lowerLidBeta(a) - margin * (1.0f - t * t);
+        o.gap = std::max(o.top - o.bottom, 0.0f);
+        return o;
+    };
+    Opening o = at(alpha);
+    // The outline meets the corners at an infinite slope, and so would the turn: over the outer 30% of the
+    // opening it tapers quadratically instead, leaving a hairline there when closed rather than tearing the
+    // skin round the corners.
+    constexpr float kTaper = 0.7f;
+    const float t = std::clamp((alpha - f.alpha0) / f.halfWidth, -1.0f, 1.0f);
+    if (std::abs(t) > kTaper) {
+        const float edge = at(f.alpha0 + std::copysign(kTaper, t) * f.halfWidth).gap;
+        o.gap = std::min(o.gap, edge * (1.0f - t * t) / (1.0f - kTaper * kTaper));
+    }
     return o;
 }
 
@@ -106,12 +119,29 @@ void addLidFap(const MotionContext& c, int fap, int eye, bool upper, std::vector
     out.push_back(std::move(t));
 }
 
-void addEyeballTurn(const MotionContext& c, int fap, int eye, std::vector<TargetDraft>& out)
+// The eyeball turns rigidly; when it looks up or down (pitch) the lids follow it by half the angle, turning about
+// its centre like a closing lid, so the rim keeps its place on the iris.
+void addEyeballTurn(const MotionContext& c, int fap, int eye, bool pitch, std::vector<TargetDraft>& out)
 {
     const motion::FapInfo& info = *motion::findFap(fap);
     const float angle = c.amount(info);
     const glm::vec3 centre = c.eyeCentre(eye);
     TargetDraft t{fap, {}};
+    if (pitch) {
+        constexpr float kLidsFollow = 0.5f;
+        t.add(c, kSkin, [&](std::uint32_t v, const glm::vec3& p) {
+            const SkinPart part = c.part(v);
+            if (part == SkinPart::LeftEar || part == SkinPart::RightEar)
+                return glm::vec3(0.0f);
+            const EyeLocal e = eyeLocal(c, eye, p);
+            if (e.weight <= 0.0f)
+                return glm::vec3(0.0f);
+            const Opening o = openingAt(c, e.alpha);
+            const float lids = lidProfile(o, e.beta, true) + lidProfile(o, e.beta, false);
+            const float turn = kLidsFollow * angle * lids * e.weight;
+            return turn == 0.0f ? glm::vec3(0.0f) : fromEyeLocal(c, eye, e.alpha, e.beta - turn, e.dist) - p;
+        });
+    }
     t.add(c, eye == 0 ? kLeftEye : kRightEye,
           [&](std::uint32_t, const glm::vec3& p) { return rotateAbout(p, centre, info.direction, angle) - p; });
     out.push_back(std::move(t));
@@ -143,10 +173,10 @@ void addEyeMotion(const MotionContext& c, std::vector<TargetDraft>& out)
     addLidFap(c, 20, 1, true, out);
     addLidFap(c, 21, 0, false, out);
     addLidFap(c, 22, 1, false, out);
-    addEyeballTurn(c, 23, 0, out);
-    addEyeballTurn(c, 24, 1, out);
-    addEyeballTurn(c, 25, 0, out);
-    addEyeballTurn(c, 26, 1, out);
+    addEyeballTurn(c, 23, 0, false, out);
+    addEyeballTurn(c, 24, 1, false, out);
+    addEyeballTurn(c, 25, 0, true, out);
+    addEyeballTurn(c, 26, 1, true, out);
     addEyeballThrust(c, 27, 0, out);
     addEyeballThrust(c, 28, 1, out);
 }
