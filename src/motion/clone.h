@@ -26,9 +26,12 @@ struct CloneOptions {
 
 struct CloneReport {
     std::vector<FeaturePointId> missingPoints;  // points the source has and the target does not (or vice versa)
-    std::vector<int> fapsSkipped;               // FAPs whose moving point is missing on the target
-    std::vector<std::string> warnings;          // human-readable, one sentence each
-    int correspondences = 0;                    // point pairs the morph went through, after refinement
+    // Source FAPs left out because no target vertex takes any of their motion (their moving point missing on the
+    // target and no surface of it mapped onto the parts they move, e.g. eyeball turns on a face without eyes). A
+    // FAP whose point is missing but whose motion the surface mapping carries is cloned, and named in a warning.
+    std::vector<int> fapsSkipped;
+    std::vector<std::string> warnings;  // human-readable, one sentence each
+    int correspondences = 0;            // point pairs the morph went through, after refinement
     bool cancelled = false;
 };
 
