@@ -1,7 +1,8 @@
 // Motion (issue 18): cloning the guide's motion (facegen::generateMotion on the 14k standard guide) onto a 100k
 // generated face (variant 3) against loading that face from its VRML file, alternated iteration by iteration in
 // one benchmark so both see the machine in the same state (goal: cloning under 2 s on 2 cores); and a pose with
-// every FAP nonzero applied at 100k vertices (goal: under 16 ms, one frame), against the same load.
+// every FAP nonzero applied at 100k vertices (goal: under 16 ms, one frame), and validation's motion check, against
+// the same load.
 // Run with --benchmark_repetitions=3 or so and read the ratios.
 
 #include "facegen/face_fdp.h"
@@ -9,6 +10,7 @@
 #include "facegen/face_motion.h"
 #include "motion/clone.h"
 #include "motion/fap_table.h"
+#include "motion/motion_check.h"
 #include "motion/motion_set.h"
 #include "vrml/loader.h"
 
@@ -193,8 +195,44 @@ void BM_PoseVsLoad(benchmark::State& state)
     state.counters["pose_per_load"] = fastest(poses) / fastest(loads);
 }
 
+// Validation's motion check (every morph target at its full value, every skin triangle) on the cloned motion,
+// against the load.
+void BM_CheckVsLoad(benchmark::State& state)
+{
+    const Guide& g = guide();
+    const Target& t = target();
+    if (t.path.empty()) {
+        state.SkipWithError("cannot write the target");
+        return;
+    }
+    vrml::LoadResult loaded = vrml::loadFile(t.path);
+    if (!loaded.ok()) {
+        state.SkipWithError(loaded.errorMessage().c_str());
+        return;
+    }
+    const ModelGeometry geometry = geometryOf(*loaded.scene);
+    const motion::CloneResult cloned = motion::cloneMotion({&g.geometry, &g.points, &g.motion, &geometry, &t.points});
+    std::vector<double> loads, checks;
+    std::size_t stretched = 0;
+    for (auto _ : state) {
+        auto start = std::chrono::steady_clock::now();
+        const motion::MotionCheckResult r = motion::checkMotion(geometry, t.points, cloned.motion);
+        checks.push_back(since(start));
+        stretched = r.stretched.size();
+        start = std::chrono::steady_clock::now();
+        vrml::LoadResult again = vrml::loadFile(t.path);
+        benchmark::DoNotOptimize(again.scene);
+        loads.push_back(since(start));
+    }
+    state.counters["stretched"] = double(stretched);
+    state.counters["load_ms"] = fastest(loads);
+    state.counters["check_ms"] = fastest(checks);
+    state.counters["check_per_load"] = fastest(checks) / fastest(loads);
+}
+
 BENCHMARK(BM_CloneVsLoad)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_PoseVsLoad)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+BENCHMARK(BM_CheckVsLoad)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 }  // namespace
 
