@@ -22,7 +22,10 @@
 // (FAPs 48-50) are the exception: Pandzic copies such "geometry transforms" apart from the vertex motion, and a
 // turn moves the face by centimetres, through regions where the morph bends to fit differently placed points (the
 // realistic head's outer brows sit 2 cm further back than the guide's), so G would shear a rigid turn; they are
-// carried by the linear part of the affine map nearest G instead, which is G itself when G is affine.
+// carried by the linear part of the least-squares affine map through the feature pairs instead (G itself when the
+// pairs are affinely related). The refinement pairs (CloneOptions::refinementRounds) are unlabelled source skin
+// vertices away from the points, kept where the fitted source meets the target skin within a tenth of the face's
+// scale with agreeing normals.
 
 namespace fdp::motion {
 namespace {
