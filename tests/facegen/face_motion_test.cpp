@@ -129,8 +129,9 @@ TEST(FaceMotion, EveryExpressibleFapIsThereAtItsFullValue)
             const bool expected = std::find(missing.begin(), missing.end(), f.number) == missing.end();
             const MorphTarget* t = c.motion.find(f.number);
             EXPECT_EQ(t != nullptr, expected) << name(c) << " FAP " << f.number << " " << f.name;
-            if (t)
+            if (t) {
                 EXPECT_EQ(t->value, f.fullValue) << name(c) << " FAP " << f.number;
+            }
         }
     }
 }
@@ -288,10 +289,11 @@ TEST(FaceMotion, LidsSlideOverTheEyeballAtTheirOwnDistanceFromItsCentre)
             }
             // The upper lid goes down, whether closing or looking down.
             const Landmark* lid = c.model.landmark(eye == 1 ? "3.1" : "3.2");
-            if (fap != 21 && fap != 22)
+            if (fap != 21 && fap != 22) {
                 EXPECT_LT(glm::dot(offsetOf(*t, 0, std::uint32_t(lid->vertex)), c.pose * glm::vec3(0, 1, 0)),
                           -0.1f * radius)
                     << name(c) << " FAP " << fap;
+            }
         }
     }
 }
