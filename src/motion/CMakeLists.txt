@@ -18,6 +18,7 @@ add_library(fdp_motion STATIC
   motion_file.cpp
   motion_file_reader.cpp
   motion_set.cpp
+  stretch_relaxation.cpp
   pose_text.cpp
 )
 target_include_directories(fdp_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -1,5 +1,7 @@
 #include "clone.h"
 
+#include "stretch_relaxation.h"
+
 #include "clone_mapping.h"
 #include "fap_table.h"
 #include "assist/linear_algebra.h"
@@ -339,6 +341,25 @@ std::vector<MorphTarget> transferAll(const MotionSet& motion, const Fit& fit, co
     return out;
 }
 
+// The stretch relaxation (stretch_relaxation.h) over every cloned target; says which FAPs it changed.
+void relaxAll(std::vector<MorphTarget>& cloned, const FaceParts& target, const FdpFile& points, CloneReport& report)
+{
+    const OpeningMask mask(*target.model, points);
+    const detail::RelaxationFace face = detail::relaxationFace(target, points, mask);
+    std::string relaxed;
+    for (MorphTarget& t : cloned)
+        if (const int n = detail::relaxStretch(t, face); n > 0) {
+            const FapInfo* info = findFap(t.fap);
+            relaxed += (relaxed.empty() ? "" : ", ") + std::to_string(t.fap) + " " +
+                       std::string(info ? info->name : "") + " (" + std::to_string(n) + " vertices)";
+        }
+    if (!relaxed.empty())
+        report.warnings.push_back(
+            "The face's proportions squeeze the guide's motion into less skin; it was relaxed where it would "
+            "have torn the skin: " +
+            relaxed + ".");
+}
+
 std::string pointList(const std::vector<std::string>& names)
 {
     std::string out;
@@ -413,11 +434,13 @@ CloneResult cloneMotion(const CloneInput& input, const CloneOptions& options, co
         result.report.cancelled = true;
         return result;
     }
-    const std::vector<MorphTarget> cloned = transferAll(*input.sourceMotion, fit, *input.sourceModel, mapping, cancel);
+    std::vector<MorphTarget> cloned = transferAll(*input.sourceMotion, fit, *input.sourceModel, mapping, cancel);
     if (cancelled(cancel)) {
         result.report.cancelled = true;
         return result;
     }
+    if (options.relaxStretch)
+        relaxAll(cloned, target, *input.targetPoints, result.report);
     for (const SurfaceGeometry& s : *input.targetModel)
         result.motion.surfaces.push_back({std::string(s.name), s.positions.size()});
     reportFaps(*input.sourceMotion, target, cloned, result);

@@ -22,6 +22,9 @@ namespace fdp::motion {
 struct CloneOptions {
     // Correspondence refinement rounds after the first morph (0: the feature points only).
     int refinementRounds = 2;
+    // Relax the cloned offsets where they would tear the skin (stretch_relaxation.h). Off only to see the raw
+    // transfer (tests).
+    bool relaxStretch = true;
 };
 
 struct CloneReport {

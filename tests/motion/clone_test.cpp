@@ -171,13 +171,10 @@ TEST(CloneMotion, OntoTheRealisticHeadMovesPlausibly)
     const CloneResult r = cloneOnto(*head);
     ASSERT_FALSE(r.motion.empty());
     EXPECT_EQ(r.report.missingPoints, (std::vector<FeaturePointId>{{11, 5}}));
-    // The head's inner brows (4.1, 4.2) sit 1.5 cm above the inner eye corners, the guide's 2.2 cm, and at the full
-    // 300 ENS they rise 2 cm: the skin between stretches about twice as much as the guide's own (2x there), which
-    // any clone that keeps the FAP's amplitude must do. The other FAPs keep within 3x.
-    std::map<int, float> brows;
-    for (int fap = 31; fap <= 36; ++fap)
-        brows[fap] = 6.0f;
-    expectPlausible(*head, r.motion, brows);
+    // The head's inner brows (4.1, 4.2) sit 9 mm above its inner eye corners (the guide's 22 mm): raised by 300 ENS
+    // (1.5 cm) the skin between tore at 4.5x. The brows' full value is 200 ENS (about 1 cm), a strong natural raise,
+    // and every FAP keeps within 3x.
+    expectPlausible(*head, r.motion);
 }
 
 TEST(CloneMotion, TooFewPointsGiveAnEmptyMotionAndSayWhatToPlace)

@@ -1,0 +1,105 @@
+#include "motion/stretch_relaxation.h"
+
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+
+#include <array>
+
+namespace fdp::motion::detail {
+namespace {
+
+// A flat 21 x 21 grid of unit squares, two triangles each, named as skin.
+struct Grid {
+    static constexpr int kSide = 21;
+    std::vector<glm::vec3> positions;
+    std::vector<std::array<std::uint32_t, 3>> triangles;
+    ModelGeometry model;
+
+    Grid()
+    {
+        for (int y = 0; y < kSide; ++y)
+            for (int x = 0; x < kSide; ++x)
+                positions.push_back({float(x), float(y), 0.0f});
+        for (int y = 0; y + 1 < kSide; ++y)
+            for (int x = 0; x + 1 < kSide; ++x) {
+                const std::uint32_t a = std::uint32_t(y * kSide + x), b = a + 1, c = a + kSide, d = c + 1;
+                triangles.push_back({a, b, d});
+                triangles.push_back({a, d, c});
+            }
+        model.push_back({"Skin", positions, TriangleView::of(triangles)});
+    }
+    static std::uint32_t at(int x, int y) { return std::uint32_t(y * kSide + x); }
+
+    float worstStretch(const SurfaceDisplacement& d) const
+    {
+        std::vector<glm::vec3> posed = positions;
+        for (std::size_t i = 0; i < d.vertices.size(); ++i)
+            posed[d.vertices[i]] += d.offsets[i];
+        float worst = 0.0f;
+        for (const auto& t : triangles) {
+            auto longest = [&](const std::vector<glm::vec3>& p) {
+                return std::max(
+                    {glm::length(p[t[0]] - p[t[1]]), glm::length(p[t[1]] - p[t[2]]), glm::length(p[t[2]] - p[t[0]])});
+            };
+            worst = std::max(worst, longest(posed) / longest(positions));
+        }
+        return worst;
+    }
+};
+
+// One vertex in the middle pulled 6 units up: its triangles stretch about 4x.
+MorphTarget spike(std::uint32_t vertex)
+{
+    MorphTarget t{31, 200.0f, {}};
+    t.surfaces.push_back({0, {vertex}, {{0.0f, 6.0f, 0.0f}}});
+    return t;
+}
+
+TEST(StretchRelaxation, SpreadsASpikeUntilNoTriangleTearsAndLeavesFarSkinAlone)
+{
+    Grid grid;
+    FdpFile noPoints;
+    const FaceParts parts = describeFace(grid.model, noPoints);
+    const OpeningMask mask(grid.model, noPoints);
+    const RelaxationFace face = relaxationFace(parts, noPoints, mask);
+    MorphTarget t = spike(Grid::at(10, 10));
+    ASSERT_GT(grid.worstStretch(t.surfaces[0]), 3.0f);
+    EXPECT_GT(relaxStretch(t, face), 0);
+    EXPECT_LE(grid.worstStretch(t.surfaces[0]), 2.9f + 1e-4f);
+    for (std::size_t i = 0; i < t.surfaces[0].vertices.size(); ++i) {
+        const glm::vec3 p = grid.positions[t.surfaces[0].vertices[i]];
+        EXPECT_LT(glm::length(p - glm::vec3(10, 10, 0)), 8.0f) << "moved far skin at " << p.x << "," << p.y;
+    }
+}
+
+TEST(StretchRelaxation, NeverChangesAFeaturePointsVertexAndLeavesMildMotionAsItIs)
+{
+    Grid grid;
+    FdpFile points;
+    FeaturePoint brow;
+    brow.group = 4;
+    brow.index = 1;
+    brow.surface = 0;
+    brow.vertex = int(Grid::at(10, 10));
+    brow.position = {10.0f, 10.0f, 0.0f};
+    points.points.push_back(brow);
+    const FaceParts parts = describeFace(grid.model, points);
+    const OpeningMask mask(grid.model, points);
+    const RelaxationFace face = relaxationFace(parts, points, mask);
+    MorphTarget t = spike(Grid::at(10, 10));
+    relaxStretch(t, face);
+    const auto& d = t.surfaces[0];
+    const auto it = std::find(d.vertices.begin(), d.vertices.end(), Grid::at(10, 10));
+    ASSERT_NE(it, d.vertices.end());
+    EXPECT_EQ(d.offsets[std::size_t(it - d.vertices.begin())], glm::vec3(0.0f, 6.0f, 0.0f));
+    EXPECT_LE(grid.worstStretch(d), 2.9f + 1e-4f);
+
+    MorphTarget mild{31, 200.0f, {}};
+    mild.surfaces.push_back({0, {Grid::at(3, 3)}, {{0.0f, 0.5f, 0.0f}}});
+    EXPECT_EQ(relaxStretch(mild, face), 0);
+    EXPECT_EQ(mild.surfaces[0].offsets[0], glm::vec3(0.0f, 0.5f, 0.0f));
+}
+
+}  // namespace
+}  // namespace fdp::motion::detail
