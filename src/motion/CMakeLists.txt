@@ -19,6 +19,7 @@ add_library(fdp_motion STATIC
   motion_file_reader.cpp
   motion_set.cpp
   pose_stretch.cpp
+  stretch_relaxation.cpp
   pose_text.cpp
 )
 target_include_directories(fdp_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -110,7 +110,7 @@ void expectPlausible(const Face& target, const MotionSet& motion, const std::map
         ASSERT_NE(lid, nullptr);
         const glm::vec3 closed = target.point(top) + pointOffset(*lid, top);
         const float irisd = glm::length(target.point(top) - target.point(bottom));
-        EXPECT_LT(std::abs(glm::dot(closed - target.point(bottom), up)), 0.25f * irisd) << "FAP " << fap;
+        EXPECT_LT(std::abs(glm::dot(closed - target.point(bottom), up)), 0.05f * irisd) << "FAP " << fap;
     }
     for (const MorphTarget& t : motion.targets)
         for (const auto& [u, l] : {std::pair{"2.2", "2.3"}, std::pair{"2.6", "2.8"}, std::pair{"2.7", "2.9"}}) {
@@ -134,6 +134,19 @@ void expectPlausible(const Face& target, const MotionSet& motion, const std::map
     }
     const int upperTeeth = target.points.find({9, 8})->surface;
     EXPECT_LT(std::abs(meanDown(upperTeeth)), 0.1f * chinDown);
+    // Each eye takes the motion of the eye on its own side.
+    const MorphTarget* leftEyeTurn = motion.find(23);
+    ASSERT_NE(leftEyeTurn, nullptr);
+    const auto turned = testing::dense(*leftEyeTurn, target.geometry);
+    const auto meanMove = [&](const char* pupil) {
+        const auto& offsets = turned[std::size_t(target.points.find(*parseFeaturePointId(pupil))->surface)];
+        float sum = 0.0f;
+        for (const glm::vec3& o : offsets)
+            sum += glm::length(o);
+        return sum / float(offsets.size());
+    };
+    EXPECT_GT(meanMove("3.5"), 0.0f);
+    EXPECT_EQ(meanMove("3.6"), 0.0f);
 }
 
 TEST(CloneMotion, OntoOtherGeneratedVariantsMovesPlausibly)
@@ -143,6 +156,9 @@ TEST(CloneMotion, OntoOtherGeneratedVariantsMovesPlausibly)
         const auto target = testing::generatedFace(variant, 7000);
         const CloneResult r = cloneOnto(*target);
         ASSERT_FALSE(r.motion.empty());
+        EXPECT_TRUE(r.report.missingPoints.empty());
+        // The refinement added pairs on the skin to the 84 feature points.
+        EXPECT_GT(r.report.correspondences, 84 + 50);
         expectPlausible(*target, r.motion);
     }
 }
@@ -155,13 +171,10 @@ TEST(CloneMotion, OntoTheRealisticHeadMovesPlausibly)
     const CloneResult r = cloneOnto(*head);
     ASSERT_FALSE(r.motion.empty());
     EXPECT_EQ(r.report.missingPoints, (std::vector<FeaturePointId>{{11, 5}}));
-    // The head's inner brows (4.1, 4.2) sit 1.5 cm above the inner eye corners, the guide's 2.2 cm, and at the full
-    // 300 ENS they rise 2 cm: the skin between stretches about twice as much as the guide's own (2x there), which
-    // any clone that keeps the FAP's amplitude must do. The other FAPs keep within 3x.
-    std::map<int, float> brows;
-    for (int fap = 31; fap <= 36; ++fap)
-        brows[fap] = 6.0f;
-    expectPlausible(*head, r.motion, brows);
+    // The head's inner brows (4.1, 4.2) sit 9 mm above its inner eye corners (the guide's 22 mm): raised by 300 ENS
+    // (1.5 cm) the skin between tore at 4.5x. The brows' full value is 200 ENS (about 1 cm), a strong natural raise,
+    // and every FAP keeps within 3x.
+    expectPlausible(*head, r.motion);
 }
 
 TEST(CloneMotion, TooFewPointsGiveAnEmptyMotionAndSayWhatToPlace)
