@@ -12,6 +12,7 @@
 #include "fdp/model_geometry.h"
 #include "motion/expressions.h"
 #include "motion/fap_table.h"
+#include "views/messages_panel.h"
 #include "views/motion_panel.h"
 #include "views/viewport_widget.h"
 
@@ -266,6 +267,43 @@ TEST_F(MotionPanelTest, AChangeOfThePointsWhileCloningCancelsTheCloneAndClonesAg
     EXPECT_EQ(calls->lastPointCount.load(), before - 1);
     EXPECT_NE(motion->motion(), nullptr);
     EXPECT_TRUE(motion->statusText().isEmpty());
+}
+
+TEST_F(MotionPanelTest, ValidationListsTheMotionChecksTearsAndALineSelectsItsVertex)
+{
+    // Lip mode writes the estimated lip lists; an upper lip vertex off the mouth line goes on the lower lip.
+    window->actions().lipMode->trigger();
+    ASSERT_TRUE(document->lips()->isActive());
+    const glm::vec3 middle = glm::mix(at(document->points(), "2.2"), at(document->points(), "8.1"), 0.6f);
+    const std::vector<glm::vec3>& skin = document->scene()->surfaces[0].positions;
+    int wrong = -1;
+    for (const LipVertex& l : document->points().upperLip)
+        if (l.surface == 0 && (wrong < 0 || glm::distance(skin[std::size_t(l.vertex)], middle) <
+                                                glm::distance(skin[std::size_t(wrong)], middle)))
+            wrong = l.vertex;
+    ASSERT_GE(wrong, 0);
+    document->lips()->assign(document->lips()->regionIndicesOf({{0, wrong}}), Lip::Lower);
+    window->actions().lipMode->trigger();
+    ASSERT_FALSE(document->lips()->isActive());
+    giveMotion();
+
+    auto* messages = window->findChild<MessagesPanel*>("messages");
+    ASSERT_NE(messages, nullptr);
+    window->actions().validate->trigger();
+    QListWidgetItem* line = nullptr;
+    const QString name = QStringLiteral("tears at vertex 0.%1 ").arg(wrong);
+    for (int i = 0; i < messages->count(); ++i)
+        if (messages->item(i)->text().contains(name) && messages->item(i)->text().contains("FAP 3 open_jaw"))
+            line = messages->item(i);
+    ASSERT_NE(line, nullptr) << "no motion check line names vertex 0." << wrong;
+
+    // Activating the line selects the vertex (the candidate, on the neutral face).
+    panel->slider(3)->setValue(400);
+    ASSERT_TRUE(view->isPosed());
+    emit messages->itemActivated(line);
+    EXPECT_FALSE(view->isPosed());
+    ASSERT_TRUE(document->candidate().has_value());
+    EXPECT_EQ(*document->candidate(), (VertexRef{0, wrong}));
 }
 
 TEST_F(MotionPanelTest, ExportAnimatedFaceWritesVrmlWithInterpolatorsAndGltf)
