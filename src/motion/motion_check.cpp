@@ -60,7 +60,9 @@ bool OpeningMask::acrossOpening(int surface, std::uint32_t a, std::uint32_t b, s
         return false;
     const std::array<glm::vec3, 3> p{pos[a], pos[b], pos[c]};
     const detail::FaceOpenings& o = m_impl->openings;
-    const float mouthRadius = 0.15f * o.mouthWidth;
+    // A quarter of the mouth's width round the line: the lips' inner lining behind the corners (a mouth bag, as
+    // the realistic head has) opens with the mouth too.
+    const float mouthRadius = 0.25f * o.mouthWidth;
     return across(o.mouth, p, 0.15f, mouthRadius) || across(o.eyes[0], p, 0.2f, 0.3f * o.eyes[0].length()) ||
            across(o.eyes[1], p, 0.2f, 0.3f * o.eyes[1].length());
 }

@@ -9,6 +9,8 @@ namespace fdp::motion::detail {
 namespace {
 
 constexpr int kMaxRounds = 200;
+// The region around a tear grows by a ring every few rounds, up to this many rings: the relaxation stays local.
+constexpr int kMaxRings = 10;
 
 float longestEdge(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c)
 {
@@ -36,7 +38,7 @@ public:
             return 0;
         std::vector<std::uint8_t> changed(n, 0);
         for (int round = 0; round < kMaxRounds && !active.empty(); ++round) {
-            const std::vector<std::uint32_t> region = grow(active, 2 + round / 5);
+            const std::vector<std::uint32_t> region = grow(active, std::min(2 + round / 5, kMaxRings));
             smooth(region, changed);
             active = hotCorners(trianglesAround(region));
         }
@@ -67,7 +69,22 @@ private:
         const glm::vec3 &a = m_neutral[tri[0]], &b = m_neutral[tri[1]], &c = m_neutral[tri[2]];
         const float before = longestEdge(a, b, c);
         const float after = longestEdge(a + m_offsets[tri[0]], b + m_offsets[tri[1]], c + m_offsets[tri[2]]);
-        return before > 0.0f && after > m_limit * before && !m_mask.acrossOpening(int(m_s), tri[0], tri[1], tri[2]);
+        return before > 0.0f && after > m_limit * before && !m_mask.acrossOpening(int(m_s), tri[0], tri[1], tri[2]) &&
+               !lockedEdgeTears(tri, before);
+    }
+
+    // An edge between two locked vertices (a lip vertex in the wrong list and its neighbour) that tears by itself:
+    // nothing relaxation may change can mend it, and the motion check must show it, so it is left alone rather
+    // than chased over the face.
+    bool lockedEdgeTears(const std::array<std::uint32_t, 3>& tri, float before) const
+    {
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t u = tri[std::size_t(k)], v = tri[std::size_t((k + 1) % 3)];
+            if (m_locked[u] && m_locked[v] &&
+                glm::length(m_neutral[u] + m_offsets[u] - m_neutral[v] - m_offsets[v]) > m_limit * before)
+                return true;
+        }
+        return false;
     }
 
     // The corners of the stretched triangles among `triangles`, each once.

@@ -9,14 +9,14 @@
 namespace fdp::motion::detail {
 namespace {
 
-// A flat 21 x 21 grid of unit squares, two triangles each, named as skin.
+// A flat grid of unit squares (21 x 21 vertices unless told), two triangles each, named as skin.
 struct Grid {
-    static constexpr int kSide = 21;
+    int kSide = 21;
     std::vector<glm::vec3> positions;
     std::vector<std::array<std::uint32_t, 3>> triangles;
     ModelGeometry model;
 
-    Grid()
+    explicit Grid(int side = 21) : kSide(side)
     {
         for (int y = 0; y < kSide; ++y)
             for (int x = 0; x < kSide; ++x)
@@ -29,7 +29,7 @@ struct Grid {
             }
         model.push_back({"Skin", positions, TriangleView::of(triangles)});
     }
-    static std::uint32_t at(int x, int y) { return std::uint32_t(y * kSide + x); }
+    std::uint32_t at(int x, int y) const { return std::uint32_t(y * kSide + x); }
 
     float worstStretch(const SurfaceDisplacement& d) const
     {
@@ -63,7 +63,7 @@ TEST(StretchRelaxation, SpreadsASpikeUntilNoTriangleTearsAndLeavesFarSkinAlone)
     const FaceParts parts = describeFace(grid.model, noPoints);
     const OpeningMask mask(grid.model, noPoints);
     const RelaxationFace face = relaxationFace(parts, noPoints, mask);
-    MorphTarget t = spike(Grid::at(10, 10));
+    MorphTarget t = spike(grid.at(10, 10));
     ASSERT_GT(grid.worstStretch(t.surfaces[0]), 3.0f);
     EXPECT_GT(relaxStretch(t, face), 0);
     EXPECT_LE(grid.worstStretch(t.surfaces[0]), 2.9f + 1e-4f);
@@ -81,24 +81,58 @@ TEST(StretchRelaxation, NeverChangesAFeaturePointsVertexAndLeavesMildMotionAsItI
     brow.group = 4;
     brow.index = 1;
     brow.surface = 0;
-    brow.vertex = int(Grid::at(10, 10));
+    brow.vertex = int(grid.at(10, 10));
     brow.position = {10.0f, 10.0f, 0.0f};
     points.points.push_back(brow);
     const FaceParts parts = describeFace(grid.model, points);
     const OpeningMask mask(grid.model, points);
     const RelaxationFace face = relaxationFace(parts, points, mask);
-    MorphTarget t = spike(Grid::at(10, 10));
+    MorphTarget t = spike(grid.at(10, 10));
     relaxStretch(t, face);
     const auto& d = t.surfaces[0];
-    const auto it = std::find(d.vertices.begin(), d.vertices.end(), Grid::at(10, 10));
+    const auto it = std::find(d.vertices.begin(), d.vertices.end(), grid.at(10, 10));
     ASSERT_NE(it, d.vertices.end());
     EXPECT_EQ(d.offsets[std::size_t(it - d.vertices.begin())], glm::vec3(0.0f, 6.0f, 0.0f));
     EXPECT_LE(grid.worstStretch(d), 2.9f + 1e-4f);
 
     MorphTarget mild{31, 200.0f, {}};
-    mild.surfaces.push_back({0, {Grid::at(3, 3)}, {{0.0f, 0.5f, 0.0f}}});
+    mild.surfaces.push_back({0, {grid.at(3, 3)}, {{0.0f, 0.5f, 0.0f}}});
     EXPECT_EQ(relaxStretch(mild, face), 0);
     EXPECT_EQ(mild.surfaces[0].offsets[0], glm::vec3(0.0f, 0.5f, 0.0f));
+}
+
+// Two locked neighbours torn apart (a lip vertex in the wrong list and its neighbour): nothing relaxation may change
+// mends their edge, so that tear is left for the motion check to show; the skin round them is relaxed, close by.
+TEST(StretchRelaxation, LeavesATearBetweenTwoLockedVerticesAndStaysLocal)
+{
+    Grid grid(41);
+    FdpFile points;
+    for (int i = 0; i < 2; ++i) {
+        FeaturePoint p;
+        p.group = 8;
+        p.index = 1 + i;
+        p.surface = 0;
+        p.vertex = int(grid.at(20, 20 + i));
+        p.position = {20.0f, 20.0f + float(i), 0.0f};
+        points.points.push_back(p);
+    }
+    const FaceParts parts = describeFace(grid.model, points);
+    const OpeningMask mask(grid.model, points);
+    const RelaxationFace face = relaxationFace(parts, points, mask);
+    MorphTarget t{3, 1024.0f, {}};
+    t.surfaces.push_back({0, {grid.at(20, 20), grid.at(20, 21)}, {{0.0f, -3.0f, 0.0f}, {0.0f, 3.0f, 0.0f}}});
+    relaxStretch(t, face);
+    const auto& d = t.surfaces[0];
+    for (std::size_t i = 0; i < d.vertices.size(); ++i) {
+        const glm::vec3 p = grid.positions[d.vertices[i]];
+        if (d.vertices[i] == grid.at(20, 20))
+            EXPECT_EQ(d.offsets[i], glm::vec3(0.0f, -3.0f, 0.0f));
+        if (d.vertices[i] == grid.at(20, 21))
+            EXPECT_EQ(d.offsets[i], glm::vec3(0.0f, 3.0f, 0.0f));
+        // at most kMaxRings (10) rings round the torn triangles, a ring up to a diagonal (sqrt 2) wide
+        EXPECT_LT(glm::length(p - glm::vec3(20, 20.5f, 0)), 17.0f) << "moved far skin at " << p.x << "," << p.y;
+    }
+    EXPECT_GT(grid.worstStretch(d), 3.0f);  // the locked edge still tears: the check will say so
 }
 
 }  // namespace
