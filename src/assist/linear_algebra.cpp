@@ -1,5 +1,7 @@
 #include "linear_algebra.h"
 
+#include <glm/vec3.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -98,6 +100,23 @@ bool solveLinear(std::vector<double> a, std::vector<double> b, int n, std::vecto
         x[std::size_t(r)] = sum / at(r, r);
     }
     return true;
+}
+
+bool spansSpace(std::span<const glm::dvec3> points)
+{
+    if (points.size() < 4)
+        return false;
+    glm::dvec3 c(0.0);
+    for (const glm::dvec3& p : points)
+        c += p;
+    c /= double(points.size());
+    std::vector<double> cov(9, 0.0);
+    for (const glm::dvec3& p : points)
+        for (int r = 0; r < 3; ++r)
+            for (int k = 0; k < 3; ++k)
+                cov[std::size_t(r * 3 + k)] += (p - c)[r] * (p - c)[k];
+    const std::vector<double> values = symmetricEigen(cov, 3);
+    return values[0] > 0.0 && values[2] > 1e-4 * values[0];
 }
 
 }  // namespace fdp::assist

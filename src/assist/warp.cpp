@@ -7,27 +7,6 @@
 #include <cmath>
 
 namespace fdp::assist {
-namespace {
-
-// True when the points span space: their covariance has a clear third direction.
-bool spansSpace(std::span<const glm::dvec3> points)
-{
-    if (points.size() < 4)
-        return false;
-    glm::dvec3 c(0.0);
-    for (const glm::dvec3& p : points)
-        c += p;
-    c /= double(points.size());
-    std::vector<double> cov(9, 0.0);
-    for (const glm::dvec3& p : points)
-        for (int r = 0; r < 3; ++r)
-            for (int k = 0; k < 3; ++k)
-                cov[std::size_t(r * 3 + k)] += (p - c)[r] * (p - c)[k];
-    const std::vector<double> values = symmetricEigen(cov, 3);
-    return values[2] > 1e-4 * values[0];
-}
-
-}  // namespace
 
 Warp::Warp(std::span<const glm::dvec3> from, std::span<const glm::dvec3> to, const WarpOptions& options)
 {

@@ -61,15 +61,7 @@ std::string standardGuideFace()
     return FDP_SOURCE_GUIDE_FACES "/standard.wrl.gz";
 }
 
-// NAME.fdp beside NAME.wrl or NAME.wrl.gz.
-std::string fdpBeside(const std::string& model)
-{
-    std::filesystem::path p(model);
-    if (p.extension() == ".gz")
-        p.replace_extension();
-    p.replace_extension(".fdp");
-    return p.string();
-}
+std::string fdpBeside(const std::string& model) { return fdpPathBeside(model); }
 
 // The texture of each surface the CLI can decode without Qt; the others are left empty, with a warning.
 std::vector<image::TextureImage> loadTextures(const vrml::Scene& scene, std::string_view command, std::ostream& err)

@@ -129,4 +129,7 @@ std::string writeFdp(const FdpFile& file, std::string_view defaultName = "untitl
 // `error` is not null, sets it to a message the UI can show as it is. An existing file's permissions are kept.
 bool writeFdpFile(const FdpFile& file, const std::string& path, std::string* error);
 
+// The points file beside a model: "face.wrl" and "face.wrl.gz" give "face.fdp" in the same folder.
+std::string fdpPathBeside(const std::string& modelPath);
+
 }  // namespace fdp

@@ -152,4 +152,13 @@ bool writeFdpFile(const FdpFile& file, const std::string& path, std::string* err
     return true;
 }
 
+std::string fdpPathBeside(const std::string& modelPath)
+{
+    std::filesystem::path p(modelPath);
+    if (p.extension() == ".gz")
+        p.replace_extension();
+    p.replace_extension(".fdp");
+    return p.string();
+}
+
 }  // namespace fdp

@@ -3,22 +3,7 @@
 #include "motion_file.h"
 #include "vrml/loader.h"
 
-#include <filesystem>
-
 namespace fdp::motion {
-
-namespace {
-
-std::string fdpBeside(const std::string& model)
-{
-    std::filesystem::path p(model);
-    if (p.extension() == ".gz")
-        p.replace_extension();
-    p.replace_extension(".fdp");
-    return p.string();
-}
-
-}  // namespace
 
 std::string motionMismatch(const MotionSet& motion, const ModelGeometry& model)
 {
@@ -49,7 +34,7 @@ AnimatedGuideResult loadAnimatedGuide(const std::string& modelPath)
         result.error = loaded.errorMessage();
         return result;
     }
-    const std::string fdpPath = fdpBeside(modelPath);
+    const std::string fdpPath = fdpPathBeside(modelPath);
     ReadResult points = readFdpFile(fdpPath);
     if (!points.loaded || points.hasErrors()) {
         result.error = fdpPath + ": " +

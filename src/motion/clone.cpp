@@ -67,24 +67,6 @@ Pairs featurePairs(const FaceParts& source, const FaceParts& target)
     return pairs;
 }
 
-// The covariance of the points has a clear third direction (they do not lie in one plane or on one line).
-bool spanSpace(const std::vector<glm::dvec3>& points)
-{
-    if (points.size() < 4)
-        return false;
-    glm::dvec3 c(0.0);
-    for (const glm::dvec3& p : points)
-        c += p;
-    c /= double(points.size());
-    std::vector<double> cov(9, 0.0);
-    for (const glm::dvec3& p : points)
-        for (int r = 0; r < 3; ++r)
-            for (int k = 0; k < 3; ++k)
-                cov[std::size_t(r * 3 + k)] += (p - c)[r] * (p - c)[k];
-    const std::vector<double> values = assist::symmetricEigen(cov, 3);
-    return values[0] > 0.0 && values[2] > 1e-4 * values[0];
-}
-
 std::string tooFewPointsWarning(const FaceParts& source, const FaceParts& target, std::size_t pairs)
 {
     static const FeaturePointId kCore[] = {{2, 1}, {2, 2},  {2, 3},  {2, 4}, {2, 5}, {3, 5},  {3, 6}, {3, 7},
@@ -414,7 +396,7 @@ CloneResult cloneMotion(const CloneInput& input, const CloneOptions& options, co
     const FaceParts target = detail::describeFace(*input.targetModel, *input.targetPoints);
     const Pairs features = featurePairs(source, target);
     result.report.missingPoints = features.missing;
-    if (!spanSpace(features.from) || !spanSpace(features.to)) {
+    if (!assist::spansSpace(features.from) || !assist::spansSpace(features.to)) {
         result.report.warnings.push_back(tooFewPointsWarning(source, target, features.from.size()));
         return result;
     }

@@ -125,10 +125,12 @@ TEST(StretchRelaxation, LeavesATearBetweenTwoLockedVerticesAndStaysLocal)
     const auto& d = t.surfaces[0];
     for (std::size_t i = 0; i < d.vertices.size(); ++i) {
         const glm::vec3 p = grid.positions[d.vertices[i]];
-        if (d.vertices[i] == grid.at(20, 20))
+        if (d.vertices[i] == grid.at(20, 20)) {
             EXPECT_EQ(d.offsets[i], glm::vec3(0.0f, -3.0f, 0.0f));
-        if (d.vertices[i] == grid.at(20, 21))
+        }
+        if (d.vertices[i] == grid.at(20, 21)) {
             EXPECT_EQ(d.offsets[i], glm::vec3(0.0f, 3.0f, 0.0f));
+        }
         // at most kMaxRings (10) rings round the torn triangles, a ring up to a diagonal (sqrt 2) wide
         EXPECT_LT(glm::length(p - glm::vec3(20, 20.5f, 0)), 17.0f) << "moved far skin at " << p.x << "," << p.y;
     }
