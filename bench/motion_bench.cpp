@@ -147,23 +147,44 @@ void BM_CloneVsLoad(benchmark::State& state)
     state.counters["clone_per_load"] = fastest(clones) / fastest(loads);
 }
 
-// Every FAP at half its full value on the cloned motion, posed into buffers kept between frames (as the view
-// does), against the load once per iteration.
-void BM_PoseVsLoad(benchmark::State& state)
+// The target loaded and the guide's motion cloned onto it, once per benchmark; null (the benchmark skipped, saying
+// why) when the target cannot be written or read.
+struct ClonedTarget {
+    vrml::Scene scene;
+    ModelGeometry geometry;
+    motion::CloneResult cloned;
+};
+
+std::unique_ptr<ClonedTarget> clonedTarget(benchmark::State& state)
 {
     const Guide& g = guide();
     const Target& t = target();
     if (t.path.empty()) {
         state.SkipWithError("cannot write the target");
-        return;
+        return nullptr;
     }
     vrml::LoadResult loaded = vrml::loadFile(t.path);
     if (!loaded.ok()) {
         state.SkipWithError(loaded.errorMessage().c_str());
-        return;
+        return nullptr;
     }
-    const ModelGeometry geometry = geometryOf(*loaded.scene);
-    const motion::CloneResult cloned = motion::cloneMotion({&g.geometry, &g.points, &g.motion, &geometry, &t.points});
+    auto out = std::make_unique<ClonedTarget>();
+    out->scene = std::move(*loaded.scene);
+    out->geometry = geometryOf(out->scene);
+    out->cloned = motion::cloneMotion({&g.geometry, &g.points, &g.motion, &out->geometry, &t.points});
+    return out;
+}
+
+// Every FAP at half its full value on the cloned motion, posed into buffers kept between frames (as the view
+// does), against the load once per iteration.
+void BM_PoseVsLoad(benchmark::State& state)
+{
+    const Target& t = target();
+    const std::unique_ptr<ClonedTarget> c = clonedTarget(state);
+    if (!c)
+        return;
+    const ModelGeometry& geometry = c->geometry;
+    const motion::CloneResult& cloned = c->cloned;
     motion::Pose pose;
     for (const motion::FapInfo& fap : motion::lowLevelFaps())
         pose[fap.number] = 0.5f * fap.fullValue;
@@ -199,19 +220,12 @@ void BM_PoseVsLoad(benchmark::State& state)
 // against the load.
 void BM_CheckVsLoad(benchmark::State& state)
 {
-    const Guide& g = guide();
     const Target& t = target();
-    if (t.path.empty()) {
-        state.SkipWithError("cannot write the target");
+    const std::unique_ptr<ClonedTarget> c = clonedTarget(state);
+    if (!c)
         return;
-    }
-    vrml::LoadResult loaded = vrml::loadFile(t.path);
-    if (!loaded.ok()) {
-        state.SkipWithError(loaded.errorMessage().c_str());
-        return;
-    }
-    const ModelGeometry geometry = geometryOf(*loaded.scene);
-    const motion::CloneResult cloned = motion::cloneMotion({&g.geometry, &g.points, &g.motion, &geometry, &t.points});
+    const ModelGeometry& geometry = c->geometry;
+    const motion::CloneResult& cloned = c->cloned;
     std::vector<double> loads, checks;
     std::size_t stretched = 0;
     for (auto _ : state) {
