@@ -5,6 +5,7 @@ add_library(fdp_motion STATIC
   animated_vrml.cpp
   clone.cpp
   clone_mapping.cpp
+  eye_clearance.cpp
   export_plan.cpp
   expressions.cpp
   face_openings.cpp

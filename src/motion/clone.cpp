@@ -3,6 +3,7 @@
 #include "stretch_relaxation.h"
 
 #include "clone_mapping.h"
+#include "eye_clearance.h"
 #include "fap_table.h"
 #include "assist/linear_algebra.h"
 #include "assist/warp.h"
@@ -439,8 +440,18 @@ CloneResult cloneMotion(const CloneInput& input, const CloneOptions& options, co
         result.report.cancelled = true;
         return result;
     }
-    if (options.relaxStretch)
+    // The lids kept outside the eyes before the relaxation (so it smooths any stretch the push makes) and after it
+    // (where its smoothing pulled a pushed vertex back in).
+    const auto keepLids = [&] {
+        if (options.keepLidsOutsideEyes)
+            for (MorphTarget& t : cloned)
+                detail::keepOutsideEyes(t, target);
+    };
+    keepLids();
+    if (options.relaxStretch) {
         relaxAll(cloned, target, *input.targetPoints, result.report);
+        keepLids();
+    }
     for (const SurfaceGeometry& s : *input.targetModel)
         result.motion.surfaces.push_back({std::string(s.name), s.positions.size()});
     reportFaps(*input.sourceMotion, target, cloned, result);

@@ -25,6 +25,9 @@ struct CloneOptions {
     // Relax the cloned offsets where they would tear the skin (stretch_relaxation.h). Off only to see the raw
     // transfer (tests).
     bool relaxStretch = true;
+    // Keep the moved lids outside the face's eyes (eye_clearance.h): the guide's lids slide over spherical eyes,
+    // a face's eyes may bulge further (a cornea). Off only to see the raw transfer (tests).
+    bool keepLidsOutsideEyes = true;
 };
 
 struct CloneReport {
