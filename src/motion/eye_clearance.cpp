@@ -1,6 +1,7 @@
 #include "eye_clearance.h"
 
 #include "assist/linear_algebra.h"
+#include "assist/point_tree.h"
 
 #include <glm/geometric.hpp>
 
@@ -18,6 +19,9 @@ constexpr float kNear = 0.35f;
 // Vertices inside the eye at rest (skin sunk round the eyeball into the socket, which the eyeball hides) by more
 // than the depth of its facets and this fraction of its radius are left as they move.
 constexpr float kHidden = 0.005f;
+
+// How far from the nearest moved skin vertex an accessory's vertex (a lash) takes its correction, in eye radii.
+constexpr float kReach = 0.5f;
 
 // Moller and Trumbore: the distance along the ray from `o` in direction `u` to triangle `t`, if it hits.
 std::optional<float> rayHit(const glm::vec3& o, const glm::vec3& u, const std::array<glm::vec3, 3>& t)
@@ -99,6 +103,43 @@ glm::vec3 keptOutside(const Eye& eye, const glm::vec3& p, const glm::vec3& offse
         return offset;
     // Pushed out to the clearance it had at rest, at least the margin.
     return c + (r->radius + std::clamp(rest, kMargin * scale, kNear * scale)) * u - p;
+}
+
+// The moved skin vertices of one morph target at rest and what keeping them outside the eyes added to their offsets.
+struct Moved {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> corrections;
+};
+
+// The accessories that move with the skin (eyelashes, brows: surfaces of no part, mapped onto the source's skin)
+// take the correction of the nearest moved skin vertex within `reach` of the eye's radius, so lashes rooted on a
+// pushed lid stay on it. Returns the number of vertices changed.
+int carryToAccessories(MorphTarget& target, const FaceParts& face, const Moved& skin, float eyeRadius)
+{
+    if (std::all_of(skin.corrections.begin(), skin.corrections.end(),
+                    [](const glm::vec3& c) { return c == glm::vec3(0.0f); }))
+        return 0;
+    const assist::PointTree tree(skin.positions);
+    int changed = 0;
+    for (SurfaceDisplacement& d : target.surfaces) {
+        const std::size_t s = std::size_t(d.surface);
+        if (d.surface < 0 || s >= face.parts.size() || face.parts[s] != Part::Other)
+            continue;
+        const auto& positions = (*face.model)[s].positions;
+        for (std::size_t i = 0; i < std::min(d.vertices.size(), d.offsets.size()); ++i) {
+            if (d.vertices[i] >= positions.size())
+                continue;
+            const assist::PointTree::Hit hit = tree.nearest(positions[d.vertices[i]]);
+            if (!hit.found() || hit.distance > kReach * eyeRadius)
+                continue;
+            const glm::vec3 correction = skin.corrections[std::size_t(hit.index)];
+            if (correction != glm::vec3(0.0f)) {
+                d.offsets[i] += correction;
+                ++changed;
+            }
+        }
+    }
+    return changed;
 }
 
 }  // namespace
@@ -188,6 +229,7 @@ int keepOutsideEyes(MorphTarget& target, const FaceParts& face)
     if (eyes.empty())
         return 0;
     int changed = 0;
+    Moved skin;
     for (SurfaceDisplacement& d : target.surfaces) {
         const std::size_t s = std::size_t(d.surface);
         if (d.surface < 0 || s >= face.parts.size() || face.parts[s] != Part::Skin)
@@ -202,13 +244,15 @@ int keepOutsideEyes(MorphTarget& target, const FaceParts& face)
                 if (glm::length(p - e.neutral.centre()) < glm::length(p - nearest->neutral.centre()))
                     nearest = &e;
             const glm::vec3 kept = keptOutside(*nearest, p, d.offsets[i]);
+            skin.positions.push_back(p);
+            skin.corrections.push_back(kept - d.offsets[i]);
             if (kept != d.offsets[i]) {
                 d.offsets[i] = kept;
                 ++changed;
             }
         }
     }
-    return changed;
+    return changed + carryToAccessories(target, face, skin, eyes[0].neutral.meanRadius());
 }
 
 }  // namespace fdp::motion::detail

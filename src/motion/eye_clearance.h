@@ -1,12 +1,14 @@
 #pragma once
 
 // A step of cloning (clone.h) after the transfer: the guide's lids turn about its eyeballs' centres at a constant
-// distance, which keeps them outside the guide's spherical eyes; carried onto a face whose eyes are not spheres
-// (a cornea standing out further than the lid's neutral distance from the centre) they would pass inside the eye.
-// For the eyelid FAPs and the eyeball pitches the lids follow, every moved skin vertex near an eye is pushed out
-// radially from the eye's centre to the eye's surface (along its direction, posed with the same FAP) plus the
-// clearance it had above the eye at rest, at least a small margin. Offsets change only where the lid would be
-// closer to the eye than that. Internal to fdp_motion.
+// distance, which keeps them outside the guide's round eyes; carried onto a face whose eyes stand out further (a
+// cornea bulging beyond the lid's neutral distance from the centre) they would pass inside the eye. For the eyelid
+// FAPs and the eyeball pitches the lids follow, a moved skin vertex that would come nearer an eye's surface (posed
+// with the same FAP; the nearer eye) than it was at rest, up to a small margin, i.e. into the eye or all but onto
+// it, is pushed out radially from the eye's centre to the eye's surface along its direction plus the clearance it
+// had at rest (at least the margin). Skin inside the eye at rest (sunk round it into the socket) is left alone, as
+// is every vertex that stays clear. The accessories moving with the lids (eyelashes) take the change of the skin
+// vertex nearest them. Internal to fdp_motion.
 
 #include "clone_mapping.h"
 #include "motion_set.h"
@@ -54,9 +56,9 @@ private:
     float m_meanRadius = 0.0f, m_maxRadius = 0.0f;
 };
 
-// Pushes the moved skin vertices of `target` that would come nearer an eye than at rest (by more than the eye's
-// depth of the eye's facets there) out radially, as the file comment says. Returns the number of vertices changed.
-// No-op for other FAPs or a face without eye surfaces.
+// Pushes the moved skin vertices of `target` out of the eyes as the file comment says (a change within the depth
+// of the eye's facets there is not made, so a face cloned onto itself keeps its motion), and carries the change to
+// the accessories. Returns the number of vertices changed. No-op for other FAPs or a face without eye surfaces.
 int keepOutsideEyes(MorphTarget& target, const FaceParts& face);
 
 }  // namespace fdp::motion::detail

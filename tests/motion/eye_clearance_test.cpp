@@ -225,3 +225,45 @@ TEST(EyeClearance, OnTheRealisticHeadNoClosedLidIsInsideItsEye)
 
 }  // namespace
 }  // namespace fdp::motion
+
+namespace fdp::motion {
+namespace {
+
+TEST(EyeClearance, OnTheRealisticHeadTheLashesFollowThePushedLid)
+{
+    const auto head = testing::realisticHead();
+    if (!head)
+        GTEST_SKIP() << testing::headPath() << " is absent";
+    const int lashes = head->surface("eyelashes"), skin = head->surface("skin");
+    ASSERT_GE(lashes, 0);
+    ASSERT_GE(skin, 0);
+    const CloneResult raw = cloneOnto(*head, false, false), kept = cloneOnto(*head, true, false);
+    const auto before = testing::dense(*raw.motion.find(19), head->geometry);
+    const auto after = testing::dense(*kept.motion.find(19), head->geometry);
+    const auto& lashPositions = head->geometry[std::size_t(lashes)].positions;
+    const auto& skinPositions = head->geometry[std::size_t(skin)].positions;
+    int followed = 0;
+    for (std::size_t v = 0; v < lashPositions.size(); ++v) {
+        if (before[std::size_t(lashes)][v] == glm::vec3(0.0f))
+            continue;
+        // The moved skin vertex nearest the lash's vertex at rest: the lash takes the same change.
+        std::size_t nearest = 0;
+        float best = 1e30f;
+        for (std::size_t u = 0; u < skinPositions.size(); ++u)
+            if (before[std::size_t(skin)][u] != glm::vec3(0.0f) &&
+                glm::length(skinPositions[u] - lashPositions[v]) < best) {
+                best = glm::length(skinPositions[u] - lashPositions[v]);
+                nearest = u;
+            }
+        const glm::vec3 lidChange = after[std::size_t(skin)][nearest] - before[std::size_t(skin)][nearest];
+        const glm::vec3 lashChange = after[std::size_t(lashes)][v] - before[std::size_t(lashes)][v];
+        if (lidChange != glm::vec3(0.0f) && best < 0.007f) {  // within half an eye radius
+            EXPECT_LT(glm::length(lashChange - lidChange), 1e-6f) << "lash vertex " << v;
+            ++followed;
+        }
+    }
+    EXPECT_GT(followed, 0);
+}
+
+}  // namespace
+}  // namespace fdp::motion
