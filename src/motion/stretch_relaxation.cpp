@@ -70,12 +70,20 @@ private:
         return before > 0.0f && after > m_limit * before && !m_mask.acrossOpening(int(m_s), tri[0], tri[1], tri[2]);
     }
 
-    // The corners of the stretched triangles among `triangles`, each once.
+    // No smoothing can change a triangle whose corners are all locked (one inside a lip), so it does not count:
+    // growing the region round it would only smooth the skin about it for nothing.
+    bool allLocked(std::uint32_t t) const
+    {
+        const auto& tri = triangle(t);
+        return m_locked[tri[0]] && m_locked[tri[1]] && m_locked[tri[2]];
+    }
+
+    // The corners of the stretched triangles among `triangles` that smoothing can change, each once.
     std::vector<std::uint32_t> hotCorners(const std::vector<std::uint32_t>& triangles)
     {
         std::vector<std::uint32_t> corners;
         for (std::uint32_t t : triangles)
-            if (stretched(t))
+            if (stretched(t) && !allLocked(t))
                 corners.insert(corners.end(), triangle(t).begin(), triangle(t).end());
         std::sort(corners.begin(), corners.end());
         corners.erase(std::unique(corners.begin(), corners.end()), corners.end());

@@ -4,6 +4,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <array>
 
 namespace fdp::motion::detail {
@@ -99,6 +100,36 @@ TEST(StretchRelaxation, NeverChangesAFeaturePointsVertexAndLeavesMildMotionAsItI
     mild.surfaces.push_back({0, {Grid::at(3, 3)}, {{0.0f, 0.5f, 0.0f}}});
     EXPECT_EQ(relaxStretch(mild, face), 0);
     EXPECT_EQ(mild.surfaces[0].offsets[0], glm::vec3(0.0f, 0.5f, 0.0f));
+}
+
+// A tear the relaxation cannot mend (a triangle inside a lip: every corner locked) is left, and the skin round it
+// is not smoothed for nothing: the realistic head's open_jaw had two such lip triangles at 2.93x, and the region
+// round them grew over 3000 vertices of the jaw's motion.
+TEST(StretchRelaxation, LeavesTheSkinAloneRoundATearOnlyLockedVerticesMake)
+{
+    Grid grid;
+    FdpFile noPoints;
+    const FaceParts parts = describeFace(grid.model, noPoints);
+    const OpeningMask mask(grid.model, noPoints);
+    RelaxationFace face = relaxationFace(parts, noPoints, mask);
+    const std::uint32_t centre = Grid::at(10, 10);
+    face.locked[0][centre] = 1;
+    for (const auto& t : grid.triangles)
+        if (std::find(t.begin(), t.end(), centre) != t.end())
+            for (std::uint32_t v : t)
+                face.locked[0][v] = 1;
+    // A gentle bend of the whole grid, which smoothing would change, and the locked centre pulled 6 units up.
+    MorphTarget t{3, 512.0f, {}};
+    SurfaceDisplacement d{0, {}, {}};
+    for (std::uint32_t v = 0; v < grid.positions.size(); ++v) {
+        d.vertices.push_back(v);
+        d.offsets.push_back({0.0f, 0.0f, 0.02f * grid.positions[v].x * grid.positions[v].x});
+    }
+    d.offsets[centre].y = 6.0f;
+    t.surfaces.push_back(d);
+    ASSERT_GT(grid.worstStretch(t.surfaces[0]), 3.0f);
+    EXPECT_EQ(relaxStretch(t, face), 0);
+    EXPECT_TRUE(t.surfaces[0].offsets == d.offsets);
 }
 
 }  // namespace
