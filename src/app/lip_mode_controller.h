@@ -39,8 +39,10 @@ public:
 
     // "Open the mouth" with the cloned motion (actions.openMouthMotion, lip mode only, lip_mode_motion.cpp): poses
     // the jaw open at 60% of open_jaw's full value, so a vertex on the wrong lip tears, and marks the triangles
-    // stretched more than 3x (not across the mouth opening) at their posed centres. Re-marked whenever the motion
-    // is cloned again (the lip lists changed). Off: the face goes back to neutral.
+    // stretched more than 3x (not across the mouth opening) at their posed centres, with warning triangles drawn on
+    // top (the torn skin folds into the lip around its own centre), and keeps the lip region's colours on the
+    // vertices where the pose took them (poseMarkers). Re-marked whenever the motion is cloned again (the lip lists
+    // changed) and when the selection or an assignment changes. Off: the face goes back to neutral.
     void setMotion(MotionController* motion);
     void openMouthWithMotion(bool on);
     // The torn triangles of the pose shown; empty when the mouth is not opened with the motion.
@@ -65,7 +67,12 @@ private:
     void openMouth(int hide);  // 0 nothing, 1 the upper lip, 2 the lower lip
     void updatePickSubset();
     void updateMotionAction();
+    // What the posed view draws: the lip markers at the posed positions, then tearMarkers.
+    std::vector<render::Marker> poseMarkers(const std::vector<std::vector<glm::vec3>>& posed);
+    // One Attention marker on top per stretched triangle, at its posed centre; sets m_tears.
     std::vector<render::Marker> tearMarkers(const std::vector<std::vector<glm::vec3>>& posed);
+    // The lip colours and tears again, after the selection or an assignment changed while the mouth is open.
+    void refreshPoseMarkers();
 
     Document* m_document;
     ViewportWidget* m_view;

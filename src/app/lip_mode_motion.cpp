@@ -3,6 +3,7 @@
 
 #include "editor_actions.h"
 #include "motion_controller.h"
+#include "point_markers.h"
 
 #include "document/document.h"
 #include "document/lip_session.h"
@@ -11,12 +12,17 @@
 
 #include <QAction>
 
+#include <iterator>
+
 namespace fdp {
 
 void LipModeController::setMotion(MotionController* motion)
 {
     m_motion = motion;
     connect(motion, &MotionController::motionChanged, this, &LipModeController::updateMotionAction);
+    LipSession* lips = m_document->lips();
+    connect(lips, &LipSession::assignmentChanged, this, &LipModeController::refreshPoseMarkers);
+    connect(lips, &LipSession::selectionChanged, this, &LipModeController::refreshPoseMarkers);
     updateMotionAction();
 }
 
@@ -44,11 +50,28 @@ void LipModeController::openMouthWithMotion(bool on)
         emit markersChanged();
         return;
     }
-    m_motion->setPoseMarkers([this](const std::vector<std::vector<glm::vec3>>& posed) { return tearMarkers(posed); });
+    m_motion->setPoseMarkers([this](const std::vector<std::vector<glm::vec3>>& posed) { return poseMarkers(posed); });
     motion::Pose pose;
     pose[jaw->number] = kOpenJawFraction * jaw->fullValue;
     m_motion->setPose(pose);
     emit markersChanged();
+}
+
+void LipModeController::refreshPoseMarkers()
+{
+    if (m_motion && m_actions.openMouthMotion->isChecked() && m_motion->motion())
+        m_motion->setPoseMarkers(
+            [this](const std::vector<std::vector<glm::vec3>>& posed) { return poseMarkers(posed); });
+}
+
+std::vector<render::Marker> LipModeController::poseMarkers(const std::vector<std::vector<glm::vec3>>& posed)
+{
+    // The lip colours under the warnings: marker_pass draws the lip kinds first.
+    std::vector<render::Marker> markers = lipMarkers(
+        *m_document, [this](const glm::vec3& p) { return isShown(p); }, &posed);
+    std::vector<render::Marker> tears = tearMarkers(posed);
+    markers.insert(markers.end(), std::make_move_iterator(tears.begin()), std::make_move_iterator(tears.end()));
+    return markers;
 }
 
 std::vector<render::Marker> LipModeController::tearMarkers(const std::vector<std::vector<glm::vec3>>& posed)
@@ -64,7 +87,7 @@ std::vector<render::Marker> LipModeController::tearMarkers(const std::vector<std
     std::vector<render::Marker> markers;
     markers.reserve(m_tears.size());
     for (const motion::PoseStretch& tear : m_tears)
-        markers.push_back({tear.centroid, render::MarkerKind::Attention, {}});
+        markers.push_back({tear.centroid, render::MarkerKind::Attention, {}, true});
     return markers;
 }
 

@@ -35,7 +35,8 @@ std::vector<render::Marker> pointMarkers(const Document& document)
     return markers;
 }
 
-std::vector<render::Marker> lipMarkers(const Document& document, const std::function<bool(const glm::vec3&)>& shown)
+std::vector<render::Marker> lipMarkers(const Document& document, const std::function<bool(const glm::vec3&)>& shown,
+                                       const std::vector<std::vector<glm::vec3>>* posed)
 {
     std::vector<render::Marker> markers;
     const LipSession* lips = document.lips();
@@ -43,8 +44,11 @@ std::vector<render::Marker> lipMarkers(const Document& document, const std::func
     const vrml::Scene* scene = document.scene();
     if (!lips->isActive() || !c || !scene)
         return markers;
-    const auto positionOf = [scene](const LipVertexClass& v) {
-        return scene->surfaces[std::size_t(v.surface)].positions[std::size_t(v.vertex)];
+    const auto positionOf = [scene, posed](const LipVertexClass& v) {
+        const std::vector<glm::vec3>& neutral = scene->surfaces[std::size_t(v.surface)].positions;
+        const std::size_t s = std::size_t(v.surface);
+        const bool moved = posed && s < posed->size() && (*posed)[s].size() == neutral.size();
+        return moved ? (*posed)[s][std::size_t(v.vertex)] : neutral[std::size_t(v.vertex)];
     };
     markers.reserve(c->vertices.size() + lips->selection().size());
     for (std::size_t i = 0; i < c->vertices.size(); ++i) {

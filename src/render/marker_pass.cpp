@@ -19,14 +19,14 @@ struct MarkerInstance {
     float center[3];
     float color[4];
     float kind;
-    float look[3];  // scale of the size, halo (0 or 1), dim (0..1): MarkerLook
+    float look[4];  // scale of the size, halo (0 or 1), dim (0..1): MarkerLook; on top (0 or 1): Marker::onTop
 };
 
 struct GlyphInstance {
     float anchor[3];
     float offset[2];
     float glyph;
-    float look[2];  // its marker's radius (device pixels), for the same visibility test; its marker's dim
+    float look[3];  // its marker's radius (device pixels), for the same visibility test; its marker's dim, on top
 };
 
 glm::vec4 colorOf(const MarkerStyle& style, MarkerKind kind)
@@ -88,7 +88,7 @@ bool MarkerPass::create(const GladGLContext& gl, std::string* error)
     instanced(0, 3, sizeof(MarkerInstance), offsetof(MarkerInstance, center));
     instanced(1, 4, sizeof(MarkerInstance), offsetof(MarkerInstance, color));
     instanced(2, 1, sizeof(MarkerInstance), offsetof(MarkerInstance, kind));
-    instanced(3, 3, sizeof(MarkerInstance), offsetof(MarkerInstance, look));
+    instanced(3, 4, sizeof(MarkerInstance), offsetof(MarkerInstance, look));
 
     gl.GenVertexArrays(1, &m_labelVao);
     gl.GenBuffers(1, &m_labelVbo);
@@ -97,7 +97,7 @@ bool MarkerPass::create(const GladGLContext& gl, std::string* error)
     instanced(0, 3, sizeof(GlyphInstance), offsetof(GlyphInstance, anchor));
     instanced(1, 2, sizeof(GlyphInstance), offsetof(GlyphInstance, offset));
     instanced(2, 1, sizeof(GlyphInstance), offsetof(GlyphInstance, glyph));
-    instanced(3, 2, sizeof(GlyphInstance), offsetof(GlyphInstance, look));
+    instanced(3, 3, sizeof(GlyphInstance), offsetof(GlyphInstance, look));
     gl.BindVertexArray(0);
 
     const font::Atlas atlas = font::buildAtlas();
@@ -159,7 +159,7 @@ std::vector<MarkerInstance> markerInstances(std::span<const Marker> markers, con
         instances.push_back({{m.position.x, m.position.y, m.position.z},
                              {c.r, c.g, c.b, c.a},
                              float(m.kind),
-                             {l.scale, l.halo ? 1.0f : 0.0f, l.dim}});
+                             {l.scale, l.halo ? 1.0f : 0.0f, l.dim, m.onTop ? 1.0f : 0.0f}});
     }
     return instances;
 }
@@ -180,8 +180,10 @@ std::vector<GlyphInstance> labelGlyphs(std::span<const Marker> markers, const st
         for (char ch : m.label) {
             const int g = font::glyphIndex(ch);
             if (g >= 0 && ch != ' ')
-                glyphs.push_back(
-                    {{m.position.x, m.position.y, m.position.z}, {x - scale, y}, float(g), {r, looks[i].dim}});
+                glyphs.push_back({{m.position.x, m.position.y, m.position.z},
+                                  {x - scale, y},
+                                  float(g),
+                                  {r, looks[i].dim, m.onTop ? 1.0f : 0.0f}});
             x += font::kAdvance * scale;
         }
     }

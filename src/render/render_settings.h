@@ -38,6 +38,10 @@ struct Marker {
     glm::vec3 position{0.0f};
     MarkerKind kind = MarkerKind::Defined;
     std::string label;  // drawn next to the marker when labels are on; digits, letters and '.'
+    // Drawn whole wherever the mesh lies in front of it, as with x-ray: for what the artist must see whatever
+    // covers it (a posed face's stretched triangle, which folds into the skin around it). Off: hidden behind the
+    // mesh unless x-ray is on.
+    bool onTop = false;
 };
 
 struct MarkerStyle {

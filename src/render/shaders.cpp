@@ -129,6 +129,12 @@ float visibility(vec4 anchor)
     float scene = texelFetch(uSceneDepth, p, 0).r;
     return anchor.z * 0.5 + 0.5 <= scene ? 1.0 : uHiddenOpacity;
 }
+
+// visibility(), or 1 for a marker drawn on top (Marker::onTop: onTop > 0.5) unless it is behind the camera.
+float visibility(vec4 anchor, float onTop)
+{
+    return onTop > 0.5 && anchor.w >= 0.0 ? 1.0 : visibility(anchor);
+}
 )";
 
 namespace shaders {
@@ -321,7 +327,7 @@ const std::string kMarkerVertexSource = "#version 330 core\n" + kAnchorGlsl + R"
 layout(location = 0) in vec3 aCenter;
 layout(location = 1) in vec4 aColor;
 layout(location = 2) in float aKind;
-layout(location = 3) in vec3 aLook;  // scale of the size, halo, dim: the depth cues (marker_depth.h)
+layout(location = 3) in vec4 aLook;  // scale of the size, halo, dim: the depth cues (marker_depth.h); on top
 uniform float uRadius;  // device pixels: half the marker size before its scale
 uniform float uDpr;
 uniform float uPulse;   // 0..1
@@ -355,7 +361,7 @@ void main()
     // The pull of the depth test grows with the marker, so a large near marker is not hidden by the slope of the
     // surface around its own vertex.
     vec4 anchor = screenAnchor(aCenter, markerPull(r, uDpr));
-    vOpacity = visibility(anchor);
+    vOpacity = visibility(anchor, aLook.w);
     vec2 corner = vec2((gl_VertexID & 1) == 0 ? -1.0 : 1.0, (gl_VertexID & 2) == 0 ? -1.0 : 1.0);
     vLocal = corner * reach;
     gl_Position = vOpacity <= 0.0 ? vec4(2.0, 2.0, 2.0, 1.0) : vec4(anchor.xy + vLocal * 2.0 / uViewport, 0.0, 1.0);
@@ -455,7 +461,7 @@ const std::string kLabelVertexSource = "#version 330 core\n" + kAnchorGlsl + R"(
 layout(location = 0) in vec3 aAnchor;
 layout(location = 1) in vec2 aOffset;  // device pixels from the marker's centre to the cell's top-left, y down
 layout(location = 2) in float aGlyph;
-layout(location = 3) in vec2 aLook;  // its marker's radius (device pixels, scaled) and dim
+layout(location = 3) in vec3 aLook;  // its marker's radius (device pixels, scaled), dim and on top
 uniform vec2 uCell;     // cell size in texels
 uniform float uScale;   // device pixels per font pixel
 uniform float uDpr;
@@ -468,7 +474,7 @@ void main()
     vec2 corner = vec2(gl_VertexID & 1, (gl_VertexID >> 1) & 1);
     vTexel = corner * uCell;
     vec4 anchor = screenAnchor(aAnchor, markerPull(aLook.x, uDpr));
-    vOpacity = visibility(anchor) * (1.0 - 0.45 * aLook.y);
+    vOpacity = visibility(anchor, aLook.z) * (1.0 - 0.45 * aLook.y);
     vec2 pixel = aOffset + vTexel * uScale;
     gl_Position = vOpacity <= 0.0 ? vec4(2.0, 2.0, 2.0, 1.0)
                                   : vec4(anchor.xy + vec2(pixel.x, -pixel.y) * 2.0 / uViewport, 0.0, 1.0);

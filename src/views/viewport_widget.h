@@ -79,6 +79,9 @@ public:
     std::vector<VertexRef> verticesInside(const QPolygonF& polygon);
     // Markers to draw over the model (feature points); the hover marker is added by the view itself.
     void setMarkers(std::vector<render::Marker> markers);
+    // The markers the last frame drew: the point (or lip) markers, or while posed the pose markers, and the hover
+    // ring. Empty before the first frame.
+    const std::vector<render::Marker>& frameMarkers() const { return m_frameMarkers; }
 
     // Posing (the Motion panel): draws the model at `positions` (per surface, one per vertex, as the scene's
     // surfaces) until the next call or another model; empty goes back to the neutral model. A surface whose count

@@ -330,6 +330,27 @@ TEST_F(RendererImageTest, MarkerBehindSurfaceShowsOnlyInXray)
     EXPECT_NE(hidden.at(front.x, front.y), plain.at(front.x, front.y)) << "a marker on the front is hidden";
 }
 
+TEST_F(RendererImageTest, MarkerOnTopShowsBehindSurfaceWithoutXray)
+{
+    // A posed face's tear: its marker lies where the torn skin folds over it, and is drawn all the same, whole and
+    // in its own colour (x-ray would only half show it); a marker beside it that is not on top stays hidden.
+    load(headScene());
+    const std::vector<Marker> behind = {{{0.0f, 0.0f, -1.0f}, MarkerKind::Attention, {}, true},
+                                        {{0.0f, 0.3f, -std::sqrt(1.0f - 0.09f)}, MarkerKind::Attention, {}}};
+    const RenderSettings s = withMode(RenderMode::Solid);
+    const Image plain = render(s);
+    const Image drawn = render(s, behind);
+    const glm::ivec2 centre = project({0.0f, 0.0f, 1.0f});
+    EXPECT_TRUE(differsAt(drawn, plain, centre.x, centre.y)) << "the marker on top is hidden by the surface";
+    const glm::ivec4 at = drawn.at(centre.x, centre.y);
+    const glm::vec4 red = s.markers.attention;
+    EXPECT_NEAR(float(at.r) / 255.0f, red.r, 0.08f) << "not the attention colour";
+    EXPECT_NEAR(float(at.g) / 255.0f, red.g, 0.08f) << "not the attention colour";
+    EXPECT_NEAR(float(at.b) / 255.0f, red.b, 0.08f) << "not the attention colour";
+    const glm::ivec2 other = project({0.0f, 0.3f, std::sqrt(1.0f - 0.09f)});
+    EXPECT_FALSE(differsAt(drawn, plain, other.x, other.y)) << "a marker not on top shows through";
+}
+
 TEST_F(RendererImageTest, DevicePixelRatioScalesMarkers)
 {
     load(headScene());
