@@ -3,6 +3,7 @@
 #include "stretch_relaxation.h"
 
 #include "clone_mapping.h"
+#include "eye_clearance.h"
 #include "fap_table.h"
 #include "assist/linear_algebra.h"
 #include "assist/warp.h"
@@ -65,24 +66,6 @@ Pairs featurePairs(const FaceParts& source, const FaceParts& target)
             pairs.missing.push_back(id);
     std::sort(pairs.missing.begin(), pairs.missing.end());
     return pairs;
-}
-
-// The covariance of the points has a clear third direction (they do not lie in one plane or on one line).
-bool spanSpace(const std::vector<glm::dvec3>& points)
-{
-    if (points.size() < 4)
-        return false;
-    glm::dvec3 c(0.0);
-    for (const glm::dvec3& p : points)
-        c += p;
-    c /= double(points.size());
-    std::vector<double> cov(9, 0.0);
-    for (const glm::dvec3& p : points)
-        for (int r = 0; r < 3; ++r)
-            for (int k = 0; k < 3; ++k)
-                cov[std::size_t(r * 3 + k)] += (p - c)[r] * (p - c)[k];
-    const std::vector<double> values = assist::symmetricEigen(cov, 3);
-    return values[0] > 0.0 && values[2] > 1e-4 * values[0];
 }
 
 std::string tooFewPointsWarning(const FaceParts& source, const FaceParts& target, std::size_t pairs)
@@ -414,7 +397,7 @@ CloneResult cloneMotion(const CloneInput& input, const CloneOptions& options, co
     const FaceParts target = detail::describeFace(*input.targetModel, *input.targetPoints);
     const Pairs features = featurePairs(source, target);
     result.report.missingPoints = features.missing;
-    if (!spanSpace(features.from) || !spanSpace(features.to)) {
+    if (!assist::spansSpace(features.from) || !assist::spansSpace(features.to)) {
         result.report.warnings.push_back(tooFewPointsWarning(source, target, features.from.size()));
         return result;
     }
@@ -439,8 +422,18 @@ CloneResult cloneMotion(const CloneInput& input, const CloneOptions& options, co
         result.report.cancelled = true;
         return result;
     }
-    if (options.relaxStretch)
+    // The lids kept outside the eyes before the relaxation (so it smooths any stretch the push makes) and after it
+    // (where its smoothing pulled a pushed vertex back in).
+    const auto keepLids = [&] {
+        if (options.keepLidsOutsideEyes)
+            for (MorphTarget& t : cloned)
+                detail::keepOutsideEyes(t, target);
+    };
+    keepLids();
+    if (options.relaxStretch) {
         relaxAll(cloned, target, *input.targetPoints, result.report);
+        keepLids();
+    }
     for (const SurfaceGeometry& s : *input.targetModel)
         result.motion.surfaces.push_back({std::string(s.name), s.positions.size()});
     reportFaps(*input.sourceMotion, target, cloned, result);
