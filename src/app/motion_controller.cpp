@@ -77,7 +77,9 @@ void MotionController::setGuideFace(const QString& path)
     m_guidePath = path;
     const std::string model = path.toStdString();
     if (motion::motionFileBeside(model).empty()) {
-        // Not worth reading the model to find out: say so at once.
+        // Not worth reading the model to find out: say so at once. A guide still being read is superseded: its
+        // answer is dropped when it comes (the path no longer matches), so nothing is loading any more.
+        m_guideLoading = false;
         const QString base = QFileInfo(path).fileName().section('.', 0, 0);
         setGuide(nullptr, tr("the guide face %1 has no motion file (%2.morphs.json.gz beside it)")
                               .arg(QFileInfo(path).fileName(), base));

@@ -30,6 +30,8 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include <QElapsedTimer>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -180,6 +182,24 @@ TEST_F(MotionPanelTest, ThePanelHasASliderPerFapOverItsRangeInFoldingGroups)
         section->setChecked(false);
         EXPECT_FALSE(slider->isVisibleTo(panel)) << fap.number;
     }
+}
+
+// A guide without motion chosen while another guide is still being read: the superseded read must not leave the
+// controller "reading" for ever (it did, under ASan, where reading the standard guide takes long enough).
+TEST_F(MotionPanelTest, AGuideChosenWhileAnotherIsStillReadingIsNotLeftReading)
+{
+    motion->setGuideFace(QStringLiteral(FDP_GUIDE_FACES_DIR "/./standard.wrl.gz"));  // another path: read again
+    motion->setGuideFace(dir->filePath("face.wrl"));
+    QElapsedTimer clock;
+    clock.start();
+    motion->waitForIdle();
+    EXPECT_LT(clock.elapsed(), 30000);
+    EXPECT_TRUE(panel->reason().contains("no motion file")) << panel->reason().toStdString();
+    // The superseded read finishing later changes nothing.
+    QTest::qWait(200);
+    motion->waitForIdle();
+    EXPECT_EQ(motion->motion(), nullptr);
+    EXPECT_TRUE(panel->reason().contains("no motion file")) << panel->reason().toStdString();
 }
 
 TEST_F(MotionPanelTest, WithoutAMotionThePanelIsDisabledAndSaysWhy)
