@@ -107,6 +107,11 @@ void MotionController::setGuideFace(const QString& path)
 
 void MotionController::setGuide(std::shared_ptr<const motion::AnimatedGuide> guide, const QString& error)
 {
+    // The guide given supersedes any guide still being read: that read's answer no longer matches the path and is
+    // dropped when it comes.
+    if (guide)
+        m_guidePath = QString::fromStdString(guide->path);
+    m_guideLoading = false;
     m_guide = std::move(guide);
     m_guideError = m_guide ? QString() : error;
     if (!m_guide && !error.isEmpty() && m_messages)
