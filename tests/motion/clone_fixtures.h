@@ -103,6 +103,18 @@ inline const std::string& headPath()
     return path;
 }
 
+// The guide of the cloning tests: variant 0 at 9000 vertices with its generated motion, made once per process.
+struct Source {
+    std::unique_ptr<Face> face = generatedFace(0, 9000);
+    MotionSet motion = facegen::generateMotion(*face->generated);
+};
+
+inline const Source& source()
+{
+    static const Source s;
+    return s;
+}
+
 // Null when the head or its truth is absent.
 inline std::unique_ptr<Face> realisticHead()
 {

@@ -18,16 +18,7 @@ namespace {
 
 using testing::Face;
 
-struct Source {
-    std::unique_ptr<Face> face = testing::generatedFace(0, 9000);
-    MotionSet motion = facegen::generateMotion(*face->generated);
-};
-
-const Source& source()
-{
-    static const Source s;
-    return s;
-}
+using testing::source;
 
 CloneResult cloneOnto(const Face& target, bool keepOutside, bool relax = true)
 {
