@@ -1,6 +1,7 @@
 # Assisted placement (issue 6): suggestions for every feature point from a guide face and the accepted points,
 # and the face's mirror plane. Plain C++20 + GLM, no Qt.
 add_library(fdp_assist STATIC
+  connected_parts.cpp
   linear_algebra.cpp
   mesh_index.cpp
   mirror.cpp

@@ -8,6 +8,7 @@ target_include_directories(fdp_landmarks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(fdp_landmarks PUBLIC glm::glm PRIVATE dlib::dlib)
 
 add_library(fdp_detect STATIC
+  eyeball_pupil.cpp
   face_search.cpp
   ibug_points.cpp
   offscreen_view.cpp

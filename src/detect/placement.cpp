@@ -1,6 +1,7 @@
 #include "placement.h"
 
 #include "assist/similarity.h"
+#include "detect/eyeball_pupil.h"
 #include "assist/surface_matching.h"
 
 #include <glm/geometric.hpp>
@@ -11,6 +12,9 @@
 namespace fdp::detect {
 
 namespace {
+
+// How far (face sizes) the eyeball's pupil may lie from where the guide put it: an eye's radius.
+constexpr float kPupilReach = 0.12f;
 
 // How sure the detector was of the face: about 0.5 at its threshold, near 1 for a clear face.
 float scoreFactor(double score) { return float(std::clamp(0.55 + 0.35 * score, 0.3, 1.0)); }
@@ -125,6 +129,22 @@ std::vector<assist::WeightedAnchor> weightedAnchors(const assist::SuggestionEngi
     return weighted;
 }
 
+// A pupil (3.5/3.6) the guide put on its eye surface goes to the centre of that eye's iris, behind a cornea shell
+// the snap may have found first (eyeball_pupil.h).
+void putPupilOnEyeball(PlacedPoint& p, const assist::MeshIndex& target, const FaceSearch& search, float faceSize)
+{
+    if (p.point.id() != FeaturePointId{3, 5} && p.point.id() != FeaturePointId{3, 6})
+        return;
+    const glm::vec3 at(p.point.position.x, p.point.position.y, p.point.position.z);
+    const VertexRef v = eyeballPupil(target, p.point.surface, at, search.front, kPupilReach * faceSize);
+    if (v.surface < 0 || v.vertex == p.point.vertex)
+        return;
+    const glm::vec3 q = target.position(v);
+    p.point.position = {q.x, q.y, q.z};
+    p.point.vertex = v.vertex;
+    p.reason += ", on the eyeball behind the cornea";
+}
+
 }  // namespace
 
 Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& search, const FdpFile& given,
@@ -169,6 +189,7 @@ Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& 
                 p.reason += ", surface mismatch";
         }
         p.lowConfidence = p.confidence < options.lowConfidenceBelow;
+        putPupilOnEyeball(p, engine.target(), search, out.suggestions.faceSize);
         out.points.push_back(p);
     }
     for (const assist::AbsentPoint& a : out.suggestions.absent)

@@ -191,7 +191,8 @@ TEST_F(FdptoolDetect, BackOfTheHeadOnlyIsNoFace)
 
 // The realistic head of ../shared/data (skipped without it): ears, tongue and teeth are found present (the guide's
 // registered parts once claimed too little of them and 17 points were left undefined), only 11.5 (hair
-// thickness; the head is bald) is undefined, and the placed points are near the truth placed by eye.
+// thickness; the head is bald) is undefined, the placed points are near the truth placed by eye, and the pupils
+// are on the eyeballs.
 TEST_F(FdptoolDetect, TheRealisticHeadHasEveryPartButHair)
 {
     const std::filesystem::path head = std::filesystem::path(FDP_SHARED_DATA_DIR) / "makehuman-head.wrl";
@@ -212,6 +213,9 @@ TEST_F(FdptoolDetect, TheRealisticHeadHasEveryPartButHair)
     }
     std::sort(errors.begin(), errors.end());
     EXPECT_LT(errors[errors.size() / 2], 0.05f);
+    // The pupils are on the iris of each eyeball, not on the cornea shell 3.8 mm (3.3%) in front of it.
+    for (const FeaturePointId id : {FeaturePointId{3, 5}, FeaturePointId{3, 6}})
+        EXPECT_LT(glm::length(at(*out.find(id)) - at(*truth.find(id))) / size, 0.015f) << formatFeaturePointId(id);
 }
 
 TEST_F(FdptoolDetect, AMissingPredictorIsNamed)
