@@ -80,7 +80,6 @@ float guideFaceSize(const std::vector<GuidePoint>& points, const MeshIndex& guid
     return 0.5f * guide.diagonal();  // a head's eye-to-chin distance is about half its bounding diagonal
 }
 
-
 }  // namespace
 
 FeaturePoint Suggestion::toFeaturePoint() const

@@ -52,21 +52,27 @@ struct Eye {
     // An eyeball of radius 12 whose iris (25 degrees about the front) is a dish 1.5 deep at its centre.
     void addEyeball(const glm::vec3& centre, int part)
     {
-        addSphere(centre, 12.0f, [](float polar, float radius) {
-            const float rim = 25.0f * kPi / 180.0f;
-            if (polar >= rim)
-                return radius;
-            const float dish = 1.5f * (1.0f - (polar / rim) * (polar / rim));
-            return (radius * std::cos(polar) - dish) / std::cos(polar);
-        }, part);
+        addSphere(
+            centre, 12.0f,
+            [](float polar, float radius) {
+                const float rim = 25.0f * kPi / 180.0f;
+                if (polar >= rim)
+                    return radius;
+                const float dish = 1.5f * (1.0f - (polar / rim) * (polar / rim));
+                return (radius * std::cos(polar) - dish) / std::cos(polar);
+            },
+            part);
     }
     // A clear shell over it, bulging 2 in front.
     void addCornea(const glm::vec3& centre, int part)
     {
-        addSphere(centre, 12.4f, [](float polar, float radius) {
-            const float cap = 35.0f * kPi / 180.0f;
-            return polar < cap ? radius + 2.0f * std::cos(0.5f * kPi * polar / cap) : radius;
-        }, part);
+        addSphere(
+            centre, 12.4f,
+            [](float polar, float radius) {
+                const float cap = 35.0f * kPi / 180.0f;
+                return polar < cap ? radius + 2.0f * std::cos(0.5f * kPi * polar / cap) : radius;
+            },
+            part);
     }
     void transform(const glm::mat4& m)
     {
