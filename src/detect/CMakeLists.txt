@@ -13,6 +13,7 @@ add_library(fdp_detect STATIC
   ibug_points.cpp
   offscreen_view.cpp
   placement.cpp
+  tongue_points.cpp
 )
 target_include_directories(fdp_detect PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(fdp_detect PUBLIC fdp_landmarks fdp_assist fdp_render_headless fdp_vrml fdp_fdp glm::glm)

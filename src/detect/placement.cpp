@@ -2,6 +2,7 @@
 
 #include "assist/similarity.h"
 #include "detect/eyeball_pupil.h"
+#include "detect/tongue_points.h"
 #include "assist/surface_matching.h"
 
 #include <glm/geometric.hpp>
@@ -145,6 +146,50 @@ void putPupilOnEyeball(PlacedPoint& p, const assist::MeshIndex& target, const Fa
     p.reason += ", on the eyeball behind the cornea";
 }
 
+glm::vec3 at(const FeaturePoint& p) { return {p.position.x, p.position.y, p.position.z}; }
+
+// |3.5 - 2.1| and |3.6 - 2.1| averaged; 0 when a point is missing.
+float faceSizeOf(const FeaturePoint* left, const FeaturePoint* right, const FeaturePoint* chin)
+{
+    return left && right && chin ? 0.5f * (glm::length(at(*left) - at(*chin)) + glm::length(at(*right) - at(*chin)))
+                                 : 0.0f;
+}
+
+// How far behind the tip 6.1 the guide's 6.2 lies, in face sizes; 0 when the guide lacks a point.
+float guideTongueDepth(const FdpFile& guide)
+{
+    const FeaturePoint *tip = guide.find({6, 1}), *middle = guide.find({6, 2});
+    const float size = faceSizeOf(guide.find({3, 5}), guide.find({3, 6}), guide.find({2, 1}));
+    if (!tip || !middle || !(size > 0.0f))
+        return 0.0f;
+    return float(tip->position.z - middle->position.z) / size;  // the guide looks along +z
+}
+
+// 6.2-6.4 measured from the tongue's tip (tongue_points.h), unless given.
+void placeTongueFromTip(Placement& out, const assist::SuggestionEngine& engine, const FaceSearch& search)
+{
+    const PlacedPoint *tip = out.find({6, 1}), *left = out.find({3, 5}), *right = out.find({3, 6}),
+                      *chin = out.find({2, 1});
+    // This face's own size: the guide's carried over is the similarity's, before the registration fitted it.
+    const float size =
+        faceSizeOf(left ? &left->point : nullptr, right ? &right->point : nullptr, chin ? &chin->point : nullptr);
+    if (!tip || tip->point.surface < 0 || !(size > 0.0f))
+        return;
+    const std::optional<TonguePoints> t =
+        tonguePointsBehindTip(engine.target(), tip->point.surface, at(tip->point),
+                              guideTongueDepth(engine.guideFace().points) * size, search.front, search.up, search.left);
+    if (!t)
+        return;
+    const std::pair<FeaturePointId, VertexRef> moves[] = {{{6, 2}, t->middle}, {{6, 3}, t->left}, {{6, 4}, t->right}};
+    for (const auto& [id, v] : moves)
+        for (PlacedPoint& p : out.points)
+            if (p.point.id() == id && p.source != PointSource::Given && p.point.vertex != v.vertex) {
+                const glm::vec3 q = engine.target().position(v);
+                p.point = {id.group, id.index, {q.x, q.y, q.z}, v.surface, v.vertex};
+                p.reason += ", measured from the tongue's tip";
+            }
+}
+
 }  // namespace
 
 Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& search, const FdpFile& given,
@@ -192,6 +237,7 @@ Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& 
         putPupilOnEyeball(p, engine.target(), search, out.suggestions.faceSize);
         out.points.push_back(p);
     }
+    placeTongueFromTip(out, engine, search);
     for (const assist::AbsentPoint& a : out.suggestions.absent)
         out.absent.push_back({a.id, a.reason});
     std::sort(out.points.begin(), out.points.end(),

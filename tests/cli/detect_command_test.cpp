@@ -191,8 +191,8 @@ TEST_F(FdptoolDetect, BackOfTheHeadOnlyIsNoFace)
 
 // The realistic head of ../shared/data (skipped without it): ears, tongue and teeth are found present (the guide's
 // registered parts once claimed too little of them and 17 points were left undefined), only 11.5 (hair
-// thickness; the head is bald) is undefined, the placed points are near the truth placed by eye, and the pupils
-// are on the eyeballs.
+// thickness; the head is bald) is undefined, the placed points are near the truth placed by eye, the pupils
+// are on the eyeballs and the tongue's points measured from its tip.
 TEST_F(FdptoolDetect, TheRealisticHeadHasEveryPartButHair)
 {
     const std::filesystem::path head = std::filesystem::path(FDP_SHARED_DATA_DIR) / "makehuman-head.wrl";
@@ -216,6 +216,10 @@ TEST_F(FdptoolDetect, TheRealisticHeadHasEveryPartButHair)
     // The pupils are on the iris of each eyeball, not on the cornea shell 3.8 mm (3.3%) in front of it.
     for (const FeaturePointId id : {FeaturePointId{3, 5}, FeaturePointId{3, 6}})
         EXPECT_LT(glm::length(at(*out.find(id)) - at(*truth.find(id))) / size, 0.015f) << formatFeaturePointId(id);
+    // The tongue's middle and borders are measured from its tip, not slid back along this long tongue with the
+    // guide's (14-19% off when they were).
+    for (const FeaturePointId id : {FeaturePointId{6, 2}, FeaturePointId{6, 3}, FeaturePointId{6, 4}})
+        EXPECT_LT(glm::length(at(*out.find(id)) - at(*truth.find(id))) / size, 0.10f) << formatFeaturePointId(id);
 }
 
 TEST_F(FdptoolDetect, AMissingPredictorIsNamed)
