@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <optional>
 #include <cmath>
+#include <future>
 #include <map>
 #include <numeric>
 #include <unordered_set>
@@ -528,15 +529,34 @@ Suggestions SuggestionEngine::suggest(const FdpFile& accepted, std::span<const W
     // target surface.
     const std::vector<int> guideSurfaces = guideSurfacesOf(s.guidePoints);
     SurfaceRegistration registration;
+    std::vector<SurfaceRegistration> more;  // the ensemble's other runs
     if (options.registerSurfaces) {
         RegistrationOptions ro = options.registration;
         ro.guideSurfaces = guideSurfaces;
-        registration =
-            registerSurfaces(s.guideIndex, s.targetIndex, result.alignment, result.faceSize, anchors.pairs, ro);
+        const int runs = std::max(1, options.registrationRuns);
+        const auto run = [&](int k) {
+            RegistrationOptions phased = ro;
+            if (runs > 1)
+                phased.samplePhase = (double(k) + 0.5) / double(runs);
+            return registerSurfaces(s.guideIndex, s.targetIndex, result.alignment, result.faceSize, anchors.pairs,
+                                    phased);
+        };
+        std::vector<std::future<SurfaceRegistration>> others;
+        for (int k = 1; k < runs; ++k)
+            others.push_back(std::async(std::launch::async, run, k));
+        registration = run(0);
+        for (auto& f : others)
+            if (SurfaceRegistration r = f.get(); r.ok())
+                more.push_back(std::move(r));
         result.registered = registration.ok();
     }
     const PointMap aligned = [&](const glm::dvec3& p) {
-        return result.registered ? registration.apply(p) : result.alignment.apply(p);
+        if (!result.registered)
+            return result.alignment.apply(p);
+        glm::dvec3 sum = registration.apply(p);
+        for (const SurfaceRegistration& r : more)
+            sum += r.apply(p);
+        return sum / double(1 + more.size());
     };
     const Warp warp = correctionWarp(anchors, aligned, options, result);
     const auto map = [&](const glm::dvec3& p) { return warp.apply(aligned(p)); };

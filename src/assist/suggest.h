@@ -49,6 +49,10 @@ struct SuggestOptions {
     // passes through the anchors of weight 1 from where the registration put them.
     bool registerSurfaces = true;
     RegistrationOptions registration;  // its guideSurfaces are set to the surfaces that hold points
+    // Registrations run from as many sample phases (RegistrationOptions::samplePhase), in parallel; a point is
+    // where they put it on average. On a coarse mesh one run's points jump between neighbouring vertices with
+    // the samples taken (the realistic head's median error ranged 3.4-4.2% over sample counts 2800-3200).
+    int registrationRuns = 1;
     // With the registration, a point whose registered place lies farther than this (in face sizes) from every
     // target surface does not exist on the target (ears on a face mask): it goes to Suggestions::absent.
     float absentBeyond = 0.08f;

@@ -26,8 +26,10 @@ struct Sample {
     bool border = false;  // on an open border of its surface (MeshIndex::onBorder)
 };
 
-// About `count` vertices spread over the model's `surfaces` (all when empty), every k-th one.
-std::vector<Sample> sampleModel(const MeshIndex& model, std::size_t count, const std::vector<int>& surfaces)
+// About `count` vertices spread over the model's `surfaces` (all when empty), every k-th one from `phase` (0..1) of
+// the first step.
+std::vector<Sample> sampleModel(const MeshIndex& model, std::size_t count, const std::vector<int>& surfaces,
+                                double phase)
 {
     std::vector<std::size_t> eligible;
     for (std::size_t i = 0; i < model.refs().size(); ++i)
@@ -35,7 +37,7 @@ std::vector<Sample> sampleModel(const MeshIndex& model, std::size_t count, const
             eligible.push_back(i);
     std::vector<Sample> out;
     const double step = std::max(1.0, double(eligible.size()) / double(std::max<std::size_t>(1, count)));
-    for (double at = 0.5 * step; at < double(eligible.size()); at += step) {
+    for (double at = std::clamp(phase, 0.0, 0.999) * step; at < double(eligible.size()); at += step) {
         const std::size_t i = eligible[std::size_t(at)];
         const VertexRef v = model.refs()[i];
         out.push_back({glm::dvec3(model.positions()[i]), glm::dvec3(model.normal(v)), v.surface, model.onBorder(v)});
@@ -444,8 +446,9 @@ SurfaceRegistration registerSurfaces(const MeshIndex& guide, const MeshIndex& ta
     SurfaceRegistration r;
     r.m_linear = start.scale * start.rotation;
     r.m_translation = start.translation;
-    const std::vector<Sample> guideSamples = sampleModel(guide, options.samples, options.guideSurfaces);
-    const std::vector<Sample> targetSamples = sampleModel(target, options.samples, {});
+    const std::vector<Sample> guideSamples =
+        sampleModel(guide, options.samples, options.guideSurfaces, options.samplePhase);
+    const std::vector<Sample> targetSamples = sampleModel(target, options.samples, {}, options.samplePhase);
     if (guideSamples.size() < 8 || targetSamples.size() < 8 || !(faceSize > 0.0))
         return r;
     std::vector<WeightedPair> held;

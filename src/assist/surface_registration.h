@@ -37,6 +37,9 @@ struct RegistrationOptions {
     // surface it matches by position after the affine stage (matchSurfaces).
     std::vector<int> guideSurfaces;
     std::size_t samples = 1500;  // vertices of each model that take part, spread over them
+    // Where in each step of `samples` the vertex taken lies (0..1): another phase is another set of samples, and
+    // so another of the nearby fits a coarse mesh allows (SuggestOptions::registrationRuns averages several).
+    double samplePhase = 0.5;
     int affineIterations = 12;
     // Pull of the affine stage toward the similarity, relative to the data (the samples' spread).
     double affineStiffness = 0.02;

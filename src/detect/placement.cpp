@@ -204,6 +204,7 @@ Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& 
     // (docs/automatic-detection.md has the measurements of both).
     assist::SuggestOptions suggestOptions;
     suggestOptions.registration.samples = options.registrationSamples;
+    suggestOptions.registrationRuns = options.registrationRuns;
     out.suggestions = engine.suggest(given, weighted, suggestOptions);
     for (const FeaturePoint& p : given.points)
         out.points.push_back({p, PointSource::Given, 1.0f, false, "given"});

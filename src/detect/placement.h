@@ -58,6 +58,9 @@ struct PlacementOptions {
     // 20 generated faces, none given: 1500 median 1.89% / p90 4.80%, 3000 0.61% / 4.13%; the realistic head
     // 3.5% / 16% either way. Costs about 0.15 s more at 100k vertices, once per detection.
     std::size_t registrationSamples = 3000;
+    // Registrations averaged (assist::SuggestOptions::registrationRuns), run in parallel. On the 5 upright
+    // generated faces, none given: 1 run p90 4.15%, 3 runs 3.78%; the realistic head's median 3.56% -> 3.44%.
+    int registrationRuns = 3;
 };
 
 Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& search, const FdpFile& given,
