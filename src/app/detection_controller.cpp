@@ -298,19 +298,22 @@ void DetectionController::reportFound(const Outcome& outcome)
     m_pictureFace =
         QRectF(centre.x() - 0.5 * side, centre.y() - 0.5 * side, side, side).toAlignedRect() & m_picture.rect();
 
-    std::size_t landmarks = 0, guide = 0, low = 0;
+    std::size_t landmarks = 0, guide = 0, geometry = 0, low = 0;
     for (const detect::PlacedPoint& p : placement.points) {
         landmarks += p.source == detect::PointSource::Landmark;
         guide += p.source == detect::PointSource::Guide;
+        geometry += p.source == detect::PointSource::Geometry;
         low += p.source != detect::PointSource::Given && p.lowConfidence;
     }
-    const std::size_t given = placement.points.size() - landmarks - guide;
+    const std::size_t given = placement.points.size() - landmarks - guide - geometry;
     const std::vector<detect::AbsentPoint> undefined = undefinedPoints(placement);
     QString summary = tr("Detected the face (score %1, %2 views): %3 points from landmarks, %4 from the guide face")
                           .arg(search.face.score, 0, 'f', 2)
                           .arg(search.viewsDrawn)
                           .arg(landmarks)
                           .arg(guide);
+    if (geometry > 0)
+        summary += tr(", %1 from the model's own geometry").arg(geometry);
     if (given > 0)
         summary += tr(", %1 of yours kept").arg(given);
     summary += tr(", %1 of low confidence").arg(low);

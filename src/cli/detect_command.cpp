@@ -45,6 +45,7 @@ const char* sourceText(detect::PointSource source)
         case detect::PointSource::Given: return "given";
         case detect::PointSource::Landmark: return "landmark";
         case detect::PointSource::Guide: return "guide";
+        case detect::PointSource::Geometry: return "geometry";
     }
     return "";
 }
@@ -101,18 +102,19 @@ bool writeResult(const detect::Placement& placement, const FdpFile& partial, con
 void printSummary(const detect::Placement& placement, const detect::FaceSearch& search, const FdpFile& partial,
                   const std::string& output, std::ostream& out)
 {
-    std::size_t low = 0, fromLandmarks = 0;
+    std::size_t low = 0, fromLandmarks = 0, fromGeometry = 0;
     for (const detect::PlacedPoint& p : placement.points) {
         low += p.lowConfidence;
         fromLandmarks += p.source == detect::PointSource::Landmark;
+        fromGeometry += p.source == detect::PointSource::Geometry;
     }
     char score[16];
     std::snprintf(score, sizeof score, "%.2f", search.face.score);
     out << "face found (detector score " << score << ", " << search.viewsDrawn << " views drawn); "
         << placement.points.size() << " points: " << fromLandmarks << " from landmarks, "
-        << placement.points.size() - fromLandmarks - partial.points.size() << " from the guide face, "
-        << partial.points.size() << " given; " << low << " of low confidence, " << placement.absent.size()
-        << " undefined\nwrote " << output << '\n';
+        << placement.points.size() - fromLandmarks - fromGeometry - partial.points.size() << " from the guide face, "
+        << fromGeometry << " from the model's geometry, " << partial.points.size() << " given; " << low
+        << " of low confidence, " << placement.absent.size() << " undefined\nwrote " << output << '\n';
 }
 
 struct DetectArguments {

@@ -8,7 +8,10 @@ target_include_directories(fdp_landmarks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(fdp_landmarks PUBLIC glm::glm PRIVATE dlib::dlib)
 
 add_library(fdp_detect STATIC
+  brow_mesh.cpp
+  chin_profile.cpp
   face_search.cpp
+  feature_refinement.cpp
   ibug_points.cpp
   offscreen_view.cpp
   placement.cpp

@@ -2,6 +2,7 @@
 
 #include "assist/similarity.h"
 #include "assist/surface_matching.h"
+#include "detect/feature_refinement.h"
 
 #include <glm/geometric.hpp>
 
@@ -173,6 +174,9 @@ Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& 
     }
     for (const assist::AbsentPoint& a : out.suggestions.absent)
         out.absent.push_back({a.id, a.reason});
+    // What the model's own geometry shows better than the guide: a brow mesh, the chin's profile.
+    if (options.refineFromGeometry)
+        refineFeatures(engine.target(), {search.front, search.up, search.left}, out.suggestions.faceSize, out);
     std::sort(out.points.begin(), out.points.end(),
               [](const PlacedPoint& a, const PlacedPoint& b) { return a.point.id() < b.point.id(); });
     return out;

@@ -19,6 +19,7 @@ enum class PointSource {
     Given,     // the artist's (--fdp, or accepted in the editor)
     Landmark,  // a detected landmark
     Guide,     // the registered guide face
+    Geometry,  // the model's own geometry (feature_refinement.h: under a brow mesh, on the chin's profile)
 };
 
 struct PlacedPoint {
@@ -58,6 +59,9 @@ struct PlacementOptions {
     // 20 generated faces, none given: 1500 median 1.89% / p90 4.80%, 3000 0.61% / 4.13%; the realistic head
     // 3.5% / 16% either way. Costs about 0.15 s more at 100k vertices, once per detection.
     std::size_t registrationSamples = 3000;
+    // After the registration, the points the model's own geometry shows (feature_refinement.h): the brows under
+    // a brow mesh, the chin's bottom and boss on its midline profile.
+    bool refineFromGeometry = true;
 };
 
 Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& search, const FdpFile& given,

@@ -1,0 +1,1 @@
+fdp_add_test_suite(detect_tests fdp_detect fdp_facegen fdp_fdp fdp_vrml)
