@@ -96,9 +96,10 @@ bool browLike(const Context& c, const std::vector<glm::vec3>& points, int skin, 
             return false;
         gaps.push_back(c.target().surfaceDistance(skin, n.vertex, p));
         inFront += glm::dot(p - c.target().closestPoint(skin, n.vertex, p), c.target().normal(n)) > 0.0f;
-        float eyeGap = INFINITY;
-        if (eye >= 0 && c.target().nearestOn(eye, p, {}, &eyeGap).surface >= 0 && eyeGap < o.browEyeClearance * f.size)
-            return false;
+        if (eye >= 0)
+            if (const VertexRef e = c.target().nearestOn(eye, p);
+                e.surface >= 0 && c.target().surfaceDistance(eye, e.vertex, p) < o.browEyeClearance * f.size)
+                return false;
     }
     std::nth_element(gaps.begin(), gaps.begin() + long(gaps.size() * 9 / 10), gaps.end());
     return gaps[gaps.size() * 9 / 10] <= o.browGap * f.size && inFront * 5 >= points.size() * 4;
