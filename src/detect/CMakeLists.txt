@@ -8,8 +8,11 @@ target_include_directories(fdp_landmarks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(fdp_landmarks PUBLIC glm::glm PRIVATE dlib::dlib)
 
 add_library(fdp_detect STATIC
+  brow_mesh.cpp
+  chin_profile.cpp
   eyeball_pupil.cpp
   face_search.cpp
+  feature_refinement.cpp
   ibug_points.cpp
   offscreen_view.cpp
   placement.cpp

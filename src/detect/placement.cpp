@@ -4,6 +4,7 @@
 #include "detect/eyeball_pupil.h"
 #include "detect/tongue_points.h"
 #include "assist/surface_matching.h"
+#include "detect/feature_refinement.h"
 
 #include <glm/geometric.hpp>
 
@@ -143,6 +144,7 @@ void putPupilOnEyeball(PlacedPoint& p, const assist::MeshIndex& target, const Fa
     const glm::vec3 q = target.position(v);
     p.point.position = {q.x, q.y, q.z};
     p.point.vertex = v.vertex;
+    p.source = PointSource::Geometry;
     p.reason += ", on the eyeball behind the cornea";
 }
 
@@ -186,6 +188,7 @@ void placeTongueFromTip(Placement& out, const assist::SuggestionEngine& engine, 
             if (p.point.id() == id && p.source != PointSource::Given && p.point.vertex != v.vertex) {
                 const glm::vec3 q = engine.target().position(v);
                 p.point = {id.group, id.index, {q.x, q.y, q.z}, v.surface, v.vertex};
+                p.source = PointSource::Geometry;
                 p.reason += ", measured from the tongue's tip";
             }
 }
@@ -241,6 +244,9 @@ Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& 
     placeTongueFromTip(out, engine, search);
     for (const assist::AbsentPoint& a : out.suggestions.absent)
         out.absent.push_back({a.id, a.reason});
+    // What the model's own geometry shows better than the guide: a brow mesh, the chin's profile.
+    if (options.refineFromGeometry)
+        refineFeatures(engine.target(), {search.front, search.up, search.left}, out.suggestions.faceSize, out);
     std::sort(out.points.begin(), out.points.end(),
               [](const PlacedPoint& a, const PlacedPoint& b) { return a.point.id() < b.point.id(); });
     return out;

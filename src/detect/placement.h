@@ -19,6 +19,9 @@ enum class PointSource {
     Given,     // the artist's (--fdp, or accepted in the editor)
     Landmark,  // a detected landmark
     Guide,     // the registered guide face
+    // the model's own geometry: the pupil on the eyeball, the tongue from its tip (placement.cpp), under a brow
+    // mesh, on the chin's profile (feature_refinement.h)
+    Geometry,
 };
 
 struct PlacedPoint {
@@ -61,6 +64,9 @@ struct PlacementOptions {
     // Registrations averaged (assist::SuggestOptions::registrationRuns), run in parallel. On the 5 upright
     // generated faces, none given: 1 run p90 4.15%, 3 runs 3.78%; the realistic head's median 3.56% -> 3.44%.
     int registrationRuns = 3;
+    // After the registration, the points the model's own geometry shows (feature_refinement.h): the brows under
+    // a brow mesh, the chin's bottom and boss on its midline profile.
+    bool refineFromGeometry = true;
 };
 
 Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& search, const FdpFile& given,
