@@ -4,6 +4,7 @@ add_library(fdp_assist STATIC
   linear_algebra.cpp
   mesh_index.cpp
   mirror.cpp
+  ear_fit.cpp
   part_presence.cpp
   point_tree.cpp
   shape_alignment.cpp

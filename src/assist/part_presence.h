@@ -42,4 +42,8 @@ private:
 float shareOffTarget(const MeshIndex& guide, const VertexRef& at, const MeshIndex& target,
                      const std::function<glm::dvec3(const glm::dvec3&)>& map, float reach, float within);
 
+// Per surface, per vertex, the connected part (by shared triangle corners) it belongs to; one part per surface
+// without triangles. An ear modelled apart from the head is a part of the skin of its own.
+std::vector<std::vector<int>> connectedParts(const ModelGeometry& model);
+
 }  // namespace fdp::assist

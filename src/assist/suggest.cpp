@@ -1,5 +1,6 @@
 #include "suggest.h"
 
+#include "assist/ear_fit.h"
 #include "assist/part_presence.h"
 
 #include <glm/geometric.hpp>
@@ -9,7 +10,6 @@
 #include <optional>
 #include <cmath>
 #include <map>
-#include <numeric>
 #include <unordered_set>
 
 namespace fdp::assist {
@@ -77,34 +77,6 @@ float guideFaceSize(const std::vector<GuidePoint>& points, const MeshIndex& guid
             return float(d);
     }
     return 0.5f * guide.diagonal();  // a head's eye-to-chin distance is about half its bounding diagonal
-}
-
-// Per surface, per vertex, the connected part (by shared triangle corners) it belongs to; one part per surface
-// without triangles.
-std::vector<std::vector<int>> connectedParts(const ModelGeometry& model)
-{
-    std::vector<std::vector<int>> parts(model.size());
-    for (std::size_t s = 0; s < model.size(); ++s) {
-        const std::size_t n = model[s].positions.size();
-        std::vector<int> parent(n);
-        std::iota(parent.begin(), parent.end(), 0);
-        const auto root = [&](int v) {
-            while (parent[std::size_t(v)] != v)
-                v = parent[std::size_t(v)] = parent[std::size_t(parent[std::size_t(v)])];
-            return v;
-        };
-        for (std::size_t t = 0; t < model[s].triangles.size(); ++t) {
-            const auto tri = model[s].triangles[t];
-            if (tri[0] < n && tri[1] < n && tri[2] < n) {
-                parent[std::size_t(root(int(tri[1])))] = root(int(tri[0]));
-                parent[std::size_t(root(int(tri[2])))] = root(int(tri[0]));
-            }
-        }
-        parts[s].resize(n);
-        for (std::size_t v = 0; v < n; ++v)
-            parts[s][v] = model[s].triangles.empty() ? 0 : root(int(v));
-    }
-    return parts;
 }
 
 }  // namespace
@@ -572,6 +544,9 @@ Suggestions SuggestionEngine::suggest(const FdpFile& accepted, std::span<const W
     std::vector<Pending> pending;
     PartCoverages coverages(s.guideIndex, s.components, guideSurfaces, s.targetIndex, registration, aligned,
                             result.faceSize);
+    const EarFitInput earInput{s.guideIndex, s.guide.points,  s.components,    s.targetIndex,
+                               registration, result.surfaces, result.faceSize, result.alignment.scale};
+    EarFits ears(earInput, anchors.acceptedIds, options.earFit);  // ear_fit.h, after the absence test
     for (const GuidePoint& g : s.guidePoints) {
         if (contains(anchors.acceptedIds, g.id) || (!options.only.empty() && !contains(options.only, g.id)))
             continue;
@@ -579,6 +554,8 @@ Suggestions SuggestionEngine::suggest(const FdpFile& accepted, std::span<const W
         p.predicted = warp.apply(p.aligned);
         if (result.registered && isAbsent(p, s.guideIndex, s.targetIndex, aligned, options, coverages.of(g), result))
             continue;
+        if (result.registered && g.id.group == 10)
+            p.predicted = warp.apply(p.aligned = ears.refine(g.id, p.aligned));
         prepare(p, s.targetIndex, anchors, result, registration);
         pending.push_back(p);
     }

@@ -7,6 +7,7 @@
 // target surface its guide surface matches by position (a pupil on an eyeball, the tongue points on the tongue).
 // Plain C++20 + GLM, no Qt: the editor, fdptool suggest and the tests share it.
 
+#include "assist/ear_fit.h"
 #include "assist/mesh_index.h"
 #include "assist/shape_alignment.h"
 #include "assist/similarity.h"
@@ -56,6 +57,9 @@ struct SuggestOptions {
     // sizes); 0 keeps the thin-plate spline. Measured on the placement and detection benchmarks: 0.3 lowered the
     // p90 with 6 accepted from 3.68% to 3.40%, with 3 given (detection) from 6.19% to 5.72%.
     float correctionWidth = 0.3f;
+    // With the registration, each ear present on the target is fitted to the target's ear by a local ICP from
+    // where the registration put it (ear_fit.h); a fit that does not convince leaves it there.
+    EarFitOptions earFit;
 };
 
 // A point known on the target with some certainty, e.g. from a landmark detector: it steers the alignment and
