@@ -1,1 +1,1 @@
-fdp_add_test_suite(assist_tests fdp_assist fdp_facegen fdp_fdp)
+fdp_add_test_suite(assist_tests fdp_assist fdp_facegen fdp_fdp fdp_vrml)

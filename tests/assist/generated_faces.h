@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fdp::assist::testing {
@@ -28,6 +29,20 @@ struct GeneratedFace {
         : model(transformed(facegen::generateFace(options), linear)), geometry(geometryOf(model)),
           truth(facegen::toFdpFile(model, "face"))
     {
+        addTriangles();
+    }
+
+    // A model made and then changed by the caller (its landmarks moved with it).
+    explicit GeneratedFace(facegen::FaceModel changed)
+        : model(std::move(changed)), geometry(geometryOf(model)), truth(facegen::toFdpFile(model, "face"))
+    {
+        addTriangles();
+    }
+    GeneratedFace(const GeneratedFace&) = delete;
+
+    // The polygons as triangles, viewed by `geometry`.
+    void addTriangles()
+    {
         triangles.resize(model.surfaces.size());
         for (std::size_t s = 0; s < model.surfaces.size(); ++s) {
             for (const std::vector<std::uint32_t>& face : model.surfaces[s].faces)
@@ -36,7 +51,6 @@ struct GeneratedFace {
             geometry[s].triangles = TriangleView::of(triangles[s]);
         }
     }
-    GeneratedFace(const GeneratedFace&) = delete;
 
     static facegen::FaceModel transformed(facegen::FaceModel model, const glm::mat3& linear)
     {
