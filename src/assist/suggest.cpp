@@ -1,6 +1,7 @@
 #include "suggest.h"
 
 #include "assist/connected_parts.h"
+#include "assist/ear_fit.h"
 #include "assist/part_presence.h"
 
 #include <glm/geometric.hpp>
@@ -11,7 +12,6 @@
 #include <cmath>
 #include <future>
 #include <map>
-#include <numeric>
 #include <unordered_set>
 
 namespace fdp::assist {
@@ -565,6 +565,9 @@ Suggestions SuggestionEngine::suggest(const FdpFile& accepted, std::span<const W
     std::vector<Pending> pending;
     PartCoverages coverages(s.guideIndex, s.components, guideSurfaces, s.targetIndex, registration, aligned,
                             result.faceSize);
+    const EarFitInput earInput{s.guideIndex, s.guide.points,  s.components,    s.targetIndex,         registration,
+                               aligned,      result.surfaces, result.faceSize, result.alignment.scale};
+    EarFits ears(earInput, anchors.acceptedIds, options.earFit);  // ear_fit.h, after the absence test
     for (const GuidePoint& g : s.guidePoints) {
         if (contains(anchors.acceptedIds, g.id) || (!options.only.empty() && !contains(options.only, g.id)))
             continue;
@@ -572,6 +575,8 @@ Suggestions SuggestionEngine::suggest(const FdpFile& accepted, std::span<const W
         p.predicted = warp.apply(p.aligned);
         if (result.registered && isAbsent(p, s.guideIndex, s.targetIndex, aligned, options, coverages.of(g), result))
             continue;
+        if (result.registered && g.id.group == 10)
+            p.predicted = warp.apply(p.aligned = ears.refine(g.id, p.aligned));
         prepare(p, s.targetIndex, anchors, result, registration);
         pending.push_back(p);
     }
