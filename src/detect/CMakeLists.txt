@@ -10,6 +10,7 @@ target_link_libraries(fdp_landmarks PUBLIC glm::glm PRIVATE dlib::dlib)
 add_library(fdp_detect STATIC
   brow_mesh.cpp
   chin_profile.cpp
+  ear_points.cpp
   eyeball_pupil.cpp
   face_search.cpp
   feature_refinement.cpp

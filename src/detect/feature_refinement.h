@@ -1,7 +1,8 @@
 #pragma once
 
 // Points the registered guide face cannot know, read off the model's own geometry after the placement
-// (placement.h): the eyebrows under the model's brow mesh, the chin's bottom and boss on its midline profile.
+// (placement.h): the eyebrows under the model's brow mesh, the chin's bottom and boss on its midline profile, the
+// ears' lower and contact points on the auricle.
 // Each rule applies only when the geometry shows the part clearly; otherwise it leaves the point as the
 // registration put it. Given points are never moved. No Qt.
 
@@ -24,6 +25,7 @@ struct FaceFrame {
 struct RefinementOptions {
     bool brows = true;
     bool chin = true;
+    bool ears = true;
     // A brow mesh: a part of a surface that holds no point, on one side of the midline, whose vertices lie (90th
     // percentile) within `browGap` in front of the skin, at least `browLength` long across the face and at most
     // `browAspect` times that tall, whose mean lies `browAbovePupil` above the pupil (between the values) and
@@ -41,6 +43,9 @@ struct RefinementOptions {
     float chinOffUnderside = 0.01f;
     // The chin boss 2.10: moved only when the chin comes this far forward of the hollow under the lower lip.
     float chinProminence = 0.005f;
+    // The ears' lower and contact points (10.5-10.10) on the model's auricle: the skin near the placed ear that
+    // stands more than `earStandOff` out of a smooth surface fitted to the head around it (ear_points.cpp).
+    float earStandOff = 0.03f;
     // The midline: skin vertices within this many vertex spacings of the mirror plane.
     float midlineBand = 0.6f;
 };

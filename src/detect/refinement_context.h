@@ -59,5 +59,6 @@ std::optional<Frame> makeFrame(const assist::MeshIndex& target, const FaceFrame&
 
 void refineBrows(Context& context, const RefinementOptions& options);
 void refineChin(Context& context, const RefinementOptions& options);
+void refineEars(Context& context, const RefinementOptions& options);
 
 }  // namespace fdp::detect::refinement

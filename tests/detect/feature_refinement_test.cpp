@@ -148,7 +148,8 @@ TEST_P(BrowCardPoses, BrowsGoOnTheSkinUnderTheCardsEndsAndTopEdge)
 
     Placement placement = placementOf(face.truth);
     const float spacing = index.spacing(skin);
-    const std::vector<FeaturePointId> moved = refineFeatures(index, frame, size, placement, {.chin = false});
+    const std::vector<FeaturePointId> moved =
+        refineFeatures(index, frame, size, placement, {.chin = false, .ears = false});
     EXPECT_EQ(moved.size(), 6u);
     for (int side = 0; side < 2; ++side)
         for (int k = 0; k < 3; ++k) {
@@ -177,7 +178,7 @@ TEST(FeatureRefinement, WithoutABrowMeshNothingMoves)
     const assist::MeshIndex index(face.geometry);
     Placement placement = placementOf(face.truth);
     const std::vector<FeaturePointId> moved =
-        refineFeatures(index, {}, faceSize(face.truth), placement, {.chin = false});
+        refineFeatures(index, {}, faceSize(face.truth), placement, {.chin = false, .ears = false});
     EXPECT_TRUE(moved.empty());
     for (const PlacedPoint& p : placement.points)
         EXPECT_EQ(p.source, PointSource::Guide);
@@ -212,7 +213,7 @@ TEST(FeatureRefinement, EyelashCardsAreNoBrows)
     geometry.push_back({"Eyelashes", positions, TriangleView::of(triangles)});
     const assist::MeshIndex index(geometry);
     Placement placement = placementOf(face.truth);
-    EXPECT_TRUE(refineFeatures(index, {}, size, placement, {.chin = false}).empty());
+    EXPECT_TRUE(refineFeatures(index, {}, size, placement, {.chin = false, .ears = false}).empty());
 }
 
 TEST(FeatureRefinement, GivenPointsAreNeverMoved)
@@ -246,7 +247,7 @@ TEST(FeatureRefinement, GeneratedChinsAreLeftAsPlaced)
         const GeneratedFace face(assist::testing::faceOptions(variant, 12000, 1.0f, {0, 0, 0}));
         const assist::MeshIndex index(face.geometry);
         Placement placement = placementOf(face.truth);
-        EXPECT_TRUE(refineFeatures(index, {}, faceSize(face.truth), placement, {.brows = false}).empty())
+        EXPECT_TRUE(refineFeatures(index, {}, faceSize(face.truth), placement, {.brows = false, .ears = false}).empty())
             << "variant " << variant;
     }
 }
