@@ -27,6 +27,8 @@ namespace {
 // it: the ear within kEar, the head around it (the fitted surface's support) between kEar and kHead.
 constexpr float kEar = 1.35f, kHead = 2.0f;
 constexpr int kFewest = 20;
+// The auricle's top and back agree with the placed 10.1 and 10.3 within this (face sizes).
+constexpr float kAgree = 0.1f;
 
 // The ear's points of one side: top, back, lobe, lower contact, upper contact.
 struct EarIds {
@@ -183,26 +185,36 @@ struct Auricle {
     std::vector<int> vertices, attachment;
 };
 
-std::optional<Auricle> findAuricle(const EarRegion& r, const std::vector<std::vector<int>>& next, float placedSpan)
+// The placed ear (by the ear fit) the auricle must agree with, in the ear's frame: the top's height, the lobe's,
+// the back's depth (NAN when 10.3/10.4 is not placed), and how far off they may be.
+struct PlacedEar {
+    float top = 0.0f, lobe = 0.0f, back = NAN, tolerance = 0.0f;
+};
+
+std::optional<Auricle> findAuricle(const EarRegion& r, const std::vector<std::vector<int>>& next, const PlacedEar& e)
 {
     Auricle a;
     a.vertices = largestAuricle(r, next);
     if (a.vertices.size() < std::size_t(kFewest))
         return std::nullopt;
-    float lo = INFINITY, hi = -INFINITY;
+    float lo = INFINITY, hi = -INFINITY, back = INFINITY;
     for (int i : a.vertices) {
         const Local& l = r.local[std::size_t(i)];
         if (planar(l, r.centre) > 0.97f * r.reach)
             return std::nullopt;  // cut by the region's edge: no ear standing clear of the head
         lo = std::min(lo, l.v);
         hi = std::max(hi, l.v);
+        back = std::min(back, l.u);
         const bool edge = std::any_of(next[std::size_t(i)].begin(), next[std::size_t(i)].end(),
                                       [&](int n) { return !r.auricle[std::size_t(n)]; });
         if (edge)
             a.attachment.push_back(i);
     }
-    if (hi - lo < 0.6f * placedSpan || a.attachment.empty())
+    if (hi - lo < 0.6f * (e.top - e.lobe) || a.attachment.empty())
         return std::nullopt;  // much shorter than the ear placed: a fold of skin, no ear
+    // Its top (highest) and back (hindmost) where the ear fit put 10.1 and 10.3: else it is not that ear.
+    if (std::abs(hi - e.top) > e.tolerance || (!std::isnan(e.back) && std::abs(back - e.back) > e.tolerance))
+        return std::nullopt;
     return a;
 }
 
@@ -249,7 +261,10 @@ void refineEar(Context& c, const RefinementOptions& o, bool left)
     if (!region)
         return;
     const std::vector<std::vector<int>> next = neighbours(c, skin, *region);
-    const std::optional<Auricle> auricle = findAuricle(*region, next, glm::dot(*top - *lobe, f.up));
+    const auto back = c.position(ids.back);
+    const PlacedEar placed{glm::dot(*top, f.up), glm::dot(*lobe, f.up), back ? glm::dot(*back, f.front) : NAN,
+                           kAgree * f.size};
+    const std::optional<Auricle> auricle = findAuricle(*region, next, placed);
     if (!auricle)
         return;
     const auto at = [&](int i) -> const Local& { return region->local[std::size_t(i)]; };

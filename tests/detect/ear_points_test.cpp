@@ -151,6 +151,23 @@ TEST(EarPoints, GivenEarPointsAreNeverMoved)
     EXPECT_EQ(placement.find({10, 5})->point, before.find({10, 5})->point);
 }
 
+// A top of the ear placed on the scalp well above the auricle: the auricle is not the ear the fit placed, and
+// that side's points stay; the other side's lobe still moves.
+TEST(EarPoints, AnAuricleDisagreeingWithThePlacedTopIsLeft)
+{
+    const GeneratedFace face(assist::testing::faceOptions(3, 12000, 1.0f, {0, 0, 0}));
+    const assist::MeshIndex index(face.geometry);
+    const float size = faceSize(face.truth);
+    Placement placement = placementOf(face.truth);
+    misplace(placement, index, face.truth, {}, size);
+    displace(placement, index, {10, 1}, at(face.truth, {10, 1}) + glm::vec3(0.0f, 0.2f * size, 0.0f));
+    const Placement before = placement;
+    const std::vector<FeaturePointId> moved = refineFeatures(index, {}, size, placement, kEarsOnly);
+    EXPECT_EQ(std::count(moved.begin(), moved.end(), FeaturePointId{10, 5}), 0);
+    EXPECT_EQ(std::count(moved.begin(), moved.end(), FeaturePointId{10, 6}), 1);
+    EXPECT_EQ(placement.find({10, 5})->point, before.find({10, 5})->point);
+}
+
 const std::string kHead = std::string(FDP_SHARED_DATA_DIR) + "/makehuman-head.wrl";
 const std::string kHeadTruth = std::string(FDP_TEST_DATA_DIR) + "/fdp/makehuman-head-truth.fdp";
 
