@@ -14,6 +14,7 @@ add_library(fdp_detect STATIC
   face_search.cpp
   feature_refinement.cpp
   ibug_points.cpp
+  jaw_corners.cpp
   offscreen_view.cpp
   placement.cpp
   tongue_points.cpp

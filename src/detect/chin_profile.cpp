@@ -110,6 +110,18 @@ float hollowAbove(const Frame& f, const std::vector<ProfileVertex>& profile, flo
 
 }  // namespace
 
+bool flatChinUnderside(const Context& c, const RefinementOptions& o)
+{
+    const int skin = c.surfaceOf({2, 1});
+    const auto bottom = c.position({2, 1}), boss = c.position({2, 10});
+    auto lip = c.position({8, 2});
+    if (!lip)
+        lip = c.position({2, 3});
+    if (skin < 0 || !bottom || !boss || !lip || c.target().model()[std::size_t(skin)].triangles.empty())
+        return false;
+    return flatUnderside(c.frame(), chinProfile(c, skin, *lip, *bottom, o), *bottom, *boss).has_value();
+}
+
 void refineChin(Context& c, const RefinementOptions& o)
 {
     const FeaturePointId bottomId{2, 1}, bossId{2, 10};

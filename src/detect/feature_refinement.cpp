@@ -138,6 +138,8 @@ std::vector<FeaturePointId> refineFeatures(const assist::MeshIndex& target, cons
         refinement::refineBrows(context, options);
     if (options.chin)
         refinement::refineChin(context, options);
+    if (options.chinCorners)
+        refinement::refineChinCorners(context, options);
     return moved;
 }
 

@@ -24,6 +24,10 @@ struct FaceFrame {
 struct RefinementOptions {
     bool brows = true;
     bool chin = true;
+    // The chin's corners 2.11/2.12, when the chin has a flat, level underside (as for 2.1 below): on the chin's
+    // lower outline in the frontal plane through 2.1, halfway across between 8.7 and 8.3 (8.8 and 8.4), the
+    // middle of the MPEG-4 constraint's band (jaw_corners.cpp). A round chin has no corner there: they stay.
+    bool chinCorners = true;
     // A brow mesh: a part of a surface that holds no point, on one side of the midline, whose vertices lie (90th
     // percentile) within `browGap` in front of the skin, at least `browLength` long across the face and at most
     // `browAspect` times that tall, whose mean lies `browAbovePupil` above the pupil (between the values) and

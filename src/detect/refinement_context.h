@@ -59,5 +59,9 @@ std::optional<Frame> makeFrame(const assist::MeshIndex& target, const FaceFrame&
 
 void refineBrows(Context& context, const RefinementOptions& options);
 void refineChin(Context& context, const RefinementOptions& options);
+// True when the chin has a flat, level underside on its midline profile (chin_profile.cpp).
+bool flatChinUnderside(const Context& context, const RefinementOptions& options);
+// The chin's corners 2.11/2.12 on its lower outline, when the chin has a flat underside (jaw_corners.cpp).
+void refineChinCorners(Context& context, const RefinementOptions& options);
 
 }  // namespace fdp::detect::refinement

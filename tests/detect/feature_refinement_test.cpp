@@ -1,7 +1,7 @@
 // The geometric refinements after the placement (src/detect/feature_refinement.h): the brows under a brow mesh,
-// the chin on its midline profile. On generated faces given brow cards of our own (upright and Z-up), on the same
-// faces without cards or with eyelash-like cards (nothing moves), and on the realistic head of ../shared/data
-// (skipped when it is absent).
+// the chin on its midline profile and its corners. On generated faces given brow cards of our own (upright and Z-up),
+// on the same faces without cards or with eyelash-like cards (nothing moves), and on the realistic head of
+// ../shared/data (skipped when it is absent).
 
 #include "../assist/generated_faces.h"
 #include "assist/mesh_index.h"
@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -148,7 +149,8 @@ TEST_P(BrowCardPoses, BrowsGoOnTheSkinUnderTheCardsEndsAndTopEdge)
 
     Placement placement = placementOf(face.truth);
     const float spacing = index.spacing(skin);
-    const std::vector<FeaturePointId> moved = refineFeatures(index, frame, size, placement, {.chin = false});
+    const std::vector<FeaturePointId> moved =
+        refineFeatures(index, frame, size, placement, {.chin = false, .chinCorners = false});
     EXPECT_EQ(moved.size(), 6u);
     for (int side = 0; side < 2; ++side)
         for (int k = 0; k < 3; ++k) {
@@ -177,7 +179,7 @@ TEST(FeatureRefinement, WithoutABrowMeshNothingMoves)
     const assist::MeshIndex index(face.geometry);
     Placement placement = placementOf(face.truth);
     const std::vector<FeaturePointId> moved =
-        refineFeatures(index, {}, faceSize(face.truth), placement, {.chin = false});
+        refineFeatures(index, {}, faceSize(face.truth), placement, {.chin = false, .chinCorners = false});
     EXPECT_TRUE(moved.empty());
     for (const PlacedPoint& p : placement.points)
         EXPECT_EQ(p.source, PointSource::Guide);
@@ -251,6 +253,86 @@ TEST(FeatureRefinement, GeneratedChinsAreLeftAsPlaced)
     }
 }
 
+const FeaturePointId kChinCorners[2] = {{2, 11}, {2, 12}};
+
+// A generated face whose chin and neck are cut flat and level 0.03 face sizes above the chin's bottom (every
+// skin vertex below raised to that height), then posed: a chin with a flat underside and lower corners.
+facegen::FaceModel flatChinFace(int variant, const glm::mat3& pose)
+{
+    facegen::FaceModel model = facegen::generateFace(assist::testing::faceOptions(variant, 12000, 1.0f, {0, 0, 0}));
+    const facegen::Landmark* bottom = model.landmark("2.1");
+    const glm::vec3 eye = model.landmark("3.5")->position;
+    const float cut = bottom->position.y + 0.03f * glm::length(eye - bottom->position);
+    for (glm::vec3& p : model.surfaces[0].positions)
+        p.y = std::max(p.y, cut);
+    model.surfaces[0].normals.clear();
+    for (facegen::Landmark& l : model.landmarks)
+        if (l.surface == 0)
+            l.position = model.surfaces[0].positions[std::size_t(l.vertex)];
+    return GeneratedFace::transformed(std::move(model), pose);
+}
+
+// On a flat-bottomed chin the corners go to the chin's lower outline at 2.1's depth, halfway across between 8.7
+// and 8.3 (8.8 and 8.4): the lowest skin vertex near that vertical line. Upright and Z-up turned 20 degrees; a
+// corner whose mouth corner is missing stays.
+class ChinCornerPoses : public ::testing::TestWithParam<int> {};
+
+TEST_P(ChinCornerPoses, CornersGoOnTheFlatChinsLowerOutline)
+{
+    const glm::mat3 pose = GetParam() == 0
+                               ? glm::mat3(1.0f)
+                               : glm::mat3(glm::rotate(glm::mat4(1.0f), glm::radians(-90.0f), glm::vec3(1, 0, 0)) *
+                                           glm::rotate(glm::mat4(1.0f), glm::radians(20.0f), glm::vec3(0, 1, 0)));
+    const FaceFrame frame = frameOf(pose);
+    for (int variant : {1, 5, 9}) {
+        const GeneratedFace face(flatChinFace(variant, pose));
+        const assist::MeshIndex index(face.geometry);
+        const float size = faceSize(face.truth), spacing = index.spacing(0);
+        Placement placement = placementOf(face.truth);
+        for (int side = 0; side < 2; ++side)
+            displace(placement, index, kChinCorners[side],
+                     at(face.truth, kChinCorners[side]) + (side == 0 ? 0.08f : -0.08f) * size * frame.left -
+                         0.05f * size * frame.front);
+        const std::vector<FeaturePointId> moved =
+            refineFeatures(index, frame, size, placement, {.brows = false, .chin = false});
+        EXPECT_EQ(moved.size(), 2u) << "variant " << variant;
+        const glm::vec3 bottom = at(face.truth, {2, 1});
+        const float halfway = 0.25f * (glm::dot(at(face.truth, {8, 7}) - at(face.truth, {8, 8}), frame.left) +
+                                       glm::dot(at(face.truth, {8, 3}) - at(face.truth, {8, 4}), frame.left));
+        for (int side = 0; side < 2; ++side) {
+            const FeaturePointId id = kChinCorners[side];
+            EXPECT_EQ(placement.find(id)->source, PointSource::Geometry) << "variant " << variant;
+            // Within a spacing and a half of the vertical line (the midline is x = 0 before the pose), and no
+            // skin vertex near the line is more than a spacing lower: on the chin's lower outline.
+            const glm::vec3 line =
+                (side == 0 ? halfway : -halfway) * frame.left + glm::dot(bottom, frame.front) * frame.front;
+            const auto offLine = [&](const glm::vec3& p) {
+                return glm::length(p - line - glm::dot(p - line, frame.up) * frame.up);
+            };
+            const glm::vec3 corner = at(placement, id);
+            EXPECT_LT(offLine(corner), 1.5f * spacing) << "variant " << variant << " " << formatFeaturePointId(id)
+                                                       << " is " << 100.0f * offLine(corner) / size << "% off the line";
+            for (const glm::vec3& p : face.geometry[0].positions)
+                if (offLine(p) <= spacing)
+                    EXPECT_GT(glm::dot(p - corner, frame.up), -spacing) << "variant " << variant;
+        }
+
+        // Without 8.3 the left corner has no band across the face: it stays; the right one is still found.
+        Placement without = placementOf(face.truth);
+        std::erase_if(without.points, [](const PlacedPoint& p) { return p.point.id() == FeaturePointId{8, 3}; });
+        for (int side = 0; side < 2; ++side)
+            displace(without, index, kChinCorners[side],
+                     at(face.truth, kChinCorners[side]) + (side == 0 ? 0.08f : -0.08f) * size * frame.left);
+        const glm::vec3 before = at(without, kChinCorners[0]);
+        refineFeatures(index, frame, size, without, {.brows = false, .chin = false});
+        EXPECT_EQ(at(without, kChinCorners[0]), before) << "variant " << variant;
+        EXPECT_EQ(without.find(kChinCorners[0])->source, PointSource::Guide);
+        EXPECT_EQ(without.find(kChinCorners[1])->source, PointSource::Geometry);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(FeatureRefinement, ChinCornerPoses, ::testing::Values(0, 1));
+
 const std::string kHead = std::string(FDP_SHARED_DATA_DIR) + "/makehuman-head.wrl";
 const std::string kHeadTruth = std::string(FDP_TEST_DATA_DIR) + "/fdp/makehuman-head-truth.fdp";
 
@@ -278,6 +360,10 @@ TEST(FeatureRefinement, RealisticHeadBrowsAndChin)
             displace(placement, index, id, at(truth, id) + 0.08f * size * frame.up);
     displace(placement, index, {2, 1}, at(truth, {2, 1}) - 0.07f * size * frame.front);
     displace(placement, index, {2, 10}, at(truth, {2, 10}) - 0.05f * size * frame.up);
+    // The chin corners 6% out and 8% back, as the registration put them.
+    for (FeaturePointId id : kChinCorners)
+        displace(placement, index, id,
+                 at(truth, id) + 0.06f * size * glm::sign(at(truth, id).x) * frame.left - 0.08f * size * frame.front);
 
     refineFeatures(index, frame, size, placement);
     for (const auto& side : kBrows)
@@ -285,6 +371,12 @@ TEST(FeatureRefinement, RealisticHeadBrowsAndChin)
             EXPECT_LT(glm::length(at(placement, id) - at(truth, id)), 0.02f * size)
                 << formatFeaturePointId(id) << " is " << 100.0f * glm::length(at(placement, id) - at(truth, id)) / size
                 << "% off";
+    // The corners from 10% off to 7.6%: with the truth's own lip points the halfway line lies 5 mm outside the
+    // truth's corners (which are a sixth of the way from 8.7 to 8.3), and the mesh is coarse there.
+    for (FeaturePointId id : kChinCorners) {
+        EXPECT_EQ(placement.find(id)->source, PointSource::Geometry);
+        EXPECT_LT(glm::length(at(placement, id) - at(truth, id)), 0.08f * size) << formatFeaturePointId(id);
+    }
     for (FeaturePointId id : {FeaturePointId{2, 1}, FeaturePointId{2, 10}})
         EXPECT_LT(glm::length(at(placement, id) - at(truth, id)), 0.02f * size)
             << formatFeaturePointId(id) << " is " << 100.0f * glm::length(at(placement, id) - at(truth, id)) / size
