@@ -63,7 +63,7 @@ void displace(Placement& placement, const assist::MeshIndex& index, FeaturePoint
 const FeaturePointId kPlaced[] = {{10, 5}, {10, 6}, {10, 7}, {10, 8}, {10, 9}, {10, 10}};
 const FeaturePointId kKept[] = {{10, 1}, {10, 2}, {10, 3}, {10, 4}};
 
-constexpr RefinementOptions kEarsOnly{.brows = false, .chin = false};
+constexpr RefinementOptions kEarsOnly{.brows = false, .chin = false, .chinCorners = false};
 
 // The lower and contact points, as a registration leaves them: the lobe's a little up and back, the contacts
 // behind and above (the frame's own directions, `size` face sizes).
