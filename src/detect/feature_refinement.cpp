@@ -142,6 +142,8 @@ std::vector<FeaturePointId> refineFeatures(const assist::MeshIndex& target, cons
         refinement::refineChinCorners(context, options);
     if (options.ears)
         refinement::refineEars(context, options);
+    if (options.tongueDepth > 0.0f)
+        refinement::refineTongue(context, options);
     return moved;
 }
 

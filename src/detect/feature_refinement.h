@@ -30,6 +30,9 @@ struct RefinementOptions {
     // middle of the MPEG-4 constraint's band (jaw_corners.cpp). A round chin has no corner there: they stay.
     bool chinCorners = true;
     bool ears = true;
+    // The tongue's 6.2-6.4 from its tip 6.1 (tongue_points.h), this far behind it (face sizes, the guide's own:
+    // placePoints sets it); 0 leaves them.
+    float tongueDepth = 0.0f;
     // A brow mesh: a part of a surface that holds no point, on one side of the midline, whose vertices lie (90th
     // percentile) within `browGap` in front of the skin, at least `browLength` long across the face and at most
     // `browAspect` times that tall, whose mean lies `browAbovePupil` above the pupil (between the values) and

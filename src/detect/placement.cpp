@@ -2,7 +2,6 @@
 
 #include "assist/similarity.h"
 #include "detect/eyeball_pupil.h"
-#include "detect/tongue_points.h"
 #include "assist/surface_matching.h"
 #include "detect/feature_refinement.h"
 
@@ -167,32 +166,6 @@ float guideTongueDepth(const FdpFile& guide)
     return float(tip->position.z - middle->position.z) / size;  // the guide looks along +z
 }
 
-// 6.2-6.4 measured from the tongue's tip (tongue_points.h), unless given.
-void placeTongueFromTip(Placement& out, const assist::SuggestionEngine& engine, const FaceSearch& search)
-{
-    const PlacedPoint *tip = out.find({6, 1}), *left = out.find({3, 5}), *right = out.find({3, 6}),
-                      *chin = out.find({2, 1});
-    // This face's own size: the guide's carried over is the similarity's, before the registration fitted it.
-    const float size =
-        faceSizeOf(left ? &left->point : nullptr, right ? &right->point : nullptr, chin ? &chin->point : nullptr);
-    if (!tip || tip->point.surface < 0 || !(size > 0.0f))
-        return;
-    const std::optional<TonguePoints> t =
-        tonguePointsBehindTip(engine.target(), tip->point.surface, at(tip->point),
-                              guideTongueDepth(engine.guideFace().points) * size, search.front, search.up, search.left);
-    if (!t)
-        return;
-    const std::pair<FeaturePointId, VertexRef> moves[] = {{{6, 2}, t->middle}, {{6, 3}, t->left}, {{6, 4}, t->right}};
-    for (const auto& [id, v] : moves)
-        for (PlacedPoint& p : out.points)
-            if (p.point.id() == id && p.source != PointSource::Given && p.point.vertex != v.vertex) {
-                const glm::vec3 q = engine.target().position(v);
-                p.point = {id.group, id.index, {q.x, q.y, q.z}, v.surface, v.vertex};
-                p.source = PointSource::Geometry;
-                p.reason += ", measured from the tongue's tip";
-            }
-}
-
 }  // namespace
 
 Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& search, const FdpFile& given,
@@ -241,12 +214,16 @@ Placement placePoints(const assist::SuggestionEngine& engine, const FaceSearch& 
         putPupilOnEyeball(p, engine.target(), search, out.suggestions.faceSize);
         out.points.push_back(p);
     }
-    placeTongueFromTip(out, engine, search);
     for (const assist::AbsentPoint& a : out.suggestions.absent)
         out.absent.push_back({a.id, a.reason});
-    // What the model's own geometry shows better than the guide: a brow mesh, the chin's profile.
-    if (options.refineFromGeometry)
-        refineFeatures(engine.target(), {search.front, search.up, search.left}, out.suggestions.faceSize, out);
+    // What the model's own geometry shows better than the guide: a brow mesh, the chin's profile, the ear, the
+    // tongue from its tip.
+    if (options.refineFromGeometry) {
+        RefinementOptions refinement;
+        refinement.tongueDepth = guideTongueDepth(engine.guideFace().points);
+        refineFeatures(engine.target(), {search.front, search.up, search.left}, out.suggestions.faceSize, out,
+                       refinement);
+    }
     std::sort(out.points.begin(), out.points.end(),
               [](const PlacedPoint& a, const PlacedPoint& b) { return a.point.id() < b.point.id(); });
     return out;

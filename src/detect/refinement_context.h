@@ -64,5 +64,7 @@ bool flatChinUnderside(const Context& context, const RefinementOptions& options)
 // The chin's corners 2.11/2.12 on its lower outline, when the chin has a flat underside (jaw_corners.cpp).
 void refineChinCorners(Context& context, const RefinementOptions& options);
 void refineEars(Context& context, const RefinementOptions& options);
+// 6.2-6.4 measured from the tongue's tip (tongue_points.cpp).
+void refineTongue(Context& context, const RefinementOptions& options);
 
 }  // namespace fdp::detect::refinement

@@ -4,7 +4,8 @@
 // whole of it, and a realistic tongue goes on far back into the throat: the guide's 6.2 (the dorsum's middle) and
 // 6.3/6.4 (its borders) slide back with it. Here they are measured from the tip 6.1 instead, at the depth
 // behind the tip that the guide has in proportion to its face size: 6.2 the top of the tongue's midline there,
-// 6.3/6.4 its left and right extremes there. Plain C++20 + GLM.
+// 6.3/6.4 the vertices nearest the left and right extremes of the tongue's section at 6.2's depth. Plain C++20 +
+// GLM.
 
 #include "assist/mesh_index.h"
 
