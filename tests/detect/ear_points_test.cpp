@@ -7,6 +7,7 @@
 #include "../assist/generated_faces.h"
 #include "assist/connected_parts.h"
 #include "assist/mesh_index.h"
+#include "placement_fixtures.h"
 #include "detect/feature_refinement.h"
 #include "detect/placement.h"
 #include "fdp/fdp_file.h"
@@ -26,38 +27,10 @@ namespace {
 
 using assist::testing::GeneratedFace;
 
-glm::vec3 at(const FdpFile& file, FeaturePointId id)
-{
-    const FeaturePoint* p = file.find(id);
-    return p ? glm::vec3(p->position.x, p->position.y, p->position.z) : glm::vec3(0.0f);
-}
-
-glm::vec3 at(const Placement& placement, FeaturePointId id)
-{
-    const PlacedPoint* p = placement.find(id);
-    return p ? glm::vec3(p->point.position.x, p->point.position.y, p->point.position.z) : glm::vec3(0.0f);
-}
-
-float faceSize(const FdpFile& truth) { return glm::length(at(truth, {3, 5}) - at(truth, {2, 1})); }
-
-Placement placementOf(const FdpFile& truth)
-{
-    Placement placement;
-    for (const FeaturePoint& p : truth.points)
-        placement.points.push_back({p, PointSource::Guide, 0.6f, false, "from the guide face"});
-    return placement;
-}
-
-void displace(Placement& placement, const assist::MeshIndex& index, FeaturePointId id, const glm::vec3& to)
-{
-    for (PlacedPoint& p : placement.points)
-        if (p.point.id() == id) {
-            const VertexRef v = index.nearestOn(p.point.surface, to);
-            const glm::vec3 q = index.position(v);
-            p.point.vertex = v.vertex;
-            p.point.position = {q.x, q.y, q.z};
-        }
-}
+using testing::at;
+using testing::displace;
+using testing::faceSize;
+using testing::placementOf;
 
 // The points the rule places, per side, and the ones it leaves to the ear fit.
 const FeaturePointId kPlaced[] = {{10, 5}, {10, 6}, {10, 7}, {10, 8}, {10, 9}, {10, 10}};
