@@ -141,23 +141,17 @@ TEST(EarPoints, AnAuricleDisagreeingWithThePlacedTopIsLeft)
     EXPECT_EQ(placement.find({10, 5})->point, before.find({10, 5})->point);
 }
 
-const std::string kHead = std::string(FDP_SHARED_DATA_DIR) + "/makehuman-head.wrl";
-const std::string kHeadTruth = std::string(FDP_TEST_DATA_DIR) + "/fdp/makehuman-head-truth.fdp";
-
 // The realistic head's ears are part of its skin, the lobes attached to the cheek; from the points as detection
 // placed them (the lobe and contacts 9-15% off) the rule puts them on its auricle.
 TEST(EarPoints, RealisticHeadLowerAndContactPoints)
 {
-    if (!std::filesystem::exists(kHead))
-        GTEST_SKIP() << kHead << " is not on this machine";
-    const vrml::LoadResult head = vrml::loadFile(kHead);
-    ASSERT_TRUE(head.ok()) << head.errorMessage();
-    const ModelGeometry geometry = geometryOf(*head.scene);
-    const ReadResult read = readFdpFile(kHeadTruth);
-    ASSERT_TRUE(read.loaded);
-    const FdpFile& truth = read.file;
-    const assist::MeshIndex index(geometry);
-    const float size = faceSize(truth);
+    const testing::RealisticHead head;
+    if (!head.here)
+        GTEST_SKIP() << "the realistic head is not on this machine";
+    ASSERT_TRUE(head.ok()) << head.error;
+    const FdpFile& truth = head.truth;
+    const assist::MeshIndex& index = *head.index;
+    const float size = head.size;
     const FaceFrame frame;  // the head looks along +z, up +y
     Placement placement = placementOf(truth);
     misplace(placement, index, truth, frame, size);

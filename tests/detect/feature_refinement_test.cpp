@@ -305,23 +305,17 @@ TEST_P(ChinCornerPoses, CornersGoOnTheFlatChinsLowerOutline)
 
 INSTANTIATE_TEST_SUITE_P(FeatureRefinement, ChinCornerPoses, ::testing::Values(0, 1));
 
-const std::string kHead = std::string(FDP_SHARED_DATA_DIR) + "/makehuman-head.wrl";
-const std::string kHeadTruth = std::string(FDP_TEST_DATA_DIR) + "/fdp/makehuman-head-truth.fdp";
-
 // The realistic head has eyebrow cards floating 1-4 mm over its skin and a chin with a nearly flat underside; its
 // truth puts the brows under the cards and 2.1 where the chin's front curve meets the underside.
 TEST(FeatureRefinement, RealisticHeadBrowsAndChin)
 {
-    if (!std::filesystem::exists(kHead))
-        GTEST_SKIP() << kHead << " is not on this machine";
-    const vrml::LoadResult head = vrml::loadFile(kHead);
-    ASSERT_TRUE(head.ok()) << head.errorMessage();
-    const ModelGeometry geometry = geometryOf(*head.scene);
-    const ReadResult read = readFdpFile(kHeadTruth);
-    ASSERT_TRUE(read.loaded);
-    const FdpFile& truth = read.file;
-    const assist::MeshIndex index(geometry);
-    const float size = faceSize(truth);
+    const testing::RealisticHead head;
+    if (!head.here)
+        GTEST_SKIP() << "the realistic head is not on this machine";
+    ASSERT_TRUE(head.ok()) << head.error;
+    const FdpFile& truth = head.truth;
+    const assist::MeshIndex& index = *head.index;
+    const float size = head.size;
     const FaceFrame frame;  // the head looks along +z, up +y
 
     // Where a browless guide and the registration put them (as detection did before these rules): the brows

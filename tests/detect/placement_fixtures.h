@@ -6,6 +6,12 @@
 #include "assist/mesh_index.h"
 #include "detect/placement.h"
 #include "fdp/fdp_file.h"
+#include "fdp/model_geometry.h"
+#include "vrml/loader.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -46,5 +52,36 @@ inline void displace(Placement& placement, const assist::MeshIndex& index, Featu
             p.point.position = {q.x, q.y, q.z};
         }
 }
+
+// The realistic head of ../shared/data with its truth (tests/data), its index and face size; `here` is false when
+// the head is not on this machine (the test skips), `error` says why it could not be read.
+struct RealisticHead {
+    RealisticHead()
+    {
+        const std::string path = std::string(FDP_SHARED_DATA_DIR) + "/makehuman-head.wrl";
+        here = std::filesystem::exists(path);
+        if (!here)
+            return;
+        load = vrml::loadFile(path);
+        const ReadResult read = readFdpFile(std::string(FDP_TEST_DATA_DIR) + "/fdp/makehuman-head-truth.fdp");
+        if (!load.ok() || !read.loaded) {
+            error = load.ok() ? "the truth could not be read" : load.errorMessage();
+            return;
+        }
+        truth = read.file;
+        geometry = geometryOf(*load.scene);
+        index.emplace(geometry);
+        size = faceSize(truth);
+    }
+    bool ok() const { return index.has_value(); }
+
+    bool here = false;
+    std::string error;
+    vrml::LoadResult load;
+    ModelGeometry geometry;
+    FdpFile truth;
+    std::optional<assist::MeshIndex> index;
+    float size = 0.0f;
+};
 
 }  // namespace fdp::detect::testing
