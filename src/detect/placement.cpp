@@ -2,6 +2,7 @@
 
 #include "assist/similarity.h"
 #include "detect/eyeball_pupil.h"
+#include "detect/tongue_points.h"
 #include "assist/surface_matching.h"
 #include "detect/feature_refinement.h"
 
@@ -147,20 +148,17 @@ void putPupilOnEyeball(PlacedPoint& p, const assist::MeshIndex& target, const Fa
     p.reason += ", on the eyeball behind the cornea";
 }
 
-glm::vec3 at(const FeaturePoint& p) { return {p.position.x, p.position.y, p.position.z}; }
-
-// |3.5 - 2.1| and |3.6 - 2.1| averaged; 0 when a point is missing.
-float faceSizeOf(const FeaturePoint* left, const FeaturePoint* right, const FeaturePoint* chin)
+std::optional<glm::vec3> positionOf(const FdpFile& file, FeaturePointId id)
 {
-    return left && right && chin ? 0.5f * (glm::length(at(*left) - at(*chin)) + glm::length(at(*right) - at(*chin)))
-                                 : 0.0f;
+    const FeaturePoint* p = file.find(id);
+    return p ? std::optional<glm::vec3>(glm::vec3(p->position.x, p->position.y, p->position.z)) : std::nullopt;
 }
 
 // How far behind the tip 6.1 the guide's 6.2 lies, in face sizes; 0 when the guide lacks a point.
 float guideTongueDepth(const FdpFile& guide)
 {
     const FeaturePoint *tip = guide.find({6, 1}), *middle = guide.find({6, 2});
-    const float size = faceSizeOf(guide.find({3, 5}), guide.find({3, 6}), guide.find({2, 1}));
+    const float size = meanFaceSize(positionOf(guide, {3, 5}), positionOf(guide, {3, 6}), positionOf(guide, {2, 1}));
     if (!tip || !middle || !(size > 0.0f))
         return 0.0f;
     return float(tip->position.z - middle->position.z) / size;  // the guide looks along +z

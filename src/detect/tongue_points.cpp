@@ -86,6 +86,13 @@ std::optional<TonguePoints> tonguePointsBehindTip(const assist::MeshIndex& targe
     return out;
 }
 
+float meanFaceSize(const std::optional<glm::vec3>& leftPupil, const std::optional<glm::vec3>& rightPupil,
+                   const std::optional<glm::vec3>& chin)
+{
+    return leftPupil && rightPupil && chin ? 0.5f * (glm::length(*leftPupil - *chin) + glm::length(*rightPupil - *chin))
+                                           : 0.0f;
+}
+
 namespace refinement {
 
 namespace {
@@ -94,8 +101,7 @@ namespace {
 // the registration fitted the face. 0 when a point is missing.
 float placedFaceSize(const Context& c)
 {
-    const std::optional<glm::vec3> left = c.position({3, 5}), right = c.position({3, 6}), chin = c.position({2, 1});
-    return left && right && chin ? 0.5f * (glm::length(*left - *chin) + glm::length(*right - *chin)) : 0.0f;
+    return meanFaceSize(c.position({3, 5}), c.position({3, 6}), c.position({2, 1}));
 }
 
 }  // namespace

@@ -15,6 +15,10 @@
 
 namespace fdp::detect {
 
+// |3.5 - 2.1| and |3.6 - 2.1| averaged (the face size the tongue's depth is measured in); 0 when one is missing.
+float meanFaceSize(const std::optional<glm::vec3>& leftPupil, const std::optional<glm::vec3>& rightPupil,
+                   const std::optional<glm::vec3>& chin);
+
 struct TonguePoints {
     VertexRef middle, left, right;  // 6.2, 6.3, 6.4
 };
